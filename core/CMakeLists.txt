@@ -1,0 +1,15 @@
+add_library(rrtbench_core
+  json_reader.cpp
+  metric.cpp
+  nearest.cpp
+  polygon.cpp
+  record.cpp
+  rrt.cpp
+  scenario.cpp
+  world.cpp
+  models/kinematic_car.cpp
+  models/model_registry.cpp
+  samplers/sampler_registry.cpp
+)
+target_include_directories(rrtbench_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rrtbench_core PUBLIC box2d::box2d nlohmann_json::nlohmann_json)

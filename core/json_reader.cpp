@@ -1,0 +1,216 @@
+#include "core/json_reader.h"
+
+#include <cmath>
+#include <vector>
+
+namespace rrtbench {
+
+std::string json_pointer_child(const std::string& parent, const std::string& key) {
+  std::string out = parent + "/";
+  for (char c : key) {
+    if (c == '~')
+      out += "~0";
+    else if (c == '/')
+      out += "~1";
+    else
+      out += c;
+  }
+  return out;
+}
+
+std::string json_pointer_child(const std::string& parent, std::size_t index) {
+  return parent + "/" + std::to_string(index);
+}
+
+namespace {
+
+const char* type_name(const Json& j) {
+  if (j.is_object()) return "an object";
+  if (j.is_array()) return "an array";
+  if (j.is_string()) return "a string";
+  if (j.is_boolean()) return "a boolean";
+  if (j.is_null()) return "null";
+  return "a number";
+}
+
+// Tracks where the parser is, so a duplicate key can be reported with its pointer.
+struct Frame {
+  bool is_array = false;
+  std::size_t next_index = 0;
+  std::string segment_pointer;  // pointer of this container
+  std::string key;              // the key being parsed (objects)
+  std::set<std::string> keys;
+};
+
+}  // namespace
+
+std::optional<Json> parse_json(const std::string& text, const std::string& file,
+                               Diagnostics& out) {
+  std::vector<Frame> frames;
+  auto container_pointer = [&]() -> std::string {
+    if (frames.empty()) return "";
+    Frame& parent = frames.back();
+    return parent.is_array ? json_pointer_child(parent.segment_pointer, parent.next_index++)
+                           : json_pointer_child(parent.segment_pointer, parent.key);
+  };
+  auto callback = [&](int, Json::parse_event_t event, Json& parsed) {
+    switch (event) {
+      case Json::parse_event_t::object_start:
+      case Json::parse_event_t::array_start: {
+        Frame f;
+        f.is_array = event == Json::parse_event_t::array_start;
+        f.segment_pointer = container_pointer();
+        frames.push_back(std::move(f));
+        break;
+      }
+      case Json::parse_event_t::object_end:
+      case Json::parse_event_t::array_end:
+        if (!frames.empty()) frames.pop_back();
+        break;
+      case Json::parse_event_t::key: {
+        Frame& f = frames.back();
+        f.key = parsed.get<std::string>();
+        if (!f.keys.insert(f.key).second)
+          out.push_back({file, json_pointer_child(f.segment_pointer, f.key),
+                         "duplicate key \"" + f.key + "\""});
+        break;
+      }
+      case Json::parse_event_t::value:
+        if (!frames.empty() && frames.back().is_array) ++frames.back().next_index;
+        break;
+    }
+    return true;
+  };
+  try {
+    return Json::parse(text, callback);
+  } catch (const Json::parse_error& e) {
+    // e.byte is 1-based; turn it into a line and column for people.
+    std::size_t line = 1, col = 1;
+    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
+      if (text[i] == '\n') {
+        ++line;
+        col = 1;
+      } else {
+        ++col;
+      }
+    }
+    std::string what = e.what();
+    const auto pos = what.find(": ");
+    const auto detail = what.find(": ", pos + 2);
+    out.push_back({file, "", "invalid JSON at line " + std::to_string(line) + ", column " +
+                                 std::to_string(col) + ": " +
+                                 (detail != std::string::npos ? what.substr(detail + 2) : what)});
+  } catch (const Json::exception& e) {
+    out.push_back({file, "", std::string("invalid JSON: ") + e.what() +
+                                 " (numbers must be finite doubles)"});
+  }
+  return std::nullopt;
+}
+
+std::optional<double> JsonContext::number(const Json& j, const std::string& pointer) const {
+  if (!j.is_number()) {
+    error(pointer, std::string("expected a number, found ") + type_name(j));
+    return std::nullopt;
+  }
+  const double v = j.get<double>();
+  if (!std::isfinite(v)) {
+    error(pointer, "number is not finite");
+    return std::nullopt;
+  }
+  return v;
+}
+
+std::optional<long long> JsonContext::integer(const Json& j, const std::string& pointer,
+                                              long long lo, long long hi) const {
+  if (!j.is_number_integer()) {
+    error(pointer, std::string("expected an integer, found ") +
+                       (j.is_number() ? "a fractional number" : type_name(j)));
+    return std::nullopt;
+  }
+  long long v = 0;
+  if (j.is_number_unsigned()) {
+    const auto u = j.get<unsigned long long>();
+    if (u > static_cast<unsigned long long>(hi)) {
+      error(pointer, "must be at most " + std::to_string(hi));
+      return std::nullopt;
+    }
+    v = static_cast<long long>(u);
+  } else {
+    v = j.get<long long>();
+  }
+  if (v < lo || v > hi) {
+    error(pointer, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], found " +
+                       std::to_string(v));
+    return std::nullopt;
+  }
+  return v;
+}
+
+ObjectReader::ObjectReader(const JsonContext& ctx, const Json& j, std::string pointer)
+    : ctx_(ctx), object_(j.is_object() ? &j : nullptr), pointer_(std::move(pointer)) {
+  if (!object_) ctx_.error(pointer_, std::string("expected an object, found ") + type_name(j));
+}
+
+bool ObjectReader::has(const std::string& key) const {
+  return object_ && object_->contains(key);
+}
+
+const Json* ObjectReader::get(const std::string& key, bool required) {
+  if (!object_) return nullptr;
+  read_.insert(key);
+  const auto it = object_->find(key);
+  if (it == object_->end()) {
+    if (required) ctx_.error(pointer_, "missing key \"" + key + "\"");
+    return nullptr;
+  }
+  return &*it;
+}
+
+std::optional<double> ObjectReader::number(const std::string& key, bool required) {
+  const Json* j = get(key, required);
+  return j ? ctx_.number(*j, child(key)) : std::nullopt;
+}
+
+std::optional<double> ObjectReader::positive(const std::string& key, bool required) {
+  auto v = number(key, required);
+  if (v && !(*v > 0.0)) {
+    ctx_.error(child(key), "must be > 0, found " + Json(*v).dump());
+    return std::nullopt;
+  }
+  return v;
+}
+
+std::optional<double> ObjectReader::number_in(const std::string& key, double lo, double hi,
+                                              bool required) {
+  auto v = number(key, required);
+  if (v && !(*v >= lo && *v <= hi)) {
+    ctx_.error(child(key), "must be in [" + Json(lo).dump() + ", " + Json(hi).dump() +
+                               "], found " + Json(*v).dump());
+    return std::nullopt;
+  }
+  return v;
+}
+
+std::optional<long long> ObjectReader::integer(const std::string& key, long long lo, long long hi,
+                                               bool required) {
+  const Json* j = get(key, required);
+  return j ? ctx_.integer(*j, child(key), lo, hi) : std::nullopt;
+}
+
+std::optional<std::string> ObjectReader::string(const std::string& key, bool required) {
+  const Json* j = get(key, required);
+  if (!j) return std::nullopt;
+  if (!j->is_string()) {
+    ctx_.error(child(key), std::string("expected a string, found ") + type_name(*j));
+    return std::nullopt;
+  }
+  return j->get<std::string>();
+}
+
+void ObjectReader::finish() {
+  if (!object_) return;
+  for (const auto& [key, value] : object_->items())
+    if (!read_.count(key)) ctx_.error(child(key), "unknown key \"" + key + "\"");
+}
+
+}  // namespace rrtbench

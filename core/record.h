@@ -1,0 +1,27 @@
+#pragma once
+// One run's record: what was planned (scenario, sampler, seed, start) and what came out.
+#include <cstdint>
+#include <string>
+
+#include "core/json_reader.h"
+#include "core/rrt.h"
+
+namespace rrtbench {
+
+/// MSL's rule: success is tested on the vertex nearest the goal under the metric only.
+inline constexpr const char* kSuccessRule = "msl_nearest_vertex";
+
+struct RunRecord {
+  std::string scenario;
+  std::uint64_t scenario_hash = 0;
+  std::string sampler;
+  std::uint64_t seed = 0;
+  State start{};
+  State goal{};
+  PlanResult result;
+};
+
+/// The record as JSON; time fields are "time_s" and "iterations_per_s" only.
+OrderedJson record_to_json(const RunRecord& r, const StateSpace& space);
+
+}  // namespace rrtbench

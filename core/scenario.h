@@ -1,0 +1,90 @@
+#pragma once
+// A scenario file holds everything a run needs (schema: scenarios/README.md). Loading
+// validates all of it and reports every problem with its file and JSON pointer; a Scenario
+// that loaded is safe to build (no Box2D assert can fire on it).
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/diagnostics.h"
+#include "core/json_reader.h"
+#include "core/metric.h"
+#include "core/models/model.h"
+#include "core/rrt.h"
+#include "core/world.h"
+
+namespace rrtbench {
+
+struct PlannerConfig {
+  int max_iterations = 10000;
+  State goal_tolerance{};      // per coordinate, > 0
+  double goal_bias = 0.05;     // MSL's GoalProb
+};
+
+enum class StartDistribution { kUniform, kGaussian };
+
+/// Random queries: the goal stays, the start is drawn around the construction start.
+/// uniform: start_i + U(-spread_i, spread_i); gaussian: start_i + N(0, spread_i^2). Draws that
+/// leave the bounds or collide are redrawn.
+struct RandomQueryConfig {
+  int count = 10;
+  std::uint64_t seed = 1;
+  StartDistribution distribution = StartDistribution::kUniform;
+  State spread{};  // half-width (uniform) or standard deviation (gaussian), >= 0
+};
+
+/// Algorithm 1's parameters (Table 1): construction queries x tests each.
+struct CollectionConfig {
+  int construction_queries = 1;
+  int tests = 20;
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string file;                  // where it was loaded from
+  std::uint64_t content_hash = 0;    // FNV-1a of the file's bytes
+  Rect world_bounds;
+  std::vector<Obstacle> obstacles;
+  std::vector<std::string> obstacle_names;
+  FootprintDef footprint;
+  ModelConfig model;
+  StateSpace space;
+  std::string metric_type;
+  MetricParams metric_params;
+  PlannerConfig planner;
+  State start{};
+  State goal{};
+  RandomQueryConfig random_queries;
+  CollectionConfig collection;
+};
+
+struct ScenarioLoad {
+  std::optional<Scenario> scenario;  // set only when diagnostics is empty
+  Diagnostics diagnostics;
+};
+
+ScenarioLoad load_scenario_file(const std::string& path);
+ScenarioLoad load_scenario_text(const std::string& text, const std::string& file);
+
+/// The objects a run plans against, built from a loaded scenario.
+struct Setup {
+  std::unique_ptr<Model> model;
+  std::unique_ptr<World> world;
+  Metric metric;
+  /// The problem for a start state (the construction query's by default).
+  Problem problem(const Scenario& s, const std::optional<State>& start = std::nullopt) const;
+};
+
+Setup build_setup(const Scenario& s);
+
+/// The random queries' start states, reproducible from random_queries.seed. Throws
+/// std::runtime_error when no valid start is found around the construction start.
+std::vector<State> random_query_starts(const Scenario& s, const Setup& setup);
+
+/// Formats a state as {"x_m": ..., ...} in the model's coordinate names.
+OrderedJson state_to_json(const StateSpace& space, const State& s);
+
+}  // namespace rrtbench

@@ -1,0 +1,44 @@
+#pragma once
+// The search tree, as parallel arrays indexed by vertex id (the root is 0). Every vertex keeps
+// the sample x_rand that generated it: Algorithm 1 (GET_PAIR) reads it back.
+#include <vector>
+
+#include "core/state.h"
+
+namespace rrtbench {
+
+struct Tree {
+  std::vector<State> state;
+  std::vector<int> parent;  // -1 for the root
+  std::vector<int> input;   // index of the input that led here from the parent; -1 for the root
+  std::vector<State> sample;
+
+  int size() const { return static_cast<int>(state.size()); }
+  void reserve(int n) {
+    state.reserve(n);
+    parent.reserve(n);
+    input.reserve(n);
+    sample.reserve(n);
+  }
+  void clear() {
+    state.clear();
+    parent.clear();
+    input.clear();
+    sample.clear();
+  }
+  int add(const State& s, int parent_id, int input_id, const State& from_sample) {
+    state.push_back(s);
+    parent.push_back(parent_id);
+    input.push_back(input_id);
+    sample.push_back(from_sample);
+    return size() - 1;
+  }
+  /// Vertex ids from the root to `v`, inclusive.
+  std::vector<int> path_to(int v) const {
+    std::vector<int> path;
+    for (; v >= 0; v = parent[v]) path.push_back(v);
+    return {path.rbegin(), path.rend()};
+  }
+};
+
+}  // namespace rrtbench

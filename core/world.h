@@ -1,0 +1,58 @@
+#pragma once
+// The workspace: a rectangle whose edges are walls, convex obstacles, and the robot's
+// rectangular footprint. Collision is tested at a single pose (MSL checks end states only).
+#include <box2d/box2d.h>
+
+#include <vector>
+
+#include "core/polygon.h"
+
+namespace rrtbench {
+
+struct Rect {
+  double min_x = 0.0, min_y = 0.0, max_x = 0.0, max_y = 0.0;
+};
+
+/// Robot outline: a rectangle on the body's x axis. The state's (x, y) is the reference point
+/// on the centreline, `rear_overhang_m` ahead of the rear edge (for the car: the rear axle).
+struct FootprintDef {
+  double length_m = 0.39;
+  double width_m = 0.195;
+  double rear_overhang_m = 0.0675;  // (0.39 - 0.255) / 2: equal overhangs front and rear
+};
+
+struct Obstacle {
+  std::vector<Vec2> polygon;  // convex, validated by polygon_defect
+};
+
+class World {
+ public:
+  /// Preconditions: bounds non-empty, every obstacle polygon passes polygon_defect,
+  /// footprint length/width > 0. Violations throw std::invalid_argument.
+  World(Rect bounds, std::vector<Obstacle> obstacles, FootprintDef footprint);
+
+  /// True when the footprint at pose (x, y, theta) lies inside the closed bounds rectangle
+  /// and overlaps no obstacle. Touching an obstacle counts as overlap.
+  bool footprint_free(double x, double y, double theta) const;
+
+  const Rect& bounds() const { return bounds_; }
+  const std::vector<Obstacle>& obstacles() const { return obstacles_; }
+  const FootprintDef& footprint() const { return footprint_; }
+  /// The footprint's four corners at a pose, counter-clockwise from rear right.
+  std::vector<Vec2> footprint_corners(double x, double y, double theta) const;
+
+ private:
+  struct Body {
+    b2PolygonShape shape;
+    b2Vec2 centre;
+    double radius;  // bounding circle around `centre`
+  };
+  Rect bounds_;
+  std::vector<Obstacle> obstacles_;
+  FootprintDef footprint_;
+  std::vector<Body> bodies_;
+  b2PolygonShape footprint_shape_;  // in the body frame, reference point at the origin
+  double half_length_, half_width_, centre_offset_, footprint_radius_;
+};
+
+}  // namespace rrtbench

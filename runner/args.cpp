@@ -1,0 +1,77 @@
+#include "runner/args.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace rrtbench::cli {
+
+Args::Args(const std::vector<std::string>& argv, const std::vector<std::string>& flags) {
+  for (std::size_t i = 0; i < argv.size(); ++i) {
+    const std::string& a = argv[i];
+    if (a.rfind("--", 0) != 0) {
+      positional_.push_back(a);
+      continue;
+    }
+    std::string name = a.substr(2), value;
+    const auto eq = name.find('=');
+    const bool inline_value = eq != std::string::npos;
+    if (inline_value) {
+      value = name.substr(eq + 1);
+      name = name.substr(0, eq);
+    }
+    bool known = false;
+    for (const auto& f : flags) known = known || f == name;
+    if (!known) throw UsageError("unknown option --" + name);
+    if (!inline_value) {
+      if (i + 1 >= argv.size()) throw UsageError("option --" + name + " needs a value");
+      value = argv[++i];
+    }
+    if (!values_.emplace(name, value).second) throw UsageError("option --" + name + " given twice");
+  }
+}
+
+std::optional<std::string> Args::get(const std::string& flag) const {
+  const auto it = values_.find(flag);
+  if (it == values_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::string Args::required(const std::string& flag) const {
+  auto v = get(flag);
+  if (!v) throw UsageError("missing required option --" + flag);
+  return *v;
+}
+
+long long parse_integer(const std::string& text, const std::string& what, long long lo,
+                        long long hi) {
+  long long v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size() || text.empty())
+    throw UsageError(what + ": \"" + text + "\" is not an integer");
+  if (v < lo || v > hi)
+    throw UsageError(what + ": " + text + " is outside [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "]");
+  return v;
+}
+
+double parse_double(const std::string& text, const std::string& what) {
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size() || text.empty() || !std::isfinite(v))
+    throw UsageError(what + ": \"" + text + "\" is not a finite number");
+  return v;
+}
+
+std::vector<double> parse_double_list(const std::string& text, const std::string& what) {
+  std::vector<double> out;
+  std::size_t begin = 0;
+  while (true) {
+    const auto comma = text.find(',', begin);
+    out.push_back(parse_double(text.substr(begin, comma - begin), what));
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
+  }
+  return out;
+}
+
+}  // namespace rrtbench::cli

@@ -1,0 +1,34 @@
+#pragma once
+// Command-line flags: "--name value" pairs, each allowed once, unknown flags rejected.
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace rrtbench::cli {
+
+/// A usage error: printed with the command's usage, exit code 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class Args {
+ public:
+  /// `flags` are the accepted names without "--"; everything not a flag is positional.
+  Args(const std::vector<std::string>& argv, const std::vector<std::string>& flags);
+  std::optional<std::string> get(const std::string& flag) const;
+  std::string required(const std::string& flag) const;
+  const std::vector<std::string>& positional() const { return positional_; }
+
+ private:
+  std::map<std::string, std::string> values_;
+  std::vector<std::string> positional_;
+};
+
+long long parse_integer(const std::string& text, const std::string& what, long long lo,
+                        long long hi);
+double parse_double(const std::string& text, const std::string& what);
+std::vector<double> parse_double_list(const std::string& text, const std::string& what);
+
+}  // namespace rrtbench::cli

@@ -1,0 +1,11 @@
+#pragma once
+// The CLI's subcommands; each returns the process exit code.
+#include <string>
+#include <vector>
+
+namespace rrtbench::cli {
+
+int validate_command(const std::vector<std::string>& args);
+int plan_command(const std::vector<std::string>& args);
+
+}  // namespace rrtbench::cli
