@@ -81,6 +81,24 @@ std::optional<Json> parse_json(const std::string& text, const std::string& file,
     }
     return true;
   };
+  // Where the parser stopped: the member or element whose value it was reading.
+  auto current_pointer = [&]() -> std::string {
+    if (frames.empty()) return "";
+    const Frame& f = frames.back();
+    return f.is_array ? json_pointer_child(f.segment_pointer, f.next_index)
+                      : json_pointer_child(f.segment_pointer, f.key);
+  };
+  // nlohmann's what() is "[json.exception.NAME.ID] ..." (parse errors add "parse error at line
+  // L, column C: "); keep only the explanation.
+  auto explanation = [](const std::string& what, bool has_position) {
+    const auto id_end = what.find("] ");
+    std::string rest = id_end != std::string::npos ? what.substr(id_end + 2) : what;
+    if (has_position) {
+      const auto pos = rest.find(": ");
+      if (pos != std::string::npos) rest = rest.substr(pos + 2);
+    }
+    return rest;
+  };
   try {
     return Json::parse(text, callback);
   } catch (const Json::parse_error& e) {
@@ -94,15 +112,12 @@ std::optional<Json> parse_json(const std::string& text, const std::string& file,
         ++col;
       }
     }
-    std::string what = e.what();
-    const auto pos = what.find(": ");
-    const auto detail = what.find(": ", pos + 2);
     out.push_back({file, "", "invalid JSON at line " + std::to_string(line) + ", column " +
-                                 std::to_string(col) + ": " +
-                                 (detail != std::string::npos ? what.substr(detail + 2) : what)});
+                                 std::to_string(col) + ": " + explanation(e.what(), true)});
   } catch (const Json::exception& e) {
-    out.push_back({file, "", std::string("invalid JSON: ") + e.what() +
-                                 " (numbers must be finite doubles)"});
+    // out_of_range.406, a number beyond double range such as 1e400: reported at its member.
+    out.push_back({file, current_pointer(),
+                   explanation(e.what(), false) + " (numbers must be finite doubles)"});
   }
   return std::nullopt;
 }
@@ -123,8 +138,13 @@ std::optional<double> JsonContext::number(const Json& j, const std::string& poin
 std::optional<long long> JsonContext::integer(const Json& j, const std::string& pointer,
                                               long long lo, long long hi) const {
   if (!j.is_number_integer()) {
-    error(pointer, std::string("expected an integer, found ") +
-                       (j.is_number() ? "a fractional number" : type_name(j)));
+    std::string found = type_name(j);
+    if (j.is_number()) {
+      const double d = j.get<double>();
+      found = std::trunc(d) == d ? j.dump() + " (write integers without a decimal point or exponent)"
+                                 : "a fractional number";
+    }
+    error(pointer, "expected an integer, found " + found);
     return std::nullopt;
   }
   long long v = 0;

@@ -1,6 +1,7 @@
 #include "core/scenario.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -273,6 +274,11 @@ class Loader {
       if (!v) return std::nullopt;
       return std::vector<double>{*v};
     }
+    if (!j.is_object()) {
+      ctx_.error(ptr, std::string("expected a number or a range {\"from\", \"to\", \"step\"}, found ") +
+                          j.type_name());
+      return std::nullopt;
+    }
     ObjectReader r(ctx_, j, ptr);
     if (!r.ok()) return std::nullopt;
     auto from = r.number("from");
@@ -335,25 +341,25 @@ class Loader {
     if (!j) return;
     ObjectReader r(ctx_, *j, top.child("metric"));
     if (!r.ok()) return;
+    // Without a known type the other members' names are unknown: report only the type.
     auto type = r.string("type");
-    if (type) {
-      const auto metrics = builtin_metrics();
-      const auto it = metrics.find(*type);
-      if (it == metrics.end()) {
-        std::string known;
-        for (const auto& [name, spec] : metrics) known += (known.empty() ? "" : ", ") + name;
-        ctx_.error(r.child("type"), "unknown metric \"" + *type + "\" (known: " + known + ")");
-      } else {
-        s.metric_type = *type;
-        for (const std::string& p : it->second.params)
-          if (auto v = r.number_in(p, 0.0, 1e12)) s.metric_params[p] = *v;
-        try {
-          if (s.metric_params.size() == it->second.params.size())
-            (void)it->second.build(s.metric_params, s.space);
-        } catch (const std::invalid_argument& e) {
-          ctx_.error(r.child("type"), e.what());
-        }
-      }
+    if (!type) return;
+    const auto metrics = builtin_metrics();
+    const auto it = metrics.find(*type);
+    if (it == metrics.end()) {
+      std::string known;
+      for (const auto& [name, spec] : metrics) known += (known.empty() ? "" : ", ") + name;
+      ctx_.error(r.child("type"), "unknown metric \"" + *type + "\" (known: " + known + ")");
+      return;
+    }
+    s.metric_type = *type;
+    for (const std::string& p : it->second.params)
+      if (auto v = r.number_in(p, 0.0, 1e12)) s.metric_params[p] = *v;
+    try {
+      if (s.metric_params.size() == it->second.params.size())
+        (void)it->second.build(s.metric_params, s.space);
+    } catch (const std::invalid_argument& e) {
+      ctx_.error(r.child("type"), e.what());
     }
     r.finish();
   }
@@ -443,6 +449,21 @@ class Loader {
   // and clear of every obstacle.
   void check_queries(const Scenario& s) {
     const World world(s.world_bounds, s.obstacles, s.footprint);
+    // Says which walls or obstacles a colliding pose hits.
+    auto collisions = [&](const State& x) {
+      std::string why;
+      const Rect& b = s.world_bounds;
+      if (!World(b, {}, s.footprint).footprint_free(x[0], x[1], x[2]))
+        why = "the footprint leaves the world bounds [" + num(b.min_x) + ", " + num(b.max_x) +
+              "] x [" + num(b.min_y) + ", " + num(b.max_y) + "]";
+      for (std::size_t k = 0; k < s.obstacles.size(); ++k) {
+        if (World(b, {s.obstacles[k]}, s.footprint).footprint_free(x[0], x[1], x[2])) continue;
+        why += std::string(why.empty() ? "" : "; ") + "the footprint overlaps obstacle " +
+               std::to_string(k);
+        if (!s.obstacle_names[k].empty()) why += " (\"" + s.obstacle_names[k] + "\")";
+      }
+      return why;
+    };
     auto check = [&](const State& x, const char* which) {
       const std::string ptr = std::string("/query/") + which;
       for (int i = 0; i < s.space.dim; ++i) {
@@ -457,9 +478,7 @@ class Loader {
         ctx_.error(json_pointer_child(ptr, s.space.names[2]),
                    std::string(which) + " heading must lie in [-pi, pi]");
       if (!world.footprint_free(x[0], x[1], x[2]))
-        ctx_.error(ptr, std::string(which) +
-                            " is in collision: the footprint overlaps an obstacle or leaves "
-                            "the world bounds");
+        ctx_.error(ptr, std::string(which) + " is in collision: " + collisions(x));
     };
     check(s.start, "start");
     check(s.goal, "goal");
@@ -487,7 +506,7 @@ ScenarioLoad load_scenario_text(const std::string& text, const std::string& file
 
 ScenarioLoad load_scenario_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  if (!in || std::filesystem::is_directory(path)) {
     ScenarioLoad out;
     out.diagnostics.push_back({path, "", "cannot open file"});
     return out;

@@ -23,10 +23,13 @@ inline double wrap_angle(double a) {
   return a >= std::numbers::pi ? -std::numbers::pi : a;
 }
 
-/// |a - b| on the circle, in [0, pi].
+/// |a - b| on the circle, in [0, pi]: the paper's min(|a - b|, 2 pi - |a - b|) (eq. 4), also
+/// for angles that are not wrapped.
 inline double angle_distance(double a, double b) {
-  const double d = std::fabs(a - b);
-  return std::fmin(d, 2.0 * std::numbers::pi - d);
+  constexpr double two_pi = 2.0 * std::numbers::pi;
+  double d = std::fabs(a - b);
+  if (d > two_pi) d = std::fmod(d, two_pi);
+  return std::fmin(d, two_pi - d);
 }
 
 /// The coordinates of a model's state: names with units, sampling bounds, which are angles.

@@ -1,0 +1,37 @@
+# rrtbench: `make reproduce` and `make test` each install missing Debian packages, configure
+# (Release), build and run. See README.md.
+BUILD ?= build
+JOBS  ?= $(shell nproc)
+EXE   := $(BUILD)/runner/rrtbench
+
+.PHONY: all deps configure build reproduce test bench asan clean
+
+all: build
+
+deps:
+	@bash scripts/install-deps.sh
+
+configure: deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+
+build: configure
+	@cmake --build $(BUILD) -j $(JOBS)
+
+reproduce: build
+	@$(EXE) validate scenarios/*.json
+	@$(EXE) plan --scenario scenarios/task1.json --sampler uniform --seed 1
+
+test: build
+	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE long
+
+bench: build
+	@$(BUILD)/tests/bench/rrtbench_bench --benchmark_min_time=0.2
+
+# Debug build with AddressSanitizer and UndefinedBehaviorSanitizer, running the same tests.
+asan: deps
+	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DRRTBENCH_SANITIZE=ON -DRRTBENCH_BUILD_BENCH=OFF >/dev/null
+	@cmake --build build-asan -j $(JOBS)
+	@cd build-asan && ctest --output-on-failure -j $(JOBS) -LE long
+
+clean:
+	@rm -rf $(BUILD) build-asan

@@ -1,0 +1,69 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "core/metric.h"
+#include "test_support.h"
+
+namespace rrtbench {
+namespace {
+
+StateSpace task_space() {
+  StateSpace s;
+  s.dim = 3;
+  s.names = {"x_m", "y_m", "theta_rad"};
+  s.is_angle = {false, false, true};
+  s.lower = {0.0, 0.0, -std::numbers::pi};
+  s.upper = {1.8, 1.125, std::numbers::pi};
+  return s;
+}
+
+Metric kinematic(double w1, double w2) {
+  return builtin_metrics().at("kinematic").build({{"position_weight", w1}, {"heading_weight", w2}},
+                                                 task_space());
+}
+
+TEST(Metric, KinematicByHand) {
+  const Metric m = kinematic(0.8, 0.2);
+  // A 3-4-5 step, a quarter turn: 0.8 * 0.5 / sqrt(1.8^2 + 1.125^2) + 0.2 * (pi/2) / pi.
+  const double expected = 0.8 * 0.5 / std::sqrt(1.8 * 1.8 + 1.125 * 1.125) + 0.2 * 0.5;
+  EXPECT_NEAR(m(State{0.1, 0.2, 0.0}, State{0.4, 0.6, std::numbers::pi / 2}), expected, 1e-15);
+}
+
+TEST(Metric, HeadingDifferenceWrapsAroundPi) {
+  const Metric m = kinematic(0.9, 0.1);
+  // 3.0 and -3.0 rad are 2*pi - 6 apart on the circle, not 6.
+  EXPECT_NEAR(m(State{1, 1, 3.0}, State{1, 1, -3.0}), 0.1 * (2 * std::numbers::pi - 6.0) / std::numbers::pi, 1e-15);
+  // Opposite headings are the farthest apart: the heading term is then exactly w2.
+  EXPECT_NEAR(m(State{1, 1, 0.0}, State{1, 1, -std::numbers::pi}), 0.1, 1e-15);
+}
+
+TEST(Metric, IsSymmetricZeroOnEqualStatesAndAtMostOneAcrossTheBounds) {
+  const Metric m = kinematic(0.8, 0.2);
+  Rng rng(3);
+  for (int k = 0; k < 1000; ++k) {
+    const State a{rng.uniform(0, 1.8), rng.uniform(0, 1.125), rng.uniform(-3.14, 3.14)};
+    const State b{rng.uniform(0, 1.8), rng.uniform(0, 1.125), rng.uniform(-3.14, 3.14)};
+    EXPECT_DOUBLE_EQ(m(a, b), m(b, a));
+    EXPECT_EQ(m(a, a), 0.0);
+    EXPECT_LE(m(a, b), 1.0 + 1e-12);  // w1 + w2 = 1 and both terms are normalised to [0, 1]
+  }
+}
+
+TEST(Metric, RejectsAStateWithoutHeading) {
+  StateSpace s = task_space();
+  s.is_angle = {false, false, false};
+  EXPECT_THROW(builtin_metrics().at("kinematic").build({{"position_weight", 1}, {"heading_weight", 0}}, s),
+               std::invalid_argument);
+}
+
+TEST(Metric, Task1UsesThePapersWeights) {
+  const Scenario s = testing::load_or_die("scenarios/task1.json");
+  EXPECT_EQ(s.metric_type, "kinematic");
+  EXPECT_EQ(s.metric_params.at("position_weight"), 0.8);
+  EXPECT_EQ(s.metric_params.at("heading_weight"), 0.2);
+}
+
+}  // namespace
+}  // namespace rrtbench

@@ -1,0 +1,103 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "core/nearest.h"
+#include "core/random.h"
+
+namespace rrtbench {
+namespace {
+
+StateSpace space() {
+  StateSpace s;
+  s.dim = 3;
+  s.names = {"x_m", "y_m", "theta_rad"};
+  s.is_angle = {false, false, true};
+  s.lower = {0.0, 0.0, -std::numbers::pi};
+  s.upper = {1.8, 1.125, std::numbers::pi};
+  return s;
+}
+
+Metric metric(double w1, double w2) {
+  return builtin_metrics().at("kinematic").build({{"position_weight", w1}, {"heading_weight", w2}}, space());
+}
+
+// Points in clusters (as RRT trees are), some exact duplicates, some on a coarse lattice so
+// that many distances tie exactly.
+std::vector<State> tree_like_points(int n, Rng& rng) {
+  std::vector<State> pts;
+  State centre{0.9, 0.5, 0.0};
+  for (int i = 0; i < n; ++i) {
+    if (i % 50 == 0) centre = {rng.uniform(0, 1.8), rng.uniform(0, 1.125), rng.uniform(-3.1, 3.1)};
+    State p;
+    switch (i % 4) {
+      case 0:  // lattice
+        p = {std::round(rng.uniform(0, 1.8) * 8) / 8, std::round(rng.uniform(0, 1.125) * 8) / 8,
+             std::round(rng.uniform(-3, 3)) / 2};
+        break;
+      case 1:  // duplicate of an earlier point
+        p = pts.empty() ? centre : pts[static_cast<std::size_t>(rng.uniform(0, static_cast<double>(pts.size())))];
+        break;
+      default:  // cluster
+        p = {std::clamp(centre[0] + rng.uniform(-0.1, 0.1), 0.0, 1.8),
+             std::clamp(centre[1] + rng.uniform(-0.1, 0.1), 0.0, 1.125),
+             wrap_angle(centre[2] + rng.uniform(-0.5, 0.5))};
+    }
+    pts.push_back(p);
+  }
+  return pts;
+}
+
+void expect_same_as_scan(const Metric& m, NearestGridParams params, int n, std::uint64_t seed) {
+  Rng rng(seed);
+  const auto pts = tree_like_points(n, rng);
+  NearestGrid grid(m, space(), n, params);
+  LinearNearest scan(m, n);
+  for (const State& p : pts) {
+    grid.insert(p);
+    scan.insert(p);
+  }
+  for (int k = 0; k < 3000; ++k) {
+    State q;
+    if (k % 3 == 0) {
+      q = pts[static_cast<std::size_t>(rng.uniform(0, n))];  // exact ties with stored points
+    } else if (k % 3 == 1) {
+      q = {std::round(rng.uniform(0, 1.8) * 8) / 8, std::round(rng.uniform(0, 1.125) * 8) / 8,
+           std::round(rng.uniform(-3, 3)) / 2};
+    } else {  // anywhere, including outside the bounds and at theta = pi
+      q = {rng.uniform(-0.5, 2.3), rng.uniform(-0.5, 1.6), k % 7 == 0 ? std::numbers::pi : rng.uniform(-3.2, 3.2)};
+    }
+    ASSERT_EQ(grid.nearest(q), scan.nearest(q)) << "query " << k << " n=" << n;
+  }
+}
+
+TEST(NearestGrid, MatchesLinearScanIncludingTies) {
+  for (int n : {1, 2, 17, 500, 5000}) expect_same_as_scan(metric(0.8, 0.2), {}, n, 100 + n);
+}
+
+TEST(NearestGrid, MatchesLinearScanForAnyGridShape) {
+  for (NearestGridParams p : {NearestGridParams{1, 1, 1}, NearestGridParams{3, 5, 2}, NearestGridParams{200, 150, 32}})
+    expect_same_as_scan(metric(0.9, 0.1), p, 2000, 7);
+}
+
+TEST(NearestGrid, MatchesLinearScanWhenATermHasNoWeight) {
+  expect_same_as_scan(metric(1.0, 0.0), {}, 2000, 8);
+  expect_same_as_scan(metric(0.0, 1.0), {}, 2000, 9);
+  expect_same_as_scan(metric(0.0, 0.0), {}, 300, 10);  // all distances tie: the first vertex wins
+}
+
+TEST(NearestGrid, EarliestOfEqualVerticesWins) {
+  const Metric m = metric(0.8, 0.2);
+  NearestGrid grid(m, space(), 10);
+  grid.insert({1.0, 1.0, 0.0});
+  grid.insert({0.5, 0.5, 1.0});
+  grid.insert({0.5, 0.5, 1.0});
+  EXPECT_EQ(grid.nearest({0.5, 0.5, 1.0}), 1);
+  grid.clear();
+  grid.insert({0.5, 0.5, 1.0});
+  EXPECT_EQ(grid.nearest({1.7, 1.1, -3.0}), 0);
+}
+
+}  // namespace
+}  // namespace rrtbench

@@ -1,0 +1,44 @@
+#pragma once
+// Shared by the tests: loading the committed scenarios, hashing trees.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <string>
+
+#include "core/scenario.h"
+
+namespace rrtbench::testing {
+
+inline std::string source_path(const std::string& relative) {
+  return std::string(RRTBENCH_SOURCE_DIR) + "/" + relative;
+}
+
+inline Scenario load_or_die(const std::string& relative) {
+  ScenarioLoad load = load_scenario_file(source_path(relative));
+  std::string errors;
+  for (const auto& d : load.diagnostics) errors += d.str() + "\n";
+  if (!load.scenario) throw std::runtime_error("cannot load " + relative + ":\n" + errors);
+  return *load.scenario;
+}
+
+/// FNV-1a over the bytes of every vertex's state, parent, input and sample.
+inline std::uint64_t tree_hash(const Tree& t) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  auto mix = [&](const void* p, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < n; ++i) {
+      h ^= b[i];
+      h *= 0x100000001b3ULL;
+    }
+  };
+  for (int v = 0; v < t.size(); ++v) {
+    mix(t.state[v].data(), sizeof(State));
+    mix(&t.parent[v], sizeof(int));
+    mix(&t.input[v], sizeof(int));
+    mix(t.sample[v].data(), sizeof(State));
+  }
+  return h;
+}
+
+}  // namespace rrtbench::testing
