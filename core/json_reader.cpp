@@ -141,8 +141,9 @@ std::optional<long long> JsonContext::integer(const Json& j, const std::string& 
     std::string found = type_name(j);
     if (j.is_number()) {
       const double d = j.get<double>();
-      found = std::trunc(d) == d ? j.dump() + " (write integers without a decimal point or exponent)"
-                                 : "a fractional number";
+      found = std::trunc(d) == d
+                  ? j.dump() + " (write integers without a decimal point or exponent)"
+                  : "a fractional number";
     }
     error(pointer, "expected an integer, found " + found);
     return std::nullopt;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -275,8 +276,12 @@ class Loader {
       return std::vector<double>{*v};
     }
     if (!j.is_object()) {
-      ctx_.error(ptr, std::string("expected a number or a range {\"from\", \"to\", \"step\"}, found ") +
-                          j.type_name());
+      const char* found = j.is_array()     ? "an array"
+                          : j.is_string()  ? "a string"
+                          : j.is_boolean() ? "a boolean"
+                                           : "null";
+      ctx_.error(ptr, std::string("expected a number or a range {\"from\", \"to\", \"step\"}, ") +
+                          "found " + found);
       return std::nullopt;
     }
     ObjectReader r(ctx_, j, ptr);
@@ -453,11 +458,14 @@ class Loader {
     auto collisions = [&](const State& x) {
       std::string why;
       const Rect& b = s.world_bounds;
+      constexpr double inf = std::numeric_limits<double>::infinity();
+      const Rect unbounded{-inf, -inf, inf, inf};
       if (!World(b, {}, s.footprint).footprint_free(x[0], x[1], x[2]))
         why = "the footprint leaves the world bounds [" + num(b.min_x) + ", " + num(b.max_x) +
               "] x [" + num(b.min_y) + ", " + num(b.max_y) + "]";
       for (std::size_t k = 0; k < s.obstacles.size(); ++k) {
-        if (World(b, {s.obstacles[k]}, s.footprint).footprint_free(x[0], x[1], x[2])) continue;
+        const World one(unbounded, {s.obstacles[k]}, s.footprint);
+        if (one.footprint_free(x[0], x[1], x[2])) continue;
         why += std::string(why.empty() ? "" : "; ") + "the footprint overlaps obstacle " +
                std::to_string(k);
         if (!s.obstacle_names[k].empty()) why += " (\"" + s.obstacle_names[k] + "\")";
@@ -506,7 +514,8 @@ ScenarioLoad load_scenario_text(const std::string& text, const std::string& file
 
 ScenarioLoad load_scenario_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path)) {
+  std::error_code ec;
+  if (!in || std::filesystem::is_directory(path, ec)) {
     ScenarioLoad out;
     out.diagnostics.push_back({path, "", "cannot open file"});
     return out;
