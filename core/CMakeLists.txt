@@ -1,7 +1,7 @@
 add_library(rrtbench_core
   json_reader.cpp
   metric.cpp
-  nearest.cpp
+  nearest_kdtree.cpp
   polygon.cpp
   record.cpp
   rrt.cpp

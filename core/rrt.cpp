@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace rrtbench {
@@ -15,12 +16,19 @@ bool within_tolerance(const StateSpace& space, const State& a, const State& b,
   return true;
 }
 
-Rrt::Rrt(const Problem& problem, NearestGridParams grid)
+namespace {
+int vertex_capacity(const Problem& p) {
+  if (p.max_iterations < 0 || p.max_iterations == std::numeric_limits<int>::max())
+    throw std::invalid_argument("max_iterations must be in [0, INT_MAX)");
+  return p.max_iterations + 1;  // the root plus at most one vertex per iteration
+}
+}  // namespace
+
+Rrt::Rrt(const Problem& problem)
     : problem_(problem),
-      nearest_(*problem.metric, *problem.space, problem.max_iterations + 1, grid),
+      nearest_(*problem.metric, vertex_capacity(problem)),
       candidates_(static_cast<std::size_t>(problem.model->input_count())) {
-  if (problem.max_iterations < 0) throw std::invalid_argument("max_iterations must be >= 0");
-  tree_.reserve(problem.max_iterations + 1);
+  tree_.reserve(vertex_capacity(problem));
 }
 
 int Rrt::select_input(const State& x_near, const State& x_rand, State* x_new,

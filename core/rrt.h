@@ -14,7 +14,7 @@
 
 #include "core/metric.h"
 #include "core/models/model.h"
-#include "core/nearest.h"
+#include "core/nearest_kdtree.h"
 #include "core/random.h"
 #include "core/samplers/sampler.h"
 #include "core/tree.h"
@@ -61,7 +61,8 @@ inline bool state_valid(const Problem& p, const State& s) {
 /// A planner with buffers sized once, reused across runs of the same problem.
 class Rrt {
  public:
-  explicit Rrt(const Problem& problem, NearestGridParams grid = {});
+  /// Precondition: 0 <= problem.max_iterations < INT_MAX.
+  explicit Rrt(const Problem& problem);
   /// Grows a new tree from problem.start. Deterministic in (problem, sampler, rng state).
   PlanResult plan(Sampler& sampler, Rng& rng);
   const Tree& tree() const { return tree_; }
@@ -74,7 +75,7 @@ class Rrt {
  private:
   Problem problem_;
   Tree tree_;
-  NearestGrid nearest_;
+  NearestKdTree nearest_;
   std::vector<State> candidates_;
 };
 

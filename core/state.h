@@ -1,6 +1,7 @@
 #pragma once
 // A state of any model, as a fixed-capacity vector so the planner's hot loop never allocates.
 // Coordinates past a model's dimension are kept at 0, so whole-array comparison is exact.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -29,7 +30,7 @@ inline double angle_distance(double a, double b) {
   constexpr double two_pi = 2.0 * std::numbers::pi;
   double d = std::fabs(a - b);
   if (d > two_pi) d = std::fmod(d, two_pi);
-  return std::fmin(d, two_pi - d);
+  return std::min(d, two_pi - d);
 }
 
 /// The coordinates of a model's state: names with units, sampling bounds, which are angles.

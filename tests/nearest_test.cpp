@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "core/nearest.h"
+#include "core/nearest_kdtree.h"
 #include "core/random.h"
 
 namespace rrtbench {
@@ -49,13 +50,13 @@ std::vector<State> tree_like_points(int n, Rng& rng) {
   return pts;
 }
 
-void expect_same_as_scan(const Metric& m, NearestGridParams params, int n, std::uint64_t seed) {
+void expect_same_as_scan(const Metric& m, int n, std::uint64_t seed) {
   Rng rng(seed);
   const auto pts = tree_like_points(n, rng);
-  NearestGrid grid(m, space(), n, params);
+  NearestKdTree index(m, n);
   LinearNearest scan(m, n);
   for (const State& p : pts) {
-    grid.insert(p);
+    index.insert(p);
     scan.insert(p);
   }
   for (int k = 0; k < 3000; ++k) {
@@ -68,35 +69,52 @@ void expect_same_as_scan(const Metric& m, NearestGridParams params, int n, std::
     } else {  // anywhere, including outside the bounds and at theta = pi
       q = {rng.uniform(-0.5, 2.3), rng.uniform(-0.5, 1.6), k % 7 == 0 ? std::numbers::pi : rng.uniform(-3.2, 3.2)};
     }
-    ASSERT_EQ(grid.nearest(q), scan.nearest(q)) << "query " << k << " n=" << n;
+    ASSERT_EQ(index.nearest(q), scan.nearest(q)) << "query " << k << " n=" << n;
   }
 }
 
-TEST(NearestGrid, MatchesLinearScanIncludingTies) {
-  for (int n : {1, 2, 17, 500, 5000}) expect_same_as_scan(metric(0.8, 0.2), {}, n, 100 + n);
+TEST(NearestKdTree, MatchesLinearScanIncludingTies) {
+  for (int n : {1, 2, 17, 33, 500, 5000}) expect_same_as_scan(metric(0.8, 0.2), n, 100 + n);
+  expect_same_as_scan(metric(0.9, 0.1), 3000, 7);
 }
 
-TEST(NearestGrid, MatchesLinearScanForAnyGridShape) {
-  for (NearestGridParams p : {NearestGridParams{1, 1, 1}, NearestGridParams{3, 5, 2}, NearestGridParams{200, 150, 32}})
-    expect_same_as_scan(metric(0.9, 0.1), p, 2000, 7);
+TEST(NearestKdTree, MatchesLinearScanWhenATermHasNoWeight) {
+  expect_same_as_scan(metric(1.0, 0.0), 2000, 8);
+  expect_same_as_scan(metric(0.0, 1.0), 2000, 9);
+  expect_same_as_scan(metric(0.0, 0.0), 300, 10);  // all distances tie: the first vertex wins
 }
 
-TEST(NearestGrid, MatchesLinearScanWhenATermHasNoWeight) {
-  expect_same_as_scan(metric(1.0, 0.0), {}, 2000, 8);
-  expect_same_as_scan(metric(0.0, 1.0), {}, 2000, 9);
-  expect_same_as_scan(metric(0.0, 0.0), {}, 300, 10);  // all distances tie: the first vertex wins
-}
-
-TEST(NearestGrid, EarliestOfEqualVerticesWins) {
+TEST(NearestKdTree, EarliestOfEqualVerticesWins) {
   const Metric m = metric(0.8, 0.2);
-  NearestGrid grid(m, space(), 10);
-  grid.insert({1.0, 1.0, 0.0});
-  grid.insert({0.5, 0.5, 1.0});
-  grid.insert({0.5, 0.5, 1.0});
-  EXPECT_EQ(grid.nearest({0.5, 0.5, 1.0}), 1);
-  grid.clear();
-  grid.insert({0.5, 0.5, 1.0});
-  EXPECT_EQ(grid.nearest({1.7, 1.1, -3.0}), 0);
+  NearestKdTree index(m, 10);
+  index.insert({1.0, 1.0, 0.0});
+  index.insert({0.5, 0.5, 1.0});
+  index.insert({0.5, 0.5, 1.0});
+  EXPECT_EQ(index.nearest({0.5, 0.5, 1.0}), 1);
+  index.clear();
+  index.insert({0.5, 0.5, 1.0});
+  EXPECT_EQ(index.nearest({1.7, 1.1, -3.0}), 0);
+}
+
+TEST(NearestKdTree, ManyCoincidentStatesStillSplitAndTieToTheFirst) {
+  const Metric m = metric(0.8, 0.2);
+  constexpr int kN = 1000;
+  NearestKdTree index(m, kN + 1);
+  index.insert({0.2, 0.2, 0.0});
+  for (int i = 0; i < kN; ++i) index.insert({0.9, 0.6, 2.0});  // buckets of equal states
+  EXPECT_EQ(index.nearest({0.9, 0.6, 2.0}), 1);
+  EXPECT_EQ(index.nearest({0.95, 0.7, 1.0}), 1);
+  EXPECT_EQ(index.nearest({0.1, 0.1, 0.1}), 0);
+  EXPECT_EQ(index.size(), kN + 1);
+}
+
+TEST(NearestKdTree, AngleWrapsAcrossPi) {
+  // Headings just either side of +-pi are close: the bound must go the short way round.
+  const Metric m = metric(0.0, 1.0);
+  NearestKdTree index(m, 100);
+  for (int i = 0; i < 64; ++i) index.insert({0.5, 0.5, -3.0 + i * 0.09});  // -3.0 .. 2.67
+  index.insert({0.5, 0.5, -3.14});
+  EXPECT_EQ(index.nearest({0.5, 0.5, 3.14}), 64);
 }
 
 }  // namespace

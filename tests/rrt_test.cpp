@@ -164,6 +164,13 @@ TEST(Rrt, TreeInvariantsHoldOnTask1) {
     }
     EXPECT_NEAR(r.path_length_m, length, 1e-12);
   }
+  // Each parent is what a linear scan (MSL's SelectNode) picks among the vertices before it.
+  for (int v = 1; v < t.size(); ++v) {
+    int scan = 0;
+    for (int u = 1; u < v; ++u)
+      if (setup.metric(t.state[u], t.sample[v]) < setup.metric(t.state[scan], t.sample[v])) scan = u;
+    ASSERT_EQ(t.parent[v], scan) << "vertex " << v;
+  }
   // The goal vertex is the one nearest the goal (earliest of equals), as MSL tracks it.
   int nearest = 0;
   for (int v = 1; v < t.size(); ++v)
@@ -174,18 +181,16 @@ TEST(Rrt, TreeInvariantsHoldOnTask1) {
 TEST(Rrt, SameSeedSameTreeOtherSeedOtherTree) {
   const Scenario s = load_or_die("scenarios/task1.json");
   const rrtbench::Setup setup = build_setup(s);
-  auto run = [&](std::uint64_t seed, NearestGridParams grid) {
+  auto run = [&](std::uint64_t seed) {
     auto sampler = builtin_samplers().at("goal-bias").build({&s.space, s.goal, s.planner.goal_bias});
-    Rrt rrt(setup.problem(s), grid);
+    Rrt rrt(setup.problem(s));
     Rng rng(seed);
     const PlanResult r = rrt.plan(*sampler, rng);
     return std::pair{tree_hash(rrt.tree()), r.iterations};
   };
-  const auto a = run(42, {});
-  EXPECT_EQ(a, run(42, {}));
-  EXPECT_NE(a.first, run(43, {}).first);
-  // The grid only speeds up the nearest-vertex search: a 1-cell grid is a linear scan.
-  EXPECT_EQ(a, run(42, {1, 1, 1}));
+  const auto a = run(42);
+  EXPECT_EQ(a, run(42));
+  EXPECT_NE(a.first, run(43).first);
 }
 
 TEST(Rrt, StopsAtTheIterationBudget) {
@@ -271,6 +276,30 @@ TEST(Samplers, GoalBiasDrawsTheGoalWithItsProbability) {
     const double sd = std::sqrt(p * (1 - p) / kN);
     EXPECT_NEAR(goals / double(kN), p, 5 * sd + 1e-12) << "p = " << p;
   }
+}
+
+}  // namespace
+}  // namespace rrtbench
+
+namespace rrtbench {
+namespace {
+
+// Measured with this code: U-PDF solved the task-1 construction query in 104 of seeds 1..200
+// (0.52) and in 38 of seeds 1..60 (0.63). The bounds are 3.5 standard deviations of a
+// 60-seed rate around 0.52, so a change that moves the success rate fails here.
+TEST(RrtStatistics, UniformSolvesTask1ConstructionQueryAtTheMeasuredRate) {
+  const Scenario s = load_or_die("scenarios/task1.json");
+  const rrtbench::Setup setup = build_setup(s);
+  auto sampler = builtin_samplers().at("uniform").build({&s.space, s.goal, s.planner.goal_bias});
+  Rrt rrt(setup.problem(s));
+  constexpr int kSeeds = 60;
+  int solved = 0;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    Rng rng(seed);
+    solved += rrt.plan(*sampler, rng).success;
+  }
+  EXPECT_GE(solved, 0.30 * kSeeds);
+  EXPECT_LE(solved, 0.74 * kSeeds);
 }
 
 }  // namespace

@@ -6,8 +6,8 @@
 //
 // Trees "of N vertices" are prefixes of one tree grown by the real planner (Rrt::plan, seed 1):
 // the planner only appends, so the first N vertices are exactly the tree it had when it reached
-// N vertices. Nearest grids are built with the capacity the planner gives its own grid on task 1
-// (max_iterations + 1 = 10001), since the capacity fixes the grid's cell count.
+// N vertices. Nearest-vertex indexes get the capacity the planner gives its own on task 1
+// (max_iterations + 1 = 10001).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -20,6 +20,7 @@
 #include "core/metric.h"
 #include "core/models/kinematic_car.h"
 #include "core/nearest.h"
+#include "core/nearest_kdtree.h"
 #include "core/random.h"
 #include "core/rrt.h"
 #include "core/samplers/uniform_sampler.h"
@@ -97,7 +98,7 @@ bool tree_ok(benchmark::State& state, int n) {
   return true;
 }
 
-int planner_grid_capacity() { return task1().problem.max_iterations + 1; }
+int planner_capacity() { return task1().problem.max_iterations + 1; }
 
 std::vector<State> uniform_states(std::uint64_t seed) {
   UniformSampler sampler(task1().scenario.space);
@@ -112,15 +113,15 @@ std::vector<State> uniform_states(std::uint64_t seed) {
 //
 // BM_RrtIteration keeps the tree frozen at exactly N vertices (the real planner's tree at that
 // size): each timed iteration is the body of Rrt::plan's loop -- the goal test, sample, nearest
-// (NearestGrid), Rrt::select_input over all 58 inputs, and the goal-distance update -- except
+// (NearestKdTree), Rrt::select_input over all 58 inputs, and the goal-distance update -- except
 // that the new vertex is not inserted. Insertion is a few push_backs (Tree::add) and one
-// O(1) grid insert; BM_RrtIterationInsert includes it, letting the tree grow by at most 1%
+// k-d tree insert; BM_RrtIterationInsert includes it, letting the tree grow by at most 1%
 // before it is reset to the N-prefix with the timer paused, as a cross-check that freezing
 // hides nothing (its numbers carry the small PauseTiming overhead).
 // ---------------------------------------------------------------------------------------------
 
 struct FrozenTree {
-  std::unique_ptr<NearestGrid> grid;
+  std::unique_ptr<NearestKdTree> index;
   int goal_vertex = 0;
 };
 
@@ -128,10 +129,10 @@ FrozenTree frozen_tree(int n) {
   const Task1& t = task1();
   const std::vector<State>& v = grown_tree();
   FrozenTree f;
-  f.grid = std::make_unique<NearestGrid>(t.setup.metric, t.scenario.space, planner_grid_capacity());
+  f.index = std::make_unique<NearestKdTree>(t.setup.metric, planner_capacity());
   double best = INFINITY;
   for (int i = 0; i < n; ++i) {
-    f.grid->insert(v[i]);
+    f.index->insert(v[i]);
     const double d = t.setup.metric(v[i], t.problem.goal);
     if (d < best) {
       best = d;
@@ -159,7 +160,7 @@ void BM_RrtIteration(benchmark::State& state) {
     const bool done = within_tolerance(*p.space, v[f.goal_vertex], p.goal, p.goal_tolerance);
     benchmark::DoNotOptimize(done);
     const State x_rand = sampler.sample(rng);
-    const int near = f.grid->nearest(x_rand);
+    const int near = f.index->nearest(x_rand);
     State x_new;
     const int input = rrt.select_input(v[near], x_rand, &x_new, &checks);
     if (input >= 0) {
@@ -185,17 +186,17 @@ void BM_RrtIterationInsert(benchmark::State& state) {
   const Metric& metric = *p.metric;
   const std::vector<State>& v = grown_tree();
   const int drift = std::max(8, n / 100);
-  NearestGrid grid(metric, t.scenario.space, planner_grid_capacity() + drift);
+  NearestKdTree index(metric, planner_capacity() + drift);
   Tree tree;
   tree.reserve(n + drift);
   int goal_vertex = 0;
   double goal_distance = INFINITY;
   auto reset = [&] {
-    grid.clear();
+    index.clear();
     tree.clear();
     goal_distance = INFINITY;
     for (int i = 0; i < n; ++i) {
-      grid.insert(v[i]);
+      index.insert(v[i]);
       tree.add(v[i], i == 0 ? -1 : 0, -1, v[i]);  // parents/inputs/samples are never read here
       const double d = metric(v[i], p.goal);
       if (d < goal_distance) {
@@ -215,12 +216,12 @@ void BM_RrtIterationInsert(benchmark::State& state) {
         within_tolerance(*p.space, tree.state[goal_vertex], p.goal, p.goal_tolerance);
     benchmark::DoNotOptimize(done);
     const State x_rand = sampler.sample(rng);
-    const int near = grid.nearest(x_rand);
+    const int near = index.nearest(x_rand);
     State x_new;
     const int input = rrt.select_input(tree.state[near], x_rand, &x_new, &checks);
     if (input < 0) continue;
     const int id = tree.add(x_new, near, input, x_rand);
-    grid.insert(x_new);
+    index.insert(x_new);
     const double d = metric(x_new, p.goal);
     if (d < goal_distance) {
       goal_distance = d;
@@ -246,25 +247,25 @@ const std::vector<State>& nearest_queries() {
   return q;
 }
 
-// Once per N: do the grid and the linear scan return the same id for every query?
+// Once per N: do the k-d tree and the linear scan return the same id for every query?
 bool nearest_agree(benchmark::State& state, int n) {
   static std::map<int, std::string> verdict;  // "" = agree
   auto it = verdict.find(n);
   if (it == verdict.end()) {
     const Task1& t = task1();
     const std::vector<State>& v = grown_tree();
-    NearestGrid grid(t.setup.metric, t.scenario.space, planner_grid_capacity());
+    NearestKdTree index(t.setup.metric, planner_capacity());
     LinearNearest linear(t.setup.metric, n);
     for (int i = 0; i < n; ++i) {
-      grid.insert(v[i]);
+      index.insert(v[i]);
       linear.insert(v[i]);
     }
     std::string msg;
     const std::vector<State>& q = nearest_queries();
     for (std::size_t i = 0; i < q.size() && msg.empty(); ++i) {
-      const int a = grid.nearest(q[i]), b = linear.nearest(q[i]);
+      const int a = index.nearest(q[i]), b = linear.nearest(q[i]);
       if (a != b)
-        msg = "NearestGrid and LinearNearest disagree at query " + std::to_string(i) + ": " +
+        msg = "NearestKdTree and LinearNearest disagree at query " + std::to_string(i) + ": " +
               std::to_string(a) + " vs " + std::to_string(b);
     }
     it = verdict.emplace(n, msg).first;
@@ -288,15 +289,14 @@ void run_nearest(benchmark::State& state, Index& index) {
   state.SetItemsProcessed(state.iterations());
 }
 
-void BM_Nearest_Grid(benchmark::State& state) {
+void BM_Nearest_KdTree(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   if (!tree_ok(state, n) || !nearest_agree(state, n)) return;
-  const Task1& t = task1();
-  NearestGrid grid(t.setup.metric, t.scenario.space, planner_grid_capacity());
-  for (int i = 0; i < n; ++i) grid.insert(grown_tree()[i]);
-  run_nearest(state, grid);
+  NearestKdTree kd(task1().setup.metric, planner_capacity());
+  for (int i = 0; i < n; ++i) kd.insert(grown_tree()[i]);
+  run_nearest(state, kd);
 }
-BENCHMARK(BM_Nearest_Grid)->Arg(1000)->Arg(10000);
+BENCHMARK(BM_Nearest_KdTree)->Arg(1000)->Arg(10000);
 
 void BM_Nearest_Linear(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
@@ -404,7 +404,7 @@ const Replay& replay_10k() {
     std::vector<State> cand(static_cast<std::size_t>(p.model->input_count()));
     while (out.selects.size() < kPoolSize) {
       const State x_rand = sampler.sample(rng);
-      const State& x_near = v[f.grid->nearest(x_rand)];
+      const State& x_near = v[f.index->nearest(x_rand)];
       out.selects.push_back({x_near, x_rand});
       p.model->propagate_all(x_near, cand);
       double d_min = (*p.metric)(x_near, x_rand);

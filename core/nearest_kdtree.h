@@ -1,0 +1,58 @@
+#pragma once
+// Exact nearest vertex under any Metric through a bucket k-d tree grown by insertion.
+// Contract (checked against LinearNearest in tests): nearest(q) returns exactly what a linear
+// scan with strict '<' returns: the smallest metric value and, among equal values, the
+// earliest inserted vertex (MSL's SelectNode).
+//
+// Every node keeps the tight bounding box of the states below it; a subtree is skipped when
+// a lower bound of the metric over its box exceeds the best distance found. The bound is
+// built from the metric's own terms (the Euclidean block and the weighted absolute terms,
+// angles on the circle), so it holds for every Metric the scenario can express.
+#include <array>
+#include <vector>
+
+#include "core/metric.h"
+
+namespace rrtbench {
+
+class NearestKdTree {
+ public:
+  /// Preconditions: capacity >= 1 is the most vertices ever inserted (nothing allocates after
+  /// construction while size() <= capacity).
+  NearestKdTree(const Metric& metric, int capacity);
+  void clear();
+  void insert(const State& s);  // the vertex id is the insertion index
+  int size() const { return size_; }
+  /// Precondition: size() > 0.
+  int nearest(const State& q) const;
+
+ private:
+  static constexpr int kBucket = 32;
+  struct Node {
+    State lo, hi;         // bounding box of the states in the subtree
+    int left = -1;        // children, -1 for a leaf
+    int right = -1;
+    int split_dim = 0;    // internal nodes: states with s[split_dim] < split_value go left
+    double split_value = 0.0;
+    int block = 0;        // leaves: index of the node's block of kBucket slots
+    int count = 0;        // leaves: slots in use
+  };
+  struct Slot {
+    State state;
+    int id;
+  };
+  double box_bound(const Node& node, const State& q) const;
+  void split(int leaf);
+  void grow_box(Node& node, const State& s) const;
+
+  const Metric& metric_;
+  State axis_weight_{};            // the metric's weight on a lone gap along each coordinate
+  std::array<bool, kMaxStateDim> in_position_{};
+  std::vector<Node> nodes_;
+  std::vector<Slot> slots_;
+  int blocks_ = 0;
+  int size_ = 0;
+  mutable std::vector<std::pair<int, double>> stack_;  // query scratch, sized once
+};
+
+}  // namespace rrtbench
