@@ -525,15 +525,15 @@ ScenarioLoad load_scenario_file(const std::string& path) {
   return load_scenario_text(buf.str(), path);
 }
 
-Setup build_setup(const Scenario& s) {
-  Setup setup;
+ScenarioSetup build_setup(const Scenario& s) {
+  ScenarioSetup setup;
   setup.model = builtin_models().at(s.model.type).build(s.model);
   setup.world = std::make_unique<World>(s.world_bounds, s.obstacles, s.footprint);
   setup.metric = builtin_metrics().at(s.metric_type).build(s.metric_params, s.space);
   return setup;
 }
 
-Problem Setup::problem(const Scenario& s, const std::optional<State>& start) const {
+Problem ScenarioSetup::problem(const Scenario& s, const std::optional<State>& start) const {
   Problem p;
   p.model = model.get();
   p.world = world.get();
@@ -546,7 +546,7 @@ Problem Setup::problem(const Scenario& s, const std::optional<State>& start) con
   return p;
 }
 
-std::vector<State> random_query_starts(const Scenario& s, const Setup& setup) {
+std::vector<State> random_query_starts(const Scenario& s, const ScenarioSetup& setup) {
   constexpr int kTriesPerStart = 10000;
   Rng rng(s.random_queries.seed);
   const Problem p = setup.problem(s);

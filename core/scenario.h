@@ -70,7 +70,7 @@ ScenarioLoad load_scenario_file(const std::string& path);
 ScenarioLoad load_scenario_text(const std::string& text, const std::string& file);
 
 /// The objects a run plans against, built from a loaded scenario.
-struct Setup {
+struct ScenarioSetup {
   std::unique_ptr<Model> model;
   std::unique_ptr<World> world;
   Metric metric;
@@ -78,11 +78,11 @@ struct Setup {
   Problem problem(const Scenario& s, const std::optional<State>& start = std::nullopt) const;
 };
 
-Setup build_setup(const Scenario& s);
+ScenarioSetup build_setup(const Scenario& s);
 
 /// The random queries' start states, reproducible from random_queries.seed. Throws
 /// std::runtime_error when no valid start is found around the construction start.
-std::vector<State> random_query_starts(const Scenario& s, const Setup& setup);
+std::vector<State> random_query_starts(const Scenario& s, const ScenarioSetup& setup);
 
 /// Formats a state as {"x_m": ..., ...} in the model's coordinate names.
 OrderedJson state_to_json(const StateSpace& space, const State& s);

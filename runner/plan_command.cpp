@@ -57,7 +57,7 @@ int plan_command(const std::vector<std::string>& argv) {
   if (auto m = args.get("max-iterations"))
     scenario.planner.max_iterations =
         static_cast<int>(parse_integer(*m, "--max-iterations", 0, 100'000'000));
-  const Setup setup = build_setup(scenario);
+  const ScenarioSetup setup = build_setup(scenario);
   Problem problem = setup.problem(scenario);
   if (auto s = args.get("start")) {
     const std::vector<double> v = parse_double_list(*s, "--start");

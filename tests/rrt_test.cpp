@@ -129,7 +129,7 @@ Scenario unreachable(Scenario s) {
 
 TEST(Rrt, TreeInvariantsHoldOnTask1) {
   const Scenario s = load_or_die("scenarios/task1.json");
-  const rrtbench::Setup setup = build_setup(s);
+  const ScenarioSetup setup = build_setup(s);
   const Problem p = setup.problem(s);
   auto sampler = builtin_samplers().at("uniform").build({&s.space, s.goal, s.planner.goal_bias});
   Rrt rrt(p);
@@ -180,7 +180,7 @@ TEST(Rrt, TreeInvariantsHoldOnTask1) {
 
 TEST(Rrt, SameSeedSameTreeOtherSeedOtherTree) {
   const Scenario s = load_or_die("scenarios/task1.json");
-  const rrtbench::Setup setup = build_setup(s);
+  const ScenarioSetup setup = build_setup(s);
   auto run = [&](std::uint64_t seed) {
     auto sampler = builtin_samplers().at("goal-bias").build({&s.space, s.goal, s.planner.goal_bias});
     Rrt rrt(setup.problem(s));
@@ -195,7 +195,7 @@ TEST(Rrt, SameSeedSameTreeOtherSeedOtherTree) {
 
 TEST(Rrt, StopsAtTheIterationBudget) {
   const Scenario s = unreachable(load_or_die("scenarios/task1.json"));
-  const rrtbench::Setup setup = build_setup(s);
+  const ScenarioSetup setup = build_setup(s);
   Problem p = setup.problem(s);
   p.max_iterations = 1500;
   auto sampler = builtin_samplers().at("uniform").build({&s.space, s.goal, s.planner.goal_bias});
@@ -218,7 +218,7 @@ TEST(Rrt, StopsAtTheIterationBudget) {
 
 TEST(Rrt, StartInsideTheGoalToleranceSucceedsWithoutIterating) {
   Scenario s = load_or_die("scenarios/task1.json");
-  const rrtbench::Setup setup = build_setup(s);
+  const ScenarioSetup setup = build_setup(s);
   const Problem p = setup.problem(s, s.goal);
   auto sampler = builtin_samplers().at("uniform").build({&s.space, s.goal, s.planner.goal_bias});
   Rrt rrt(p);
@@ -232,7 +232,7 @@ TEST(Rrt, StartInsideTheGoalToleranceSucceedsWithoutIterating) {
 
 TEST(Rrt, HotLoopAllocatesNothing) {
   const Scenario s = unreachable(load_or_die("scenarios/task1.json"));
-  const rrtbench::Setup setup = build_setup(s);
+  const ScenarioSetup setup = build_setup(s);
   auto sampler = builtin_samplers().at("uniform").build({&s.space, s.goal, s.planner.goal_bias});
   Rrt rrt(setup.problem(s));
   Rng rng(3);
@@ -289,7 +289,7 @@ namespace {
 // 60-seed rate around 0.52, so a change that moves the success rate fails here.
 TEST(RrtStatistics, UniformSolvesTask1ConstructionQueryAtTheMeasuredRate) {
   const Scenario s = load_or_die("scenarios/task1.json");
-  const rrtbench::Setup setup = build_setup(s);
+  const ScenarioSetup setup = build_setup(s);
   auto sampler = builtin_samplers().at("uniform").build({&s.space, s.goal, s.planner.goal_bias});
   Rrt rrt(setup.problem(s));
   constexpr int kSeeds = 60;

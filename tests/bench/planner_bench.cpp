@@ -37,7 +37,7 @@ constexpr int kMaxTreeN = 10000;
 // Task 1, loaded once. Never moved: problem points into scenario and setup.
 struct Task1 {
   Scenario scenario;
-  Setup setup;
+  ScenarioSetup setup;
   Problem problem;
   std::string error;  // non-empty when loading failed
 };

@@ -1,0 +1,135 @@
+// The rrtbench executable as a researcher calls it: records, replay, errors, tree output.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <string>
+
+namespace {
+
+struct CliRun {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+CliRun run(const std::string& args) {
+  const std::string err_file = std::filesystem::temp_directory_path() / ("rrtbench_cli_err_" + std::to_string(::getpid()));
+  const std::string cmd = std::string(RRTBENCH_EXE) + " " + args + " 2>" + err_file;
+  CliRun r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
+  const int st = ::pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  std::ifstream e(err_file);
+  r.err.assign(std::istreambuf_iterator<char>(e), {});
+  std::filesystem::remove(err_file);
+  return r;
+}
+
+const std::string kTask1 = std::string(RRTBENCH_SOURCE_DIR) + "/scenarios/task1.json";
+
+std::string without_time_fields(const std::string& record) {
+  static const std::regex time_field(R"re(,"(time_s|iterations_per_s)":[0-9.eE+-]+)re");
+  return std::regex_replace(record, time_field, "");
+}
+
+TEST(Cli, SameArgumentsGiveByteIdenticalRecordsApartFromTime) {
+  const std::string args = "plan --scenario " + kTask1 + " --sampler goal-bias --seed 17";
+  const CliRun a = run(args), b = run(args);
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_EQ(without_time_fields(a.out), without_time_fields(b.out));
+  EXPECT_NE(without_time_fields(a.out), a.out);  // the time fields were there to strip
+  const CliRun c = run("plan --scenario " + kTask1 + " --sampler goal-bias --seed 18");
+  EXPECT_NE(without_time_fields(a.out), without_time_fields(c.out));
+}
+
+TEST(Cli, RecordHasEveryResultField) {
+  const CliRun r = run("plan --scenario " + kTask1 + " --sampler uniform --seed 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"scenario", "sampler", "seed", "start", "goal", "success", "iterations", "tree_vertices",
+                          "added_vertices", "connectivity", "path_vertices", "path_length_m", "collision_checks",
+                          "time_s", "success_rule"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["scenario"], "task1");
+  EXPECT_EQ(j["sampler"], "uniform");
+  EXPECT_EQ(j["seed"], 2);
+  EXPECT_EQ(j["tree_vertices"].get<int>(), j["added_vertices"].get<int>() + 1);
+  EXPECT_EQ(j["start"]["x_m"], 0.35);  // the construction query's start by default
+}
+
+TEST(Cli, StartAndSeedReplayARun) {
+  const CliRun a = run("plan --scenario " + kTask1 + " --sampler uniform --seed 5 --start 0.4,0.35,0.1");
+  ASSERT_EQ(a.status, 0) << a.err;
+  const auto j = nlohmann::json::parse(a.out);
+  EXPECT_EQ(j["start"]["x_m"], 0.4);
+  EXPECT_EQ(j["start"]["theta_rad"], 0.1);
+  const CliRun b = run("plan --seed 5 --start=0.4,0.35,0.1 --sampler uniform --scenario " + kTask1);
+  EXPECT_EQ(without_time_fields(a.out), without_time_fields(b.out));
+}
+
+TEST(Cli, MaxIterationsOverridesTheScenario) {
+  const CliRun r = run("plan --scenario " + kTask1 + " --sampler uniform --max-iterations 25");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["iterations"], 25);
+}
+
+TEST(Cli, TreeOutWritesEveryVertexAndMarksThePath) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("rrtbench_tree_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string csv = (dir / "tree.csv").string();
+  const CliRun r = run("plan --scenario " + kTask1 + " --sampler uniform --seed 2 --tree-out " + csv);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  std::ifstream in(csv);
+  std::string header, line;
+  std::getline(in, header);
+  EXPECT_EQ(header, "id,parent,input,on_path,x_m,y_m,theta_rad,sample_x_m,sample_y_m,sample_theta_rad");
+  int rows = 0, on_path = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    const auto c1 = line.find(','), c2 = line.find(',', c1 + 1), c3 = line.find(',', c2 + 1);
+    on_path += line.substr(c3 + 1, 1) == "1";
+    if (rows == 1) {
+      EXPECT_EQ(line.substr(0, c2), "0,-1");  // the root has no parent
+    }
+  }
+  EXPECT_EQ(rows, j["tree_vertices"].get<int>());
+  EXPECT_EQ(on_path, j["path_vertices"].get<int>());
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.is_regular_file();
+  EXPECT_EQ(files, 1);  // no temporary left behind
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, BadArgumentsExitTwoWithAClearMessage) {
+  const std::string base = "plan --scenario " + kTask1;
+  struct Case {
+    std::string args, message;
+  };
+  for (const Case& c : {Case{base + " --sampler bogus", "unknown sampler \"bogus\" (known: goal-bias, uniform)"},
+                        Case{base + " --sampler uniform --seed abc", "--seed: \"abc\" is not an integer"},
+                        Case{base + " --sampler uniform --seed -3", "--seed: -3 is outside"},
+                        Case{base + " --sampler uniform --start 1,2", "--start: expected 3 comma-separated numbers, got 2"},
+                        Case{base + " --sampler uniform --start 1,x,2", "--start: \"x\" is not a finite number"},
+                        Case{base + " --sampler uniform --start 0,0,0", "--start: the state is outside the bounds or in collision"},
+                        Case{base + " --sampler uniform --max-iterations 1.5", "--max-iterations: \"1.5\" is not an integer"},
+                        Case{base + " --sampler uniform --bogus 1", "unknown option --bogus"},
+                        Case{base, "missing required option --sampler"},
+                        Case{"plan --scenario /nonexistent.json --sampler uniform", "/nonexistent.json: /: cannot open file"},
+                        Case{"frobnicate", "unknown command \"frobnicate\""}}) {
+    const CliRun r = run(c.args);
+    EXPECT_EQ(r.status, 2) << c.args;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\nstderr: " << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.args;
+  }
+}
+
+}  // namespace
