@@ -6,7 +6,9 @@ add_library(rrtbench_core
   record.cpp
   rrt.cpp
   scenario.cpp
+  stats.cpp
   world.cpp
+  models/dynamic_bicycle.cpp
   models/kinematic_car.cpp
   models/model_registry.cpp
   samplers/sampler_registry.cpp

@@ -22,6 +22,32 @@ Metric kinematic_metric(const MetricParams& params, const StateSpace& space) {
   return m;
 }
 
+// Eq. 5-7 with one weight per term: rho = rho_k + rho_d,
+//   rho_k = x_weight |dx| + y_weight |dy| + heading_weight |dtheta|   (dtheta wrapped, eq. 6)
+//   rho_d = velocity_weight (|dVx| + |dVy|) + yaw_rate_weight |dr|    (eq. 7)
+// y_weight is our extension: the paper's rho_k has no y term (y_weight = 0 is the literal form).
+Metric dynamic_metric(const MetricParams& params, const StateSpace& space) {
+  static const std::vector<std::string> kNames = {"x_m",    "y_m",    "theta_rad",
+                                                  "vx_mps", "vy_mps", "r_radps"};
+  bool ok = space.dim == 6 && space.is_angle.size() == 6;
+  for (int i = 0; ok && i < 6; ++i) ok = space.is_angle[i] == (i == 2);
+  if (ok && !space.names.empty()) ok = space.names == kNames;
+  if (!ok)
+    throw std::invalid_argument(
+        "the dynamic metric needs the state (x_m, y_m, theta_rad, vx_mps, vy_mps, r_radps)");
+  Metric m;
+  m.dim = 6;
+  m.is_angle[2] = true;
+  m.position_count = 0;  // no Euclidean block: every term is an absolute difference
+  m.term_weight[0] = params.at("x_weight");
+  m.term_weight[1] = params.at("y_weight");
+  m.term_weight[2] = params.at("heading_weight");
+  m.term_weight[3] = params.at("velocity_weight");
+  m.term_weight[4] = params.at("velocity_weight");
+  m.term_weight[5] = params.at("yaw_rate_weight");
+  return m;
+}
+
 }  // namespace
 
 std::map<std::string, MetricSpec> builtin_metrics() {
@@ -32,6 +58,13 @@ std::map<std::string, MetricSpec> builtin_metrics() {
       "|dtheta| / pi",
       {"position_weight", "heading_weight"},
       kinematic_metric};
+  metrics["dynamic"] = {
+      "dynamic",
+      "eq. 5-7: x_weight * |dx| + y_weight * |dy| + heading_weight * |dtheta| + "
+      "velocity_weight * (|dVx| + |dVy|) + yaw_rate_weight * |dr| (y_weight = 0: the paper's "
+      "literal x-only form)",
+      {"x_weight", "y_weight", "heading_weight", "velocity_weight", "yaw_rate_weight"},
+      dynamic_metric};
   return metrics;
 }
 

@@ -18,3 +18,54 @@ rrtbench_test(rrt_test)
 rrtbench_test(scenario_validation_test)
 rrtbench_test(cli_test)
 rrtbench_test(random_queries_test)
+rrtbench_test(describe_test)
+
+# scripts/render_scenario.py draws task 1 to a non-trivial PNG (> 10 kB, many colours, no
+# temporary left behind) and fails cleanly on a bad scenario. Skipped (exit 77) when Debian's
+# /usr/bin/python3 cannot import matplotlib and numpy.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/render_scenario_check.py [=[
+import os, subprocess, sys
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.image
+    import numpy
+except ImportError as e:
+    print("skipped: /usr/bin/python3 cannot import", e.name)
+    sys.exit(77)
+script, exe, scenario, bad, out_dir = sys.argv[1:6]
+os.makedirs(out_dir, exist_ok=True)
+for f in os.listdir(out_dir):
+    os.remove(os.path.join(out_dir, f))
+out = os.path.join(out_dir, "task1.png")
+r = subprocess.run([sys.executable, script, "--rrtbench", exe, scenario, out])
+assert r.returncode == 0, f"render_scenario.py exited {r.returncode}"
+size = os.path.getsize(out)
+assert size > 10_000, f"{out}: only {size} bytes"
+img = matplotlib.image.imread(out)
+assert img.ndim == 3 and min(img.shape[:2]) >= 400, f"{out}: shape {img.shape}"
+rgb = (img[..., :3].reshape(-1, 3) * 255).round().astype(numpy.uint8)
+spread = rgb.astype(float).std(axis=0).max()
+colours = len(numpy.unique(rgb, axis=0))
+assert spread > 10 and colours > 50, f"{out}: nearly one colour (std {spread}, {colours} colours)"
+assert os.listdir(out_dir) == ["task1.png"], f"left behind: {os.listdir(out_dir)}"
+bad_out = os.path.join(out_dir, "bad.png")
+r = subprocess.run([sys.executable, script, "--rrtbench", exe, bad, bad_out], capture_output=True, text=True)
+assert r.returncode == 2 and "/query/goal" in r.stderr, f"bad scenario: exit {r.returncode}: {r.stderr}"
+assert os.listdir(out_dir) == ["task1.png"], f"bad scenario wrote: {os.listdir(out_dir)}"
+print(f"ok: {out}: {size} bytes, {img.shape[1]} x {img.shape[0]} px, {colours} colours")
+]=])
+if(EXISTS /usr/bin/python3)
+  add_test(NAME render_scenario_task1
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_BINARY_DIR}/render_scenario_check.py
+                   ${PROJECT_SOURCE_DIR}/scripts/render_scenario.py $<TARGET_FILE:rrtbench>
+                   ${PROJECT_SOURCE_DIR}/scenarios/task1.json
+                   ${PROJECT_SOURCE_DIR}/tests/data/bad/goal_in_collision.json
+                   ${CMAKE_CURRENT_BINARY_DIR}/render_scenario_out)
+else()
+  add_test(NAME render_scenario_task1 COMMAND sh -c "echo 'skipped: no /usr/bin/python3'; exit 77")
+endif()
+set_tests_properties(render_scenario_task1 PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+rrtbench_test(scenario_statistics_test)
+rrtbench_test(stats_test)
+rrtbench_test(dynamic_bicycle_test)

@@ -1,0 +1,398 @@
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <new>
+#include <numbers>
+#include <string>
+#include <tuple>
+
+#include "core/metric.h"
+#include "core/models/dynamic_bicycle.h"
+#include "core/nearest.h"
+#include "core/nearest_kdtree.h"
+#include "core/samplers/sampler.h"
+#include "test_support.h"
+
+// Counts every allocation, for the propagate_all test (as in rrt_test.cpp).
+namespace {
+std::atomic<long> g_allocations{0};
+}
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+void* operator new(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace rrtbench {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = kPi / 180.0;
+constexpr double kMass = 0.2891;
+
+DynamicBicycle bicycle(std::vector<Input> inputs, StepParams step = {0.5, 1, Integrator::kRk4}) {
+  return DynamicBicycle(DynamicBicycleParams{}, std::move(inputs), step);
+}
+
+std::vector<Input> task5_inputs() { return testing::load_or_die("scenarios/task5.json").model.inputs; }
+
+bool all_finite(const State& s) {
+  for (double v : s)
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+
+double coordinate_error(const State& a, const State& b, int k) {
+  return k == 2 ? angle_distance(a[k], b[k]) : std::fabs(a[k] - b[k]);
+}
+
+TEST(DynamicBicycle, ParamsDefaultToTable3) {
+  const DynamicBicycleParams p;
+  EXPECT_EQ(p.mass_kg, 0.2891);
+  EXPECT_EQ(p.inertia_kgm2, 4.7e-3);
+  EXPECT_EQ(p.cg_to_rear_m, 0.14);
+  EXPECT_EQ(p.cg_to_front_m, 0.115);
+  const ModelSpec& spec = builtin_models().at("dynamic_bicycle");
+  EXPECT_FALSE(spec.has_closed_form);
+  EXPECT_EQ(spec.state_names, (std::vector<std::string>{"x_m", "y_m", "theta_rad", "vx_mps", "vy_mps", "r_radps"}));
+  EXPECT_THROW(bicycle({{0, 0, 0, 0.001}}, {0.5, 1, Integrator::kExact}), std::invalid_argument);
+  EXPECT_THROW(DynamicBicycle({.min_speed_mps = 0.0}, {{0, 0, 0, 0.001}}, {0.5, 1, Integrator::kRk4}),
+               std::invalid_argument);
+}
+
+// With no traction, no steering and no sideslip or yaw, both slip angles are 0, so no force
+// acts: the car coasts along its heading at constant Vx (exact, since RK4 integrates a
+// constant derivative exactly).
+TEST(DynamicBicycle, StopInputCoastsStraightAtConstantSpeed) {
+  const DynamicBicycle car = bicycle({{0.0, 0.0, 0.0, 0.001}});
+  for (double vx : {0.4, 0.05, -0.1, 0.0}) {
+    const State x{0.3, 1.1, 0.7, vx, 0.0, 0.0};
+    const State d = car.derivative(x, 0);
+    EXPECT_EQ(d[3], 0.0);
+    EXPECT_EQ(d[4], 0.0);
+    EXPECT_EQ(d[5], 0.0);
+    const State end = car.propagate(x, 0);
+    EXPECT_NEAR(end[0], 0.3 + vx * 0.5 * std::cos(0.7), 1e-15) << vx;
+    EXPECT_NEAR(end[1], 1.1 + vx * 0.5 * std::sin(0.7), 1e-15);
+    EXPECT_EQ(end[2], 0.7);
+    EXPECT_EQ(end[3], vx);
+    EXPECT_EQ(end[4], 0.0);
+    EXPECT_EQ(end[5], 0.0);
+  }
+}
+
+// Equal traction straight ahead from Vy = r = 0: no slip, so no lateral force, and
+// Vx' = (F_front + F_rear) / m is constant; RK4 integrates the resulting quadratic
+// x(t) = x0 + (Vx t + a t^2 / 2) cos(theta) exactly.
+TEST(DynamicBicycle, EqualTractionStraightAheadAcceleratesAtForceOverMass) {
+  const DynamicBicycle car = bicycle({{0.005, 0.005, 0.0, 0.001}, {-0.001, -0.001, 0.0, 0.001}});
+  for (int i : {0, 1}) {
+    const double force = i == 0 ? 0.01 : -0.002, accel = force / kMass;
+    const State x{0.6, 0.3, kPi / 2, 0.4, 0.0, 0.0};
+    const State d = car.derivative(x, i);
+    EXPECT_EQ(d[3], accel);
+    EXPECT_EQ(d[4], 0.0);
+    EXPECT_EQ(d[5], 0.0);
+    const State end = car.propagate(x, i);
+    const double t = 0.5, travel = 0.4 * t + 0.5 * accel * t * t;
+    EXPECT_NEAR(end[3], 0.4 + accel * t, 1e-15);
+    EXPECT_NEAR(end[0], 0.6 + travel * std::cos(kPi / 2), 1e-15);
+    EXPECT_NEAR(end[1], 0.3 + travel, 1e-15);
+    EXPECT_EQ(end[2], kPi / 2);
+    EXPECT_EQ(end[4], 0.0);
+    EXPECT_EQ(end[5], 0.0);
+  }
+}
+
+// A general state, worked out by hand from eq. 9 with C_y = -C:
+//   alpha_F = (0.05 + 0.1 * 0.115) / 0.35 - 20 deg = -0.17335156468458016
+//   alpha_R = (0.05 - 0.14 * 0.1) / 0.35          =  0.10285714285714287
+//   F_Fy = -0.001 alpha_F = 1.7335156468458016e-4 N, F_Ry = -0.001 alpha_R = -1.0285714e-4 N.
+TEST(DynamicBicycle, DerivativeByHandForAGeneralState) {
+  const DynamicBicycle car = bicycle({{0.005, 0.003, 20 * kDeg, 0.001}});
+  const State x{0.3, 1.2, 0.8, 0.35, 0.05, 0.1};
+  const auto [alpha_f, alpha_r] = car.slip_angles(x, 0);
+  EXPECT_NEAR(alpha_f, -0.17335156468458016, 1e-15);
+  EXPECT_NEAR(alpha_r, 0.10285714285714287, 1e-15);
+  const State d = car.derivative(x, 0);
+  EXPECT_NEAR(d[0], 0.2079795437265317, 1e-15);
+  EXPECT_NEAR(d[1], 0.28590996728219126, 1e-15);
+  EXPECT_EQ(d[2], 0.1);
+  EXPECT_NEAR(d[3], 0.03142398262514837, 1e-15);
+  EXPECT_NEAR(d[4], -0.028877064130380516, 1e-15);
+  EXPECT_NEAR(d[5], 0.04889250187614372, 1e-15);
+}
+
+// Restoring sign: sideslip to the left (Vy > 0) gives the rear tyre a force to the right.
+TEST(DynamicBicycle, LateralTyreForceOpposesTheSlip) {
+  const DynamicBicycle car = bicycle({{0.0, 0.0, 0.0, 0.001}});
+  const State x{0.6, 1.0, kPi / 2, 0.4, 0.05, 0.0};
+  const State d = car.derivative(x, 0);
+  // F_Fy = F_Ry = -0.001 * 0.05 / 0.4; Vy' = (F_Ry + F_Fy) / m < 0.
+  EXPECT_NEAR(d[4], 2 * -0.001 * 0.125 / kMass, 1e-15);
+  // r' = (b F_Fy - a F_Ry) / I = (0.115 - 0.14) F / I > 0 with F < 0.
+  EXPECT_NEAR(d[5], (0.115 - 0.14) * (-0.001 * 0.125) / 4.7e-3, 1e-15);
+}
+
+TEST(DynamicBicycle, SlipAnglesAreGuardedNearZeroSpeed) {
+  const DynamicBicycle car = bicycle({{0.0, 0.0, 10 * kDeg, 0.001}});
+  // |Vx| below min_speed_mps (0.01) divides by +-0.01, with sign(0) = +.
+  auto [f, r] = car.slip_angles(State{0, 0, 0, 0.001, 0.002, 0.0}, 0);
+  EXPECT_NEAR(r, 0.2, 1e-15);
+  EXPECT_NEAR(f, 0.2 - 10 * kDeg, 1e-15);
+  std::tie(f, r) = car.slip_angles(State{0, 0, 0, 0.0, 0.002, 0.0}, 0);
+  EXPECT_NEAR(r, 0.2, 1e-15);
+  std::tie(f, r) = car.slip_angles(State{0, 0, 0, -0.0, 0.002, 0.0}, 0);
+  EXPECT_NEAR(r, 0.2, 1e-15);
+  std::tie(f, r) = car.slip_angles(State{0, 0, 0, -1e-12, 0.002, 0.0}, 0);
+  EXPECT_NEAR(r, -0.2, 1e-15);
+  // Large ratios are clamped to +-pi/2.
+  std::tie(f, r) = car.slip_angles(State{0, 0, 0, 0.0, 0.5, 0.0}, 0);
+  EXPECT_EQ(r, kPi / 2);
+  EXPECT_EQ(f, kPi / 2);
+  std::tie(f, r) = car.slip_angles(State{0, 0, 0, -1e-12, 0.5, 0.0}, 0);
+  EXPECT_EQ(r, -kPi / 2);
+  EXPECT_EQ(f, -kPi / 2);
+  // Above the floor and the clamp the guard changes nothing.
+  std::tie(f, r) = car.slip_angles(State{0, 0, 0, 0.2, 0.01, 0.3}, 0);
+  EXPECT_NEAR(r, (0.01 - 0.14 * 0.3) / 0.2, 1e-15);
+  EXPECT_NEAR(f, (0.01 + 0.115 * 0.3) / 0.2 - 10 * kDeg, 1e-15);
+}
+
+TEST(DynamicBicycle, EveryTask5InputStaysFiniteAtTheSpeedExtremes) {
+  const std::vector<Input> inputs = task5_inputs();
+  const DynamicBicycle car = bicycle(inputs);
+  std::vector<State> all(inputs.size());
+  int cases = 0;
+  for (double vx : {0.0, +1e-12, -1e-12, -0.1, 0.5})
+    for (double vy : {-0.1, 0.0, 0.5})
+      for (double r : {-0.5, 0.0, 0.5})
+        for (double th : {-kPi, -1.0, kPi / 2, 3.0}) {
+          const State x{0.6, 2.5, th, vx, vy, r};
+          car.propagate_all(x, all);
+          for (int i = 0; i < car.input_count(); ++i) {
+            ++cases;
+            ASSERT_TRUE(all_finite(car.derivative(x, i))) << "vx " << vx << " vy " << vy << " r " << r << " input " << i;
+            ASSERT_TRUE(all_finite(all[i])) << "vx " << vx << " vy " << vy << " r " << r << " input " << i;
+            ASSERT_EQ(all[i], car.propagate(x, i));
+            ASSERT_GE(all[i][2], -kPi);
+            ASSERT_LT(all[i][2], kPi);
+          }
+        }
+  EXPECT_EQ(cases, 5 * 3 * 3 * 4 * 58);
+}
+
+// Measured against 4096 substeps over the 0.5 s planner step, all 58 inputs, four states with
+// unclamped slip angles: max error 5.1e-6 with one RK4 step, 1.9e-8 with four (the ratio 270
+// is RK4's 4^4 = 256). The tolerances are about four times those maxima: 2e-5 m is 0.01 % of
+// a 0.2 m step, far inside any goal tolerance, and the 4-substep bound is 2e-5 / 256.
+TEST(DynamicBicycle, Rk4ConvergesAtFourthOrder) {
+  const std::vector<Input> inputs = task5_inputs();
+  const DynamicBicycle car = bicycle(inputs);
+  const State states[] = {{0.6, 0.3, kPi / 2, 0.4, 0.0, 0.0},
+                          {0.5, 2.0, 1.2, 0.45, 0.08, -0.3},
+                          {0.8, 3.5, 2.0, 0.3, -0.05, 0.4},
+                          {0.8, 3.5, -3.0, 0.12, 0.02, 0.45}};
+  double max1 = 0.0, max4 = 0.0;
+  for (const State& x : states) {
+    for (int i = 0; i < car.input_count(); ++i) {
+      const State ref = car.integrate(x, i, 0.5, 4096);
+      const State one = car.integrate(x, i, 0.5, 1), four = car.integrate(x, i, 0.5, 4);
+      EXPECT_EQ(one, car.propagate(x, i));
+      for (int k = 0; k < 6; ++k) {
+        max1 = std::max(max1, coordinate_error(one, ref, k));
+        max4 = std::max(max4, coordinate_error(four, ref, k));
+      }
+    }
+  }
+  EXPECT_LT(max1, 2e-5);
+  EXPECT_LT(max4, 2e-5 / 256);
+  EXPECT_GT(max1 / max4, 100.0);  // fourth order: 256 in the limit
+}
+
+TEST(DynamicBicycle, PropagateAllAllocatesNothing) {
+  const DynamicBicycle car = bicycle(task5_inputs(), {0.5, 4, Integrator::kRk4});
+  std::vector<State> all(58);
+  const long before = g_allocations.load();
+  for (int k = 0; k < 100; ++k) car.propagate_all(State{0.6, 1.0, 1.5, 0.4, 0.01 * k, 0.0}, all);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+}
+
+StateSpace dynamic_space() {
+  StateSpace s;
+  s.dim = 6;
+  s.names = {"x_m", "y_m", "theta_rad", "vx_mps", "vy_mps", "r_radps"};
+  s.is_angle = {false, false, true, false, false, false};
+  s.lower = {0.0, 0.0, -kPi, -0.1, -0.1, -0.5};
+  s.upper = {1.2, 5.0, kPi, 0.5, 0.5, 0.5};
+  return s;
+}
+
+Metric dynamic(double kx, double ky, double kth, double kv, double kr, const StateSpace& space = dynamic_space()) {
+  return builtin_metrics().at("dynamic").build({{"x_weight", kx},
+                                                {"y_weight", ky},
+                                                {"heading_weight", kth},
+                                                {"velocity_weight", kv},
+                                                {"yaw_rate_weight", kr}},
+                                               space);
+}
+
+TEST(DynamicMetric, ByHand) {
+  const Metric m = dynamic(1.0, 0.2, 0.5, 2.0, 0.25);
+  const State a{0.1, 0.5, 0.3, 0.4, 0.0, 0.1};
+  const State b{0.4, 1.5, -0.2, 0.3, 0.05, -0.3};
+  // 1 * 0.3 + 0.2 * 1.0 + 0.5 * 0.5 + 2 * (0.1 + 0.05) + 0.25 * 0.4
+  EXPECT_NEAR(m(a, b), 0.3 + 0.2 + 0.25 + 0.3 + 0.1, 1e-15);
+  EXPECT_DOUBLE_EQ(m(a, b), m(b, a));
+  EXPECT_EQ(m(a, a), 0.0);
+  EXPECT_EQ(m.position_count, 0);
+}
+
+TEST(DynamicMetric, HeadingWrapsAndIsNotDividedByPi) {
+  const Metric m = dynamic(0.0, 0.0, 0.5, 0.0, 0.0);
+  EXPECT_NEAR(m(State{0, 0, 3.0, 0, 0, 0}, State{0, 0, -3.0, 0, 0, 0}), 0.5 * (2 * kPi - 6.0), 1e-15);
+  EXPECT_NEAR(m(State{0, 0, 0.0, 0, 0, 0}, State{0, 0, -kPi, 0, 0, 0}), 0.5 * kPi, 1e-15);
+}
+
+TEST(DynamicMetric, ZeroYWeightIsThePapersXOnlyForm) {
+  const Metric m = dynamic(1.0, 0.0, 0.5, 1.0, 1.0);
+  const State a{0.6, 0.3, 1.5, 0.4, 0.0, 0.0};
+  State b = a;
+  b[1] = 4.7;
+  EXPECT_EQ(m(a, b), 0.0);
+  b[0] = 0.7;
+  EXPECT_NEAR(m(a, b), 0.1, 1e-15);
+}
+
+TEST(DynamicMetric, RejectsOtherStateSpaces) {
+  StateSpace kin;
+  kin.dim = 3;
+  kin.names = {"x_m", "y_m", "theta_rad"};
+  kin.is_angle = {false, false, true};
+  EXPECT_THROW(dynamic(1, 1, 1, 1, 1, kin), std::invalid_argument);
+  StateSpace no_angle = dynamic_space();
+  no_angle.is_angle[2] = false;
+  EXPECT_THROW(dynamic(1, 1, 1, 1, 1, no_angle), std::invalid_argument);
+  StateSpace renamed = dynamic_space();
+  renamed.names[5] = "omega_radps";
+  EXPECT_THROW(dynamic(1, 1, 1, 1, 1, renamed), std::invalid_argument);
+  // And the kinematic scenario refuses it at load time.
+  const ScenarioLoad load = load_scenario_text(
+      [] {
+        std::ifstream in(testing::source_path("scenarios/task1.json"));
+        std::string t((std::istreambuf_iterator<char>(in)), {});
+        const std::string from = R"("metric": {"type": "kinematic", "position_weight": 0.8, "heading_weight": 0.2})";
+        const std::string to = R"("metric": {"type": "dynamic", "x_weight": 1, "y_weight": 1, "heading_weight": 1, "velocity_weight": 1, "yaw_rate_weight": 1})";
+        t.replace(t.find(from), from.size(), to);
+        return t;
+      }(),
+      "task1-dynamic.json");
+  ASSERT_FALSE(load.scenario);
+  ASSERT_EQ(load.diagnostics.size(), 1u);
+  EXPECT_EQ(load.diagnostics[0].pointer, "/metric/type");
+}
+
+TEST(DynamicMetric, KdTreeMatchesLinearScan) {
+  const Metric m = dynamic(1.0, 0.2, 0.5, 1.0, 0.5);
+  const StateSpace space = dynamic_space();
+  NearestKdTree tree(m, 3000);
+  LinearNearest scan(m, 3000);
+  Rng rng(11);
+  auto draw = [&] {
+    State s{};
+    for (int i = 0; i < 6; ++i) s[i] = rng.uniform(space.lower[i], space.upper[i]);
+    return s;
+  };
+  for (int k = 0; k < 3000; ++k) {
+    const State s = draw();
+    tree.insert(s);
+    scan.insert(s);
+    if (k % 10 == 0) {
+      const State q = draw();
+      ASSERT_EQ(tree.nearest(q), scan.nearest(q)) << k;
+    }
+  }
+}
+
+std::string task5_text() {
+  std::ifstream in(testing::source_path("scenarios/task5.json"));
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+TEST(Task5, ValidatesWithTable5InputsAndValidQueries) {
+  const Scenario s = testing::load_or_die("scenarios/task5.json");
+  ASSERT_EQ(s.space.dim, 6);
+  ASSERT_EQ(s.model.inputs.size(), 58u);
+  EXPECT_EQ(s.model.inputs[0], (Input{0.0, 0.0, 0.0, 0.001}));  // u1: stop
+  auto expect_input = [&](int u, double force, double steer_deg) {
+    const Input& in = s.model.inputs[u - 1];
+    EXPECT_DOUBLE_EQ(in[0], force) << "u" << u;
+    EXPECT_DOUBLE_EQ(in[1], force) << "u" << u;
+    EXPECT_NEAR(in[2], steer_deg * kDeg, 1e-15) << "u" << u;
+    EXPECT_EQ(in[3], 0.001) << "u" << u;
+  };
+  expect_input(2, 0.005, -45);
+  expect_input(20, 0.005, 45);
+  expect_input(25, 0.001, -25);
+  expect_input(39, 0.001, 45);
+  expect_input(40, -0.001, -45);
+  expect_input(58, -0.001, 45);
+  const ScenarioSetup setup = build_setup(s);
+  const Problem p = setup.problem(s);
+  EXPECT_TRUE(state_valid(p, s.start));
+  EXPECT_TRUE(state_valid(p, s.goal));
+  EXPECT_EQ(s.start[2], kPi / 2);
+  // The paper's bounds.
+  EXPECT_EQ(s.space.lower, (State{0.0, 0.0, -kPi, -0.1, -0.1, -0.5}));
+  EXPECT_EQ(s.space.upper, (State{1.2, 5.0, kPi, 0.5, 0.5, 0.5}));
+  EXPECT_GT(s.metric_params.at("y_weight"), 0.0);
+  // Five Gaussian random starts, all valid.
+  EXPECT_EQ(s.random_queries.distribution, StartDistribution::kGaussian);
+  const std::vector<State> starts = random_query_starts(s, setup);
+  ASSERT_EQ(starts.size(), 5u);
+  for (const State& x : starts) EXPECT_TRUE(state_valid(p, x));
+}
+
+TEST(Task5, ExactIntegratorIsRejected) {
+  std::string t = task5_text();
+  const std::string from = R"("integrator": "rk4")";
+  t.replace(t.find(from), from.size(), R"("integrator": "exact")");
+  const ScenarioLoad load = load_scenario_text(t, "task5-exact.json");
+  ASSERT_FALSE(load.scenario);
+  ASSERT_EQ(load.diagnostics.size(), 1u);
+  EXPECT_EQ(load.diagnostics[0].pointer, "/planner/integrator");
+}
+
+// Measured with this code: U-PDF solved the task-5 construction query in 89 of seeds 1..200
+// (0.445) and in 12 of seeds 1..30 (0.40). The bounds are 3.5 standard deviations of a
+// 30-seed rate around 0.445 (sd 2.7 runs).
+TEST(Task5Statistics, UniformSolvesTheConstructionQueryAtTheMeasuredRate) {
+  const Scenario s = testing::load_or_die("scenarios/task5.json");
+  const ScenarioSetup setup = build_setup(s);
+  auto sampler = builtin_samplers().at("uniform").build({&s.space, s.goal, s.planner.goal_bias});
+  Rrt rrt(setup.problem(s));
+  constexpr int kSeeds = 30;
+  int solved = 0;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    Rng rng(seed);
+    const PlanResult r = rrt.plan(*sampler, rng);
+    solved += r.success;
+    if (r.success) {
+      EXPECT_TRUE(within_tolerance(s.space, rrt.tree().state[r.goal_vertex], s.goal, s.planner.goal_tolerance));
+    }
+  }
+  EXPECT_GE(solved, 4);
+  EXPECT_LE(solved, 23);
+}
+
+}  // namespace
+}  // namespace rrtbench
