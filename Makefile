@@ -27,6 +27,17 @@ test: build
 bench: build
 	@$(BUILD)/tests/bench/rrtbench_bench --benchmark_min_time=0.2
 
+# One picture per scenario file: docs/scenarios/NAME.png from scenarios/NAME.json, drawn with
+# Debian's python3 (python3-matplotlib); the python3 on PATH may be another interpreter.
+.PHONY: pictures
+pictures: build
+	@mkdir -p docs/scenarios
+	@failed=0; for f in scenarios/*.json; do \
+	  out=docs/scenarios/$$(basename "$$f" .json).png; \
+	  if /usr/bin/python3 scripts/render_scenario.py --rrtbench $(EXE) "$$f" "$$out"; then echo "$$out"; \
+	  else echo "pictures: cannot draw $$f" >&2; failed=1; fi; \
+	done; exit $$failed
+
 # Debug build with AddressSanitizer and UndefinedBehaviorSanitizer, running the same tests.
 asan: deps
 	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DRRTBENCH_SANITIZE=ON -DRRTBENCH_BUILD_BENCH=OFF >/dev/null

@@ -8,6 +8,10 @@
 #include "runner/args.h"
 #include "runner/commands.h"
 
+namespace rrtbench::cli {
+int describe_command(const std::vector<std::string>& args);  // runner/describe_command.cpp
+}  // namespace rrtbench::cli
+
 namespace {
 
 struct Command {
@@ -23,10 +27,15 @@ int main(int argc, char** argv) {
   using namespace rrtbench::cli;
   const std::map<std::string, Command> commands = {
       {"validate", {"rrtbench validate FILE...", validate_command}},
+      {"describe", {"rrtbench describe --scenario F", describe_command}},
       {"plan",
        {"rrtbench plan --scenario F --sampler NAME [--start x,y,theta] [--seed N] "
         "[--max-iterations N] [--tree-out F.csv]",
         plan_command}},
+      {"batch",
+       {"rrtbench batch --scenario F --sampler NAME [--trials N] [--queries N] [--seed BASE] "
+        "[--max-iterations N] [--jobs N] [--out RUNS.jsonl]",
+        batch_command}},
   };
   auto usage = [&](std::ostream& out) {
     out << kOverview << "\nusage:\n";

@@ -4,6 +4,8 @@
 set -euo pipefail
 
 packages=(cmake make g++ libbox2d-dev libeigen3-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev)
+# scripts/render_scenario.py (make pictures) runs on Debian's /usr/bin/python3.
+packages+=(python3-matplotlib python3-numpy)
 
 missing=()
 for p in "${packages[@]}"; do
