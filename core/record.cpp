@@ -15,6 +15,8 @@ OrderedJson record_to_json(const RunRecord& r, const StateSpace& space) {
   j["scenario_hash"] = hash;
   j["sampler"] = r.sampler;
   j["seed"] = r.seed;
+  if (r.query >= 0) j["query"] = r.query;
+  if (r.trial >= 0) j["trial"] = r.trial;
   j["start"] = state_to_json(space, r.start);
   j["goal"] = state_to_json(space, r.goal);
   j["success_rule"] = kSuccessRule;

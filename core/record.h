@@ -16,6 +16,8 @@ struct RunRecord {
   std::uint64_t scenario_hash = 0;
   std::string sampler;
   std::uint64_t seed = 0;
+  int query = -1;  // index of the random query, -1 for the construction query or a given start
+  int trial = -1;
   State start{};
   State goal{};
   PlanResult result;

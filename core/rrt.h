@@ -66,6 +66,8 @@ class Rrt {
   /// Grows a new tree from problem.start. Deterministic in (problem, sampler, rng state).
   PlanResult plan(Sampler& sampler, Rng& rng);
   const Tree& tree() const { return tree_; }
+  /// Plans the next runs from another start (a random query); the goal stays.
+  void set_start(const State& start) { problem_.start = start; }
 
   /// MSL's SelectInput from x_near towards x_rand: the chosen input, or -1 when no candidate
   /// improves; *x_new receives the end state. Counts validity tests in *checks.

@@ -76,8 +76,13 @@ int plan_command(const std::vector<std::string>& argv) {
   auto sampler = spec->second.build(ctx);
   Rng rng(seed);
   Rrt rrt(problem);
-  RunRecord record{scenario.name, scenario.content_hash, sampler_name, seed,
-                   problem.start, problem.goal, rrt.plan(*sampler, rng)};
+  RunRecord record{.scenario = scenario.name,
+                   .scenario_hash = scenario.content_hash,
+                   .sampler = sampler_name,
+                   .seed = seed,
+                   .start = problem.start,
+                   .goal = problem.goal,
+                   .result = rrt.plan(*sampler, rng)};
   if (auto tree_out = args.get("tree-out"))
     write_file_atomically(*tree_out, tree_csv(rrt.tree(), scenario.space, record.result.path));
   std::cout << record_to_json(record, scenario.space).dump() << "\n";

@@ -62,16 +62,16 @@ TEST(Cli, RecordHasEveryResultField) {
   EXPECT_EQ(j["sampler"], "uniform");
   EXPECT_EQ(j["seed"], 2);
   EXPECT_EQ(j["tree_vertices"].get<int>(), j["added_vertices"].get<int>() + 1);
-  EXPECT_EQ(j["start"]["x_m"], 0.35);  // the construction query's start by default
+  EXPECT_EQ(j["start"]["x_m"], 0.25);  // the construction query's start by default
 }
 
 TEST(Cli, StartAndSeedReplayARun) {
-  const CliRun a = run("plan --scenario " + kTask1 + " --sampler uniform --seed 5 --start 0.4,0.35,0.1");
+  const CliRun a = run("plan --scenario " + kTask1 + " --sampler uniform --seed 5 --start 0.2,0.35,0.1");
   ASSERT_EQ(a.status, 0) << a.err;
   const auto j = nlohmann::json::parse(a.out);
-  EXPECT_EQ(j["start"]["x_m"], 0.4);
+  EXPECT_EQ(j["start"]["x_m"], 0.2);
   EXPECT_EQ(j["start"]["theta_rad"], 0.1);
-  const CliRun b = run("plan --seed 5 --start=0.4,0.35,0.1 --sampler uniform --scenario " + kTask1);
+  const CliRun b = run("plan --seed 5 --start=0.2,0.35,0.1 --sampler uniform --scenario " + kTask1);
   EXPECT_EQ(without_time_fields(a.out), without_time_fields(b.out));
 }
 
@@ -130,6 +130,50 @@ TEST(Cli, BadArgumentsExitTwoWithAClearMessage) {
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\nstderr: " << r.err;
     EXPECT_TRUE(r.out.empty()) << c.args;
   }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Cli, BatchRecordsDoNotDependOnTheNumberOfThreads) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("rrtbench_batch_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  auto records = [&](int jobs) {
+    const std::string out = (dir / ("runs" + std::to_string(jobs) + ".jsonl")).string();
+    const CliRun r = run("batch --scenario " + kTask1 + " --sampler goal-bias --queries 3 --trials 2 --max-iterations 2000 --jobs " +
+                         std::to_string(jobs) + " --out " + out);
+    EXPECT_EQ(r.status, 0) << r.err;
+    std::ifstream in(out);
+    std::string line, all;
+    int n = 0;
+    while (std::getline(in, line)) {
+      all += without_time_fields(line) + "\n";
+      ++n;
+    }
+    EXPECT_EQ(n, 6);
+    return std::pair{all, without_time_fields(r.out)};
+  };
+  const auto one = records(1), two = records(2);
+  EXPECT_EQ(one.first, two.first);
+  EXPECT_EQ(one.second, two.second);
+  // Each record replays alone with `plan`: its seed and start give the same result.
+  std::ifstream in(dir / "runs2.jsonl");
+  for (std::string line; std::getline(in, line);) {
+    auto rec = nlohmann::json::parse(line);
+    const auto& st = rec["start"];
+    const std::string start = st["x_m"].dump() + "," + st["y_m"].dump() + "," + st["theta_rad"].dump();
+    const CliRun replay = run("plan --scenario " + kTask1 + " --sampler goal-bias --max-iterations 2000 --seed " +
+                              rec["seed"].dump() + " --start " + start);
+    ASSERT_EQ(replay.status, 0) << replay.err;
+    auto again = nlohmann::json::parse(replay.out);
+    for (const char* key : {"query", "trial", "time_s", "iterations_per_s"}) {
+      rec.erase(key);
+      again.erase(key);
+    }
+    EXPECT_EQ(rec, again);
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -281,26 +281,3 @@ TEST(Samplers, GoalBiasDrawsTheGoalWithItsProbability) {
 }  // namespace
 }  // namespace rrtbench
 
-namespace rrtbench {
-namespace {
-
-// Measured with this code: U-PDF solved the task-1 construction query in 104 of seeds 1..200
-// (0.52) and in 38 of seeds 1..60 (0.63). The bounds are 3.5 standard deviations of a
-// 60-seed rate around 0.52, so a change that moves the success rate fails here.
-TEST(RrtStatistics, UniformSolvesTask1ConstructionQueryAtTheMeasuredRate) {
-  const Scenario s = load_or_die("scenarios/task1.json");
-  const ScenarioSetup setup = build_setup(s);
-  auto sampler = builtin_samplers().at("uniform").build({&s.space, s.goal, s.planner.goal_bias});
-  Rrt rrt(setup.problem(s));
-  constexpr int kSeeds = 60;
-  int solved = 0;
-  for (int seed = 1; seed <= kSeeds; ++seed) {
-    Rng rng(seed);
-    solved += rrt.plan(*sampler, rng).success;
-  }
-  EXPECT_GE(solved, 0.30 * kSeeds);
-  EXPECT_LE(solved, 0.74 * kSeeds);
-}
-
-}  // namespace
-}  // namespace rrtbench

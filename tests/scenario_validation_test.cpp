@@ -28,6 +28,9 @@ namespace fs = std::filesystem;
 const fs::path kSourceDir = RRTBENCH_SOURCE_DIR;
 const fs::path kBadDir = kSourceDir / "tests" / "data" / "bad";
 const fs::path kTask1 = kSourceDir / "scenarios" / "task1.json";
+// A frozen copy of an early task1.json: the text-editing tests and the bad corpus derive from
+// it, so calibrating the real scenarios never breaks them.
+const fs::path kFixture = kSourceDir / "tests" / "data" / "good" / "fixture.json";
 
 std::string read_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -82,12 +85,12 @@ bool has_diagnostic(const Diagnostics& ds, const Expected& e) {
   return false;
 }
 
-// task1.json with `from` (which must occur exactly once) replaced.
+// The fixture with `from` (which must occur exactly once) replaced.
 std::string task1_with(const std::string& from, const std::string& to) {
-  std::string text = read_text(kTask1);
+  std::string text = read_text(kFixture);
   const auto at = text.find(from);
   if (at == std::string::npos || text.find(from, at + 1) != std::string::npos)
-    throw std::logic_error("\"" + from + "\" does not occur exactly once in task1.json");
+    throw std::logic_error("\"" + from + "\" does not occur exactly once in fixture.json");
   return text.replace(at, from.size(), to);
 }
 
@@ -159,8 +162,8 @@ TEST(GoodScenarios, EveryCommittedScenarioLoadsWithoutDiagnostics) {
   }
 }
 
-TEST(GoodScenarios, Task1ReadsAsWritten) {
-  const ScenarioLoad load = load_scenario_file(kTask1.string());
+TEST(GoodScenarios, FixtureReadsAsWritten) {
+  const ScenarioLoad load = load_scenario_file(kFixture.string());
   ASSERT_TRUE(load.scenario.has_value()) << dump(load.diagnostics);
   const Scenario& s = *load.scenario;
   EXPECT_EQ(s.name, "task1");

@@ -1,0 +1,47 @@
+#include "core/stats.h"
+
+#include <cmath>
+#include <limits>
+
+namespace rrtbench {
+namespace {
+
+constexpr double kZ95 = 1.959963984540054;
+
+// Two-sided 95% quantile of Student's t with `df` degrees of freedom.
+double t95(int df) {
+  static constexpr double table[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306,
+                                     2.262, 2.228, 2.201, 2.179, 2.160, 2.145, 2.131, 2.120,
+                                     2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
+                                     2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+  if (df <= 30) return table[df - 1];
+  // Beyond the table: the Cornish-Fisher expansion around the normal quantile.
+  const double z = kZ95, n = df;
+  return z + (z * z * z + z) / (4 * n) + (5 * std::pow(z, 5) + 16 * z * z * z + 3 * z) / (96 * n * n);
+}
+
+}  // namespace
+
+Interval wilson_interval(int successes, int n) {
+  if (n <= 0) return {0.0, 0.0, 1.0};
+  const double p = static_cast<double>(successes) / n, z2 = kZ95 * kZ95;
+  const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
+  const double half = kZ95 * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n)) / (1.0 + z2 / n);
+  return {p, std::fmax(0.0, centre - half), std::fmin(1.0, centre + half)};
+}
+
+Interval mean_interval(const std::vector<double>& v) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (v.empty()) return {nan, nan, nan};
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  const double mean = sum / static_cast<double>(v.size());
+  if (v.size() == 1) return {mean, mean, mean};
+  double ss = 0.0;
+  for (double x : v) ss += (x - mean) * (x - mean);
+  const double sd = std::sqrt(ss / static_cast<double>(v.size() - 1));
+  const double half = t95(static_cast<int>(v.size()) - 1) * sd / std::sqrt(static_cast<double>(v.size()));
+  return {mean, mean - half, mean + half};
+}
+
+}  // namespace rrtbench

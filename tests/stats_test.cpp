@@ -1,0 +1,66 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/random.h"
+#include "core/seeding.h"
+#include "core/stats.h"
+
+namespace rrtbench {
+namespace {
+
+TEST(Stats, WilsonIntervalMatchesPublishedValues) {
+  // Reference values from the closed form (Wilson 1927), z = 1.959964.
+  const Interval half = wilson_interval(5, 10);
+  EXPECT_NEAR(half.estimate, 0.5, 1e-15);
+  EXPECT_NEAR(half.lower, 0.236593, 1e-6);
+  EXPECT_NEAR(half.upper, 0.763407, 1e-6);
+  const Interval none = wilson_interval(0, 10);
+  EXPECT_EQ(none.lower, 0.0);
+  EXPECT_NEAR(none.upper, 0.277533, 1e-6);  // z^2 / (n + z^2)
+  const Interval all = wilson_interval(20, 20);
+  EXPECT_NEAR(all.lower, 0.838875, 1e-6);
+  EXPECT_EQ(all.upper, 1.0);
+  const Interval empty = wilson_interval(0, 0);
+  EXPECT_EQ(empty.lower, 0.0);
+  EXPECT_EQ(empty.upper, 1.0);
+}
+
+TEST(Stats, MeanIntervalUsesStudentT) {
+  const Interval i = mean_interval({1.0, 2.0, 3.0});
+  EXPECT_DOUBLE_EQ(i.estimate, 2.0);
+  EXPECT_NEAR(i.upper - i.estimate, 4.303 / std::sqrt(3.0), 1e-9);  // t(2) = 4.303, sd = 1
+  EXPECT_NEAR(i.estimate - i.lower, i.upper - i.estimate, 1e-12);
+  const Interval one = mean_interval({7.0});
+  EXPECT_EQ(one.lower, 7.0);
+  EXPECT_EQ(one.upper, 7.0);
+  EXPECT_TRUE(std::isnan(mean_interval({}).estimate));
+}
+
+TEST(Stats, MeanIntervalCoversTheTrueMeanAboutNinetyFivePercentOfTheTime) {
+  Rng rng(21);
+  int covered = 0;
+  constexpr int kExperiments = 4000;
+  for (int e = 0; e < kExperiments; ++e) {
+    std::vector<double> v;
+    for (int k = 0; k < 40; ++k) v.push_back(rng.uniform01());  // true mean 0.5
+    const Interval i = mean_interval(v);
+    covered += i.lower <= 0.5 && 0.5 <= i.upper;
+  }
+  // Binomial sd of the coverage over 4000 experiments is 0.0034.
+  EXPECT_NEAR(covered / double(kExperiments), 0.95, 0.015);
+}
+
+TEST(Seeding, RunSeedDependsOnEveryPartAndNothingElse) {
+  const std::uint64_t s = run_seed(1, "task1", "uniform", 3, 4);
+  EXPECT_EQ(s, run_seed(1, "task1", "uniform", 3, 4));
+  EXPECT_NE(s, run_seed(2, "task1", "uniform", 3, 4));
+  EXPECT_NE(s, run_seed(1, "task2", "uniform", 3, 4));
+  EXPECT_NE(s, run_seed(1, "task1", "goal-bias", 3, 4));
+  EXPECT_NE(s, run_seed(1, "task1", "uniform", 4, 3));
+  EXPECT_NE(s, run_seed(1, "task1", "uniform", 3, 5));
+  EXPECT_LT(s, 1ULL << 63);
+}
+
+}  // namespace
+}  // namespace rrtbench
