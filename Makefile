@@ -17,9 +17,10 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
+# For now: validate every scenario and plan each one once with U-PDF, printing its record.
 reproduce: build
 	@$(EXE) validate scenarios/*.json
-	@$(EXE) plan --scenario scenarios/task1.json --sampler uniform --seed 1
+	@for f in scenarios/task*.json; do $(EXE) plan --scenario "$$f" --sampler uniform --seed 1 || exit 1; done
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE long
