@@ -61,7 +61,8 @@ TEST(DynamicBicycle, ParamsDefaultToTable3) {
   EXPECT_EQ(p.inertia_kgm2, 4.7e-3);
   EXPECT_EQ(p.cg_to_rear_m, 0.14);
   EXPECT_EQ(p.cg_to_front_m, 0.115);
-  const ModelSpec& spec = builtin_models().at("dynamic_bicycle");
+  const auto models = builtin_models();
+  const ModelSpec& spec = models.at("dynamic_bicycle");
   EXPECT_FALSE(spec.has_closed_form);
   EXPECT_EQ(spec.state_names, (std::vector<std::string>{"x_m", "y_m", "theta_rad", "vx_mps", "vy_mps", "r_radps"}));
   EXPECT_THROW(bicycle({{0, 0, 0, 0.001}}, {0.5, 1, Integrator::kExact}), std::invalid_argument);
