@@ -356,9 +356,12 @@ void BM_FootprintFree_Far(benchmark::State& state) {
 }
 BENCHMARK(BM_FootprintFree_Far);
 
-// In the lane 2.75 cm short of the box: circles overlap, b2TestOverlap (GJK) runs, no contact.
+// In the lane, the front edge 2 cm short of the box (x = 0.62): the bounding circles overlap, so
+// b2TestOverlap (GJK) runs, and finds no contact.
 void BM_FootprintFree_Near(benchmark::State& state) {
-  run_single_pose(state, 0.4, 0.3, 0.0, /*near=*/true, /*expect_free=*/true);
+  const FootprintDef& fp = task1().setup.world->footprint();
+  const double front = fp.length_m - fp.rear_overhang_m;
+  run_single_pose(state, 0.62 - 0.02 - front, 0.3, 0.0, /*near=*/true, /*expect_free=*/true);
 }
 BENCHMARK(BM_FootprintFree_Near);
 
