@@ -39,6 +39,27 @@ pictures: build
 	  else echo "pictures: cannot draw $$f" >&2; failed=1; fi; \
 	done; exit $$failed
 
+# The collected set S of every scenarios/taskN.json (Algorithm 1, `rrtbench collect`, which prints
+# the successes / runs and m) as results/distributions/taskN.json, drawn by
+# scripts/plot_distribution.py as docs/distributions/taskN.png (paper Figs. 6, 7, 10); the tasks
+# in JOINT_TASKS also get the joint (C*-PDF) histogram. A task that fails is reported, the others
+# still run, and the target fails at the end.
+JOINT_TASKS ?= task4
+.PHONY: distributions
+distributions: build
+	@mkdir -p results/distributions docs/distributions
+	@failed=0; for f in scenarios/task*.json; do \
+	  name=$$(basename "$$f" .json); dist=results/distributions/$$name.json; png=docs/distributions/$$name.png; \
+	  joint=; case " $(JOINT_TASKS) " in *" $$name "*) joint=--joint;; esac; \
+	  if ! $(EXE) collect --scenario "$$f" --out "$$dist"; then \
+	    echo "distributions: cannot collect $$f" >&2; failed=1; continue; fi; \
+	  if /usr/bin/python3 scripts/plot_distribution.py --rrtbench $(EXE) --scenario "$$f" $$joint "$$dist" "$$png"; \
+	  then echo "$$png"; else echo "distributions: cannot draw $$dist" >&2; failed=1; fi; \
+	done; \
+	/usr/bin/python3 scripts/collection_table.py results/paper/table1.csv results/collection.csv \
+	  results/distributions/task*.json && echo results/collection.csv || failed=1; \
+	exit $$failed
+
 # Debug build with AddressSanitizer and UndefinedBehaviorSanitizer, running the same tests.
 asan: deps
 	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DRRTBENCH_SANITIZE=ON -DRRTBENCH_BUILD_BENCH=OFF >/dev/null

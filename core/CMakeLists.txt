@@ -1,4 +1,6 @@
 add_library(rrtbench_core
+  collect.cpp
+  distribution.cpp
   json_reader.cpp
   metric.cpp
   nearest_kdtree.cpp
@@ -11,6 +13,7 @@ add_library(rrtbench_core
   models/dynamic_bicycle.cpp
   models/kinematic_car.cpp
   models/model_registry.cpp
+  samplers/discrete_draw.cpp
   samplers/sampler_registry.cpp
 )
 target_include_directories(rrtbench_core PUBLIC ${PROJECT_SOURCE_DIR})

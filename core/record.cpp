@@ -14,6 +14,11 @@ OrderedJson record_to_json(const RunRecord& r, const StateSpace& space) {
   j["scenario"] = r.scenario;
   j["scenario_hash"] = hash;
   j["sampler"] = r.sampler;
+  if (!r.distribution.empty()) {
+    j["distribution"] = r.distribution;
+    j["draw"] = r.draw;
+    j["uniform_mix"] = r.uniform_mix;
+  }
   j["seed"] = r.seed;
   if (r.query >= 0) j["query"] = r.query;
   if (r.trial >= 0) j["trial"] = r.trial;

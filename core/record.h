@@ -15,6 +15,9 @@ struct RunRecord {
   std::string scenario;
   std::uint64_t scenario_hash = 0;
   std::string sampler;
+  std::string distribution;  // custom samplers: the distribution file, its draw method, its mix
+  std::string draw;
+  double uniform_mix = 0.0;
   std::uint64_t seed = 0;
   int query = -1;  // index of the random query, -1 for the construction query or a given start
   int trial = -1;

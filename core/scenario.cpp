@@ -447,6 +447,10 @@ class Loader {
     if (auto v = r.integer("construction_queries", 1, 100000))
       s.collection.construction_queries = static_cast<int>(*v);
     if (auto v = r.integer("tests", 1, 1000000)) s.collection.tests = static_cast<int>(*v);
+    if (auto v = r.integer("seed", 0, std::numeric_limits<long long>::max()))
+      s.collection.seed = static_cast<std::uint64_t>(*v);
+    if (auto v = r.integer("bins", 1, 1000)) s.collection.bins = static_cast<int>(*v);
+    if (auto v = r.integer("joint_bins", 1, 1000)) s.collection.joint_bins = static_cast<int>(*v);
     r.finish();
   }
 
@@ -547,11 +551,16 @@ Problem ScenarioSetup::problem(const Scenario& s, const std::optional<State>& st
 }
 
 std::vector<State> random_query_starts(const Scenario& s, const ScenarioSetup& setup) {
+  return draw_starts(s, setup, s.random_queries.count, s.random_queries.seed);
+}
+
+std::vector<State> draw_starts(const Scenario& s, const ScenarioSetup& setup, int count,
+                               std::uint64_t seed) {
   constexpr int kTriesPerStart = 10000;
-  Rng rng(s.random_queries.seed);
+  Rng rng(seed);
   const Problem p = setup.problem(s);
   std::vector<State> starts;
-  for (int q = 0; q < s.random_queries.count; ++q) {
+  for (int q = 0; q < count; ++q) {
     bool found = false;
     for (int attempt = 0; attempt < kTriesPerStart && !found; ++attempt) {
       State x = s.start;

@@ -35,10 +35,16 @@ struct RandomQueryConfig {
   State spread{};  // half-width (uniform) or standard deviation (gaussian), >= 0
 };
 
-/// Algorithm 1's parameters (Table 1): construction queries x tests each.
+/// Algorithm 1's parameters (Table 1): construction queries x tests each, and the histograms
+/// built from the collected samples S. Construction query 0 starts at the scenario's start;
+/// queries 1.. start from the random-query distribution drawn with `seed` (not the random
+/// queries' own seed, so the learned distribution never sees the evaluation starts).
 struct CollectionConfig {
   int construction_queries = 1;
   int tests = 20;
+  std::uint64_t seed = 1;
+  int bins = 10;        // per dimension, C-PDF (the paper: 10)
+  int joint_bins = 10;  // per dimension of the joint histogram, C*-PDF
 };
 
 struct Scenario {
@@ -83,6 +89,10 @@ ScenarioSetup build_setup(const Scenario& s);
 /// The random queries' start states, reproducible from random_queries.seed. Throws
 /// std::runtime_error when no valid start is found around the construction start.
 std::vector<State> random_query_starts(const Scenario& s, const ScenarioSetup& setup);
+
+/// `count` starts from the random-query start distribution, drawn with `seed`.
+std::vector<State> draw_starts(const Scenario& s, const ScenarioSetup& setup, int count,
+                               std::uint64_t seed);
 
 /// Formats a state as {"x_m": ..., ...} in the model's coordinate names.
 OrderedJson state_to_json(const StateSpace& space, const State& s);

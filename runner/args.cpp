@@ -74,4 +74,9 @@ std::vector<double> parse_double_list(const std::string& text, const std::string
   return out;
 }
 
+void no_positional(const Args& args) {
+  if (!args.positional().empty())
+    throw UsageError("unexpected argument \"" + args.positional().front() + "\"");
+}
+
 }  // namespace rrtbench::cli

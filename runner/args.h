@@ -31,4 +31,7 @@ long long parse_integer(const std::string& text, const std::string& what, long l
 double parse_double(const std::string& text, const std::string& what);
 std::vector<double> parse_double_list(const std::string& text, const std::string& what);
 
+/// Rejects positional arguments: the commands that use this take flags only.
+void no_positional(const Args& args);
+
 }  // namespace rrtbench::cli

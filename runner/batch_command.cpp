@@ -11,6 +11,8 @@
 #include "runner/atomic_file.h"
 #include "runner/commands.h"
 #include "runner/parallel.h"
+#include "runner/sampler_choice.h"
+#include "runner/scenario_arg.h"
 
 namespace rrtbench::cli {
 namespace {
@@ -25,29 +27,16 @@ OrderedJson interval_json(const Interval& i) {
 }  // namespace
 
 int batch_command(const std::vector<std::string>& argv) {
-  const Args args(argv, {"scenario", "sampler", "trials", "seed", "jobs", "out", "queries", "max-iterations"});
-  if (!args.positional().empty())
-    throw UsageError("unexpected argument \"" + args.positional().front() + "\"");
-  const std::string sampler_name = args.required("sampler");
-  const auto samplers = builtin_samplers();
-  const auto spec = samplers.find(sampler_name);
-  if (spec == samplers.end()) {
-    std::string known;
-    for (const auto& [name, s] : samplers) known += (known.empty() ? "" : ", ") + name;
-    throw UsageError("unknown sampler \"" + sampler_name + "\" (known: " + known + ")");
-  }
+  std::vector<std::string> flags = {"scenario", "trials", "seed", "jobs", "out", "queries", "max-iterations"};
+  flags.insert(flags.end(), kSamplerFlags.begin(), kSamplerFlags.end());
+  const Args args(argv, flags);
+  no_positional(args);
+  Scenario scenario = load_scenario_or_throw(args.required("scenario"));
+  const SamplerChoice sampler_choice(args, scenario);
   const int trials = static_cast<int>(parse_integer(args.get("trials").value_or("10"), "--trials", 1, 1'000'000));
   const std::uint64_t base = static_cast<std::uint64_t>(
       parse_integer(args.get("seed").value_or("1"), "--seed", 0, std::numeric_limits<long long>::max()));
   const int jobs = static_cast<int>(parse_integer(args.get("jobs").value_or(std::to_string(default_jobs())), "--jobs", 1, 1024));
-
-  ScenarioLoad load = load_scenario_file(args.required("scenario"));
-  if (!load.scenario) {
-    std::ostringstream msg;
-    for (std::size_t i = 0; i < load.diagnostics.size(); ++i) msg << (i ? "\n" : "") << load.diagnostics[i].str();
-    throw UsageError(msg.str());
-  }
-  Scenario& scenario = *load.scenario;
   if (auto m = args.get("max-iterations"))
     scenario.planner.max_iterations = static_cast<int>(parse_integer(*m, "--max-iterations", 0, 100'000'000));
   if (auto q = args.get("queries"))
@@ -60,26 +49,25 @@ int batch_command(const std::vector<std::string>& argv) {
   std::vector<RunRecord> records(static_cast<std::size_t>(runs));
   std::vector<std::unique_ptr<Rrt>> planners(static_cast<std::size_t>(jobs));
   std::vector<std::unique_ptr<Sampler>> worker_samplers(static_cast<std::size_t>(jobs));
-  const SamplerContext ctx{&scenario.space, scenario.goal, scenario.planner.goal_bias};
   parallel_for(runs, jobs, [&](int index, int worker) {
     if (!planners[worker]) {
       planners[worker] = std::make_unique<Rrt>(setup.problem(scenario));
-      worker_samplers[worker] = spec->second.build(ctx);
+      worker_samplers[worker] = sampler_choice.build();
     }
     const int query = index / trials, trial = index % trials;
-    const std::uint64_t seed = run_seed(base, scenario.name, sampler_name, query, trial);
+    const std::uint64_t seed = run_seed(base, scenario.name, sampler_choice.name(), query, trial);
     Rrt& rrt = *planners[worker];
     rrt.set_start(starts[query]);
     Rng rng(seed);
     records[index] = RunRecord{.scenario = scenario.name,
                                .scenario_hash = scenario.content_hash,
-                               .sampler = sampler_name,
                                .seed = seed,
                                .query = query,
                                .trial = trial,
                                .start = starts[query],
                                .goal = scenario.goal,
                                .result = rrt.plan(*worker_samplers[worker], rng)};
+    sampler_choice.annotate(records[index]);
   });
 
   int successes = 0;
@@ -102,7 +90,14 @@ int batch_command(const std::vector<std::string>& argv) {
   const Interval success = wilson_interval(successes, runs);
   OrderedJson summary;
   summary["scenario"] = scenario.name;
-  summary["sampler"] = sampler_name;
+  summary["sampler"] = sampler_choice.name();
+  RunRecord options;
+  sampler_choice.annotate(options);
+  if (!options.distribution.empty()) {
+    summary["distribution"] = options.distribution;
+    summary["draw"] = options.draw;
+    summary["uniform_mix"] = options.uniform_mix;
+  }
   summary["queries"] = queries;
   summary["trials"] = trials;
   summary["runs"] = runs;

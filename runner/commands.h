@@ -6,7 +6,9 @@
 namespace rrtbench::cli {
 
 int validate_command(const std::vector<std::string>& args);
+int describe_command(const std::vector<std::string>& args);
 int plan_command(const std::vector<std::string>& args);
 int batch_command(const std::vector<std::string>& args);
+int collect_command(const std::vector<std::string>& args);
 
 }  // namespace rrtbench::cli

@@ -7,6 +7,7 @@
 
 #include "core/scenario.h"
 #include "runner/args.h"
+#include "runner/scenario_arg.h"
 
 namespace rrtbench::cli {
 namespace {
@@ -37,17 +38,8 @@ const char* integrator_name(Integrator i) { return i == Integrator::kExact ? "ex
 
 int describe_command(const std::vector<std::string>& argv) {
   const Args args(argv, {"scenario"});
-  if (!args.positional().empty())
-    throw UsageError("unexpected argument \"" + args.positional().front() + "\"");
-  const std::string file = args.required("scenario");
-  ScenarioLoad load = load_scenario_file(file);
-  if (!load.scenario) {
-    std::ostringstream msg;
-    for (std::size_t i = 0; i < load.diagnostics.size(); ++i)
-      msg << (i ? "\n" : "") << load.diagnostics[i].str();
-    throw UsageError(msg.str());
-  }
-  const Scenario& s = *load.scenario;
+  no_positional(args);
+  const Scenario s = load_scenario_or_throw(args.required("scenario"));
   const ScenarioSetup setup = build_setup(s);
   const World& world = *setup.world;
   const std::vector<State> starts = random_query_starts(s, setup);  // throws: exit 2

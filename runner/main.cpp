@@ -8,10 +8,6 @@
 #include "runner/args.h"
 #include "runner/commands.h"
 
-namespace rrtbench::cli {
-int describe_command(const std::vector<std::string>& args);  // runner/describe_command.cpp
-}  // namespace rrtbench::cli
-
 namespace {
 
 struct Command {
@@ -29,11 +25,15 @@ int main(int argc, char** argv) {
       {"validate", {"rrtbench validate FILE...", validate_command}},
       {"describe", {"rrtbench describe --scenario F", describe_command}},
       {"plan",
-       {"rrtbench plan --scenario F --sampler NAME [--start x,y,theta] [--seed N] "
+       {"rrtbench plan --scenario F --sampler NAME [--distribution DIST.json] "
+        "[--draw alias|rejection] [--uniform-mix L] [--start x,y,theta] [--seed N] "
         "[--max-iterations N] [--tree-out F.csv]",
         plan_command}},
+      {"collect",
+       {"rrtbench collect --scenario F --out DIST.json [--seed BASE] [--jobs N]", collect_command}},
       {"batch",
-       {"rrtbench batch --scenario F --sampler NAME [--trials N] [--queries N] [--seed BASE] "
+       {"rrtbench batch --scenario F --sampler NAME [--distribution DIST.json] "
+        "[--draw alias|rejection] [--uniform-mix L] [--trials N] [--queries N] [--seed BASE] "
         "[--max-iterations N] [--jobs N] [--out RUNS.jsonl]",
         batch_command}},
   };

@@ -6,6 +6,8 @@
 #include "runner/args.h"
 #include "runner/atomic_file.h"
 #include "runner/commands.h"
+#include "runner/sampler_choice.h"
+#include "runner/scenario_arg.h"
 
 namespace rrtbench::cli {
 namespace {
@@ -31,29 +33,14 @@ std::string tree_csv(const Tree& tree, const StateSpace& space, const std::vecto
 }  // namespace
 
 int plan_command(const std::vector<std::string>& argv) {
-  const Args args(argv, {"scenario", "sampler", "start", "seed", "max-iterations", "tree-out"});
-  if (!args.positional().empty())
-    throw UsageError("unexpected argument \"" + args.positional().front() + "\"");
-  const std::string file = args.required("scenario");
-  const std::string sampler_name = args.required("sampler");
-  const auto samplers = builtin_samplers();
-  const auto spec = samplers.find(sampler_name);
-  if (spec == samplers.end()) {
-    std::string known;
-    for (const auto& [name, s] : samplers) known += (known.empty() ? "" : ", ") + name;
-    throw UsageError("unknown sampler \"" + sampler_name + "\" (known: " + known + ")");
-  }
+  std::vector<std::string> flags = {"scenario", "start", "seed", "max-iterations", "tree-out"};
+  flags.insert(flags.end(), kSamplerFlags.begin(), kSamplerFlags.end());
+  const Args args(argv, flags);
+  no_positional(args);
+  Scenario scenario = load_scenario_or_throw(args.required("scenario"));
+  const SamplerChoice sampler_choice(args, scenario);
   const std::uint64_t seed = static_cast<std::uint64_t>(
       parse_integer(args.get("seed").value_or("1"), "--seed", 0, std::numeric_limits<long long>::max()));
-
-  ScenarioLoad load = load_scenario_file(file);
-  if (!load.scenario) {
-    std::ostringstream msg;
-    for (std::size_t i = 0; i < load.diagnostics.size(); ++i)
-      msg << (i ? "\n" : "") << load.diagnostics[i].str();
-    throw UsageError(msg.str());
-  }
-  Scenario& scenario = *load.scenario;
   if (auto m = args.get("max-iterations"))
     scenario.planner.max_iterations =
         static_cast<int>(parse_integer(*m, "--max-iterations", 0, 100'000'000));
@@ -72,17 +59,16 @@ int plan_command(const std::vector<std::string>& argv) {
     problem.start = start;
   }
 
-  SamplerContext ctx{&scenario.space, scenario.goal, scenario.planner.goal_bias};
-  auto sampler = spec->second.build(ctx);
+  auto sampler = sampler_choice.build();
   Rng rng(seed);
   Rrt rrt(problem);
   RunRecord record{.scenario = scenario.name,
                    .scenario_hash = scenario.content_hash,
-                   .sampler = sampler_name,
                    .seed = seed,
                    .start = problem.start,
                    .goal = problem.goal,
                    .result = rrt.plan(*sampler, rng)};
+  sampler_choice.annotate(record);
   if (auto tree_out = args.get("tree-out"))
     write_file_atomically(*tree_out, tree_csv(rrt.tree(), scenario.space, record.result.path));
   std::cout << record_to_json(record, scenario.space).dump() << "\n";

@@ -66,6 +66,70 @@ else()
   add_test(NAME render_scenario_task1 COMMAND sh -c "echo 'skipped: no /usr/bin/python3'; exit 77")
 endif()
 set_tests_properties(render_scenario_task1 PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# scripts/plot_distribution.py draws a distribution collected here with `rrtbench collect` on
+# task 2 (about 2 s) to a non-trivial PNG (> 10 kB, many colours, no temporary left behind),
+# also with the joint histogram, and fails cleanly (exit 2, nothing written) on a file that is
+# not a distribution and on a scenario the distribution was not collected for. Skipped (exit 77)
+# when Debian's /usr/bin/python3 cannot import matplotlib and numpy.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/plot_distribution_check.py [=[
+import os, subprocess, sys
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.image
+    import mpl_toolkits.mplot3d  # noqa: F401
+    import numpy
+except ImportError as e:
+    print("skipped: /usr/bin/python3 cannot import", e.name)
+    sys.exit(77)
+script, exe, scenario, other, out_dir = sys.argv[1:6]
+os.makedirs(out_dir, exist_ok=True)
+for f in os.listdir(out_dir):
+    os.remove(os.path.join(out_dir, f))
+dist = os.path.join(out_dir, "task2.json")
+r = subprocess.run([exe, "collect", "--scenario", scenario, "--out", dist], capture_output=True, text=True)
+assert r.returncode == 0, f"collect exited {r.returncode}: {r.stderr}"
+print("collect:", r.stdout.strip())
+
+def check(out):
+    size = os.path.getsize(out)
+    assert size > 10_000, f"{out}: only {size} bytes"
+    img = matplotlib.image.imread(out)
+    assert img.ndim == 3 and min(img.shape[:2]) >= 600, f"{out}: shape {img.shape}"
+    rgb = (img[..., :3].reshape(-1, 3) * 255).round().astype(numpy.uint8)
+    spread = rgb.astype(float).std(axis=0).max()
+    colours = len(numpy.unique(rgb, axis=0))
+    assert spread > 10 and colours > 200, f"{out}: nearly one colour (std {spread}, {colours} colours)"
+    print(f"ok: {out}: {size} bytes, {img.shape[1]} x {img.shape[0]} px, {colours} colours")
+
+expected = ["task2.json"]
+for name, extra in (("task2.png", []), ("task2_joint.png", ["--joint"])):
+    out = os.path.join(out_dir, name)
+    r = subprocess.run([sys.executable, script, "--rrtbench", exe, "--scenario", scenario, *extra, dist, out])
+    assert r.returncode == 0, f"plot_distribution.py {' '.join(extra)} exited {r.returncode}"
+    check(out)
+    expected.append(name)
+    assert sorted(os.listdir(out_dir)) == sorted(expected), f"left behind: {os.listdir(out_dir)}"
+bad_out = os.path.join(out_dir, "bad.png")
+for args, message in (([scenario, bad_out], "/format"),
+                      (["--rrtbench", exe, "--scenario", other, dist, bad_out], "not for")):
+    r = subprocess.run([sys.executable, script, *args], capture_output=True, text=True)
+    assert r.returncode == 2 and message in r.stderr, f"{args}: exit {r.returncode}: {r.stderr}"
+    assert sorted(os.listdir(out_dir)) == sorted(expected), f"bad input wrote: {os.listdir(out_dir)}"
+]=])
+if(EXISTS /usr/bin/python3)
+  add_test(NAME plot_distribution_task2
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_BINARY_DIR}/plot_distribution_check.py
+                   ${PROJECT_SOURCE_DIR}/scripts/plot_distribution.py $<TARGET_FILE:rrtbench>
+                   ${PROJECT_SOURCE_DIR}/scenarios/task2.json ${PROJECT_SOURCE_DIR}/scenarios/task1.json
+                   ${CMAKE_CURRENT_BINARY_DIR}/plot_distribution_out)
+else()
+  add_test(NAME plot_distribution_task2 COMMAND sh -c "echo 'skipped: no /usr/bin/python3'; exit 77")
+endif()
+set_tests_properties(plot_distribution_task2 PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
 rrtbench_test(scenario_statistics_test)
 rrtbench_test(stats_test)
 rrtbench_test(dynamic_bicycle_test)
+rrtbench_test(collect_test)
+rrtbench_test(distribution_test)

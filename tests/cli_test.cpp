@@ -114,7 +114,7 @@ TEST(Cli, BadArgumentsExitTwoWithAClearMessage) {
   struct Case {
     std::string args, message;
   };
-  for (const Case& c : {Case{base + " --sampler bogus", "unknown sampler \"bogus\" (known: goal-bias, uniform)"},
+  for (const Case& c : {Case{base + " --sampler bogus", "unknown sampler \"bogus\" (known: custom, custom-joint, goal-bias, uniform)"},
                         Case{base + " --sampler uniform --seed abc", "--seed: \"abc\" is not an integer"},
                         Case{base + " --sampler uniform --seed -3", "--seed: -3 is outside"},
                         Case{base + " --sampler uniform --start 1,2", "--start: expected 3 comma-separated numbers, got 2"},
@@ -174,6 +174,80 @@ TEST(Cli, BatchRecordsDoNotDependOnTheNumberOfThreads) {
     EXPECT_EQ(rec, again);
   }
   std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+TEST(Cli, CollectIsDeterministicWhateverTheThreadCount) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("rrtbench_collect_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string task2 = std::string(RRTBENCH_SOURCE_DIR) + "/scenarios/task2.json";
+  const CliRun a = run("collect --scenario " + task2 + " --jobs 1 --out " + (dir / "a.json").string());
+  const CliRun b = run("collect --scenario " + task2 + " --jobs 2 --out " + (dir / "b.json").string());
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_EQ(read_file(dir / "a.json"), read_file(dir / "b.json"));
+  const auto summary = nlohmann::json::parse(a.out);
+  const auto dist = nlohmann::json::parse(read_file(dir / "a.json"));
+  EXPECT_EQ(summary["m"], dist["m"]);
+  EXPECT_EQ(dist["samples"].size(), dist["m"].get<std::size_t>());
+  EXPECT_EQ(summary["runs"], 20);
+  // m is the sum over successful runs of (path vertices - 1): the root has no sample.
+  int expected_m = 0;
+  for (const auto& r : dist["collection"]["run_list"])
+    if (r["success"].get<bool>()) expected_m += r["path_vertices"].get<int>() - 1;
+  EXPECT_EQ(dist["m"].get<int>(), expected_m);
+  // The file plans: custom and custom-joint read it back for the same scenario.
+  for (const char* sampler : {"custom", "custom-joint"}) {
+    const CliRun p = run("plan --scenario " + task2 + " --sampler " + sampler + " --distribution " + (dir / "a.json").string() +
+                         " --max-iterations 300");
+    EXPECT_EQ(p.status, 0) << sampler << ": " << p.err;
+  }
+  // ... and refuses it for another scenario.
+  const CliRun wrong = run("plan --scenario " + kTask1 + " --sampler custom --distribution " + (dir / "a.json").string());
+  EXPECT_EQ(wrong.status, 2);
+  EXPECT_NE(wrong.err.find("task2"), std::string::npos) << wrong.err;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, CollectWithNoSuccessfulRunSaysSoAndWritesNothing) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("rrtbench_empty_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::string text = read_file(std::string(RRTBENCH_SOURCE_DIR) + "/tests/data/good/fixture.json");
+  const std::string tol = R"("goal_tolerance": {"x_m": 0.05, "y_m": 0.05, "theta_rad": 0.2})";
+  ASSERT_NE(text.find(tol), std::string::npos);
+  text.replace(text.find(tol), tol.size(), R"("goal_tolerance": {"x_m": 1e-9, "y_m": 1e-9, "theta_rad": 1e-9})");
+  const std::string tests = R"("tests": 20)";
+  ASSERT_NE(text.find(tests), std::string::npos);
+  text.replace(text.find(tests), tests.size(), R"("tests": 2)");
+  const std::string scenario = (dir / "hopeless.json").string();
+  std::ofstream(scenario) << text;
+  const std::string out = (dir / "dist.json").string();
+  const CliRun r = run("collect --scenario " + scenario + " --out " + out);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("task1: S is empty: none of the 2 U-PDF construction runs (1 construction queries x 2 tests) succeeded"),
+            std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, CustomSamplersNeedADistributionAndOthersTakeNone) {
+  const CliRun a = run("plan --scenario " + kTask1 + " --sampler custom");
+  EXPECT_EQ(a.status, 2);
+  EXPECT_NE(a.err.find("needs a distribution"), std::string::npos) << a.err;
+  const CliRun b = run("plan --scenario " + kTask1 + " --sampler uniform --draw rejection");
+  EXPECT_EQ(b.status, 2);
+  EXPECT_NE(b.err.find("takes no --distribution"), std::string::npos) << b.err;
+  const CliRun c = run("plan --scenario " + kTask1 + " --sampler custom --distribution /nonexistent/d.json");
+  EXPECT_EQ(c.status, 2);
+  EXPECT_NE(c.err.find("/nonexistent/d.json"), std::string::npos) << c.err;
 }
 
 }  // namespace

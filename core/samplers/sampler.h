@@ -7,15 +7,26 @@
 #include <string>
 
 #include "core/random.h"
+#include "core/samplers/discrete_draw.h"
 #include "core/state.h"
 
 namespace rrtbench {
 
-/// What a sampler may depend on: the run's problem, never global settings.
+struct Distribution;  // core/distribution.h
+
+/// What a sampler may depend on: the run's problem, never global settings. A sampler copies
+/// what it needs from `distribution` when it is built; `space` must outlive the sampler.
 struct SamplerContext {
   const StateSpace* space = nullptr;
   State goal{};
   double goal_bias = 0.05;  // probability of drawing the goal itself, in [0, 1]
+  /// The learned S and its histograms (custom, custom-joint; required by them, unused by the
+  /// others). Must have been built for `space`'s bounds.
+  const Distribution* distribution = nullptr;
+  DrawMethod draw = DrawMethod::kAlias;  // how custom samplers draw a bin (same distribution)
+  /// Beyond the paper: probability of a U-PDF sample instead of a custom one, in [0, 1]. At 0
+  /// no extra random number is drawn, so the stream is the paper's.
+  double uniform_mix = 0.0;
 };
 
 class Sampler {
@@ -31,7 +42,7 @@ struct SamplerSpec {
   std::function<std::unique_ptr<Sampler>(const SamplerContext&)> build;
 };
 
-/// The built-in samplers, by name ("uniform", "goal-bias").
+/// The built-in samplers, by name ("uniform", "goal-bias", "custom", "custom-joint").
 std::map<std::string, SamplerSpec> builtin_samplers();
 
 }  // namespace rrtbench

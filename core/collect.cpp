@@ -1,0 +1,20 @@
+#include "core/collect.h"
+
+namespace rrtbench {
+
+std::vector<State> construction_starts(const Scenario& s, const ScenarioSetup& setup) {
+  std::vector<State> starts{s.start};
+  const std::vector<State> more =
+      draw_starts(s, setup, s.collection.construction_queries - 1, s.collection.seed);
+  starts.insert(starts.end(), more.begin(), more.end());
+  return starts;
+}
+
+std::vector<State> path_samples(const Tree& tree, const PlanResult& result) {
+  std::vector<State> out;
+  if (!result.success) return out;
+  for (std::size_t i = 1; i < result.path.size(); ++i) out.push_back(tree.sample[result.path[i]]);
+  return out;
+}
+
+}  // namespace rrtbench

@@ -1,0 +1,469 @@
+#include "core/distribution.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace rrtbench {
+namespace {
+
+constexpr int kMaxBins = 1'000'000;
+constexpr std::uint64_t kMaxJointCells = std::uint64_t{1} << 53;
+
+std::string num(double v) { return Json(v).dump(); }
+
+// B^dim, or 0 when it exceeds kMaxJointCells.
+std::uint64_t cells_or_zero(int joint_bins, int dim) {
+  std::uint64_t n = 1;
+  for (int i = 0; i < dim; ++i) {
+    if (n > kMaxJointCells / static_cast<std::uint64_t>(joint_bins)) return 0;
+    n *= static_cast<std::uint64_t>(joint_bins);
+  }
+  return n;
+}
+
+}  // namespace
+
+std::string hash_hex(std::uint64_t hash) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(hash));
+  return buf;
+}
+
+int bin_of(double r, int bins) {
+  if (bins < 1) throw std::invalid_argument("bins must be >= 1, found " + std::to_string(bins));
+  if (!(r >= 0.0 && r <= 1.0))
+    throw std::invalid_argument("normalised value " + num(r) + " is outside [0, 1]");
+  if (r == 1.0) return bins - 1;
+  // r < 1, but r * bins can round up to bins for r within an ulp of 1.
+  return std::min(static_cast<int>(r * bins), bins - 1);
+}
+
+std::uint64_t joint_cell_of(const State& r, int dim, int joint_bins) {
+  std::uint64_t cell = 0;
+  for (int i = 0; i < dim; ++i)
+    cell = cell * static_cast<std::uint64_t>(joint_bins) +
+           static_cast<std::uint64_t>(bin_of(r[i], joint_bins));
+  return cell;
+}
+
+void decode_joint_cell(std::uint64_t cell, int dim, int joint_bins, int* bins_out) {
+  const auto b = static_cast<std::uint64_t>(joint_bins);
+  for (int i = dim - 1; i >= 0; --i) {
+    bins_out[i] = static_cast<int>(cell % b);
+    cell /= b;
+  }
+}
+
+std::uint64_t Distribution::joint_cell_count() const { return cells_or_zero(joint_bins, dim); }
+
+std::vector<double> Distribution::marginal_probabilities(int i) const {
+  std::vector<double> p;
+  p.reserve(histograms.at(static_cast<std::size_t>(i)).size());
+  for (std::uint64_t c : histograms[static_cast<std::size_t>(i)])
+    p.push_back(static_cast<double>(c) / static_cast<double>(m()));
+  return p;
+}
+
+std::vector<double> Distribution::joint_probabilities() const {
+  std::vector<double> p;
+  p.reserve(joint.size());
+  for (const JointCell& c : joint) p.push_back(static_cast<double>(c.count) / static_cast<double>(m()));
+  return p;
+}
+
+Distribution make_distribution(std::string scenario, std::uint64_t hash, const StateSpace& space,
+                               std::vector<State> samples, int bins, int joint_bins) {
+  const int dim = space.dim;
+  if (dim < 1 || dim > kMaxStateDim)
+    throw std::invalid_argument("state dimension " + std::to_string(dim) + " is not in [1, " +
+                                std::to_string(kMaxStateDim) + "]");
+  if (static_cast<int>(space.names.size()) != dim)
+    throw std::invalid_argument("the state space has " + std::to_string(space.names.size()) +
+                                " names for " + std::to_string(dim) + " coordinates");
+  for (int i = 0; i < dim; ++i)
+    if (!(space.lower[i] < space.upper[i]) || !std::isfinite(space.lower[i]) ||
+        !std::isfinite(space.upper[i]))
+      throw std::invalid_argument("bounds of " + space.names[i] + " are not finite with lower < upper: [" +
+                                  num(space.lower[i]) + ", " + num(space.upper[i]) + "]");
+  if (bins < 1 || bins > kMaxBins)
+    throw std::invalid_argument("bins must be in [1, " + std::to_string(kMaxBins) + "], found " +
+                                std::to_string(bins));
+  if (joint_bins < 1)
+    throw std::invalid_argument("joint_bins must be >= 1, found " + std::to_string(joint_bins));
+  if (cells_or_zero(joint_bins, dim) == 0)
+    throw std::invalid_argument("joint_bins^dim = " + std::to_string(joint_bins) + "^" +
+                                std::to_string(dim) + " exceeds 2^53 cells");
+  if (samples.empty()) throw std::invalid_argument("S is empty: no successful construction run");
+
+  Distribution d;
+  d.scenario = std::move(scenario);
+  d.scenario_hash = hash;
+  d.dim = dim;
+  d.names = space.names;
+  for (int i = 0; i < dim; ++i) {
+    d.lower[i] = space.lower[i];
+    d.upper[i] = space.upper[i];
+  }
+  d.bins = bins;
+  d.joint_bins = joint_bins;
+  d.samples = std::move(samples);
+
+  // Eq. 10, then the marginal histograms and each sample's joint cell.
+  d.normalised.resize(d.samples.size());
+  d.histograms.assign(static_cast<std::size_t>(dim), std::vector<std::uint64_t>(static_cast<std::size_t>(bins), 0));
+  std::vector<std::uint64_t> cells(d.samples.size());
+  for (std::size_t j = 0; j < d.samples.size(); ++j) {
+    const State& s = d.samples[j];
+    State r{};
+    for (int i = 0; i < kMaxStateDim; ++i) {
+      if (i >= dim) {
+        if (s[i] != 0.0)
+          throw std::invalid_argument("sample " + std::to_string(j) + ": coordinate " +
+                                      std::to_string(i) + " past the state dimension " +
+                                      std::to_string(dim) + " is " + num(s[i]) + ", not 0");
+        continue;
+      }
+      r[i] = (s[i] - d.lower[i]) / (d.upper[i] - d.lower[i]);
+      if (!(r[i] >= 0.0 && r[i] <= 1.0))
+        throw std::invalid_argument("sample " + std::to_string(j) + ": coordinate " + d.names[i] +
+                                    " = " + num(s[i]) + " is outside its bounds [" +
+                                    num(d.lower[i]) + ", " + num(d.upper[i]) + "]");
+      ++d.histograms[static_cast<std::size_t>(i)][static_cast<std::size_t>(bin_of(r[i], bins))];
+    }
+    d.normalised[j] = r;
+    cells[j] = joint_cell_of(r, dim, joint_bins);
+  }
+  std::sort(cells.begin(), cells.end());
+  for (std::uint64_t c : cells) {
+    if (!d.joint.empty() && d.joint.back().cell == c)
+      ++d.joint.back().count;
+    else
+      d.joint.push_back({c, 1});
+  }
+  return d;
+}
+
+OrderedJson distribution_to_json(const Distribution& d, const OrderedJson& collection_info) {
+  if (!collection_info.is_object())
+    throw std::invalid_argument("distribution_to_json: collection_info must be a JSON object");
+  auto coords = [&](const State& s) {
+    OrderedJson a = OrderedJson::array();
+    for (int i = 0; i < d.dim; ++i) a.push_back(s[i]);
+    return a;
+  };
+  OrderedJson j;
+  j["format"] = kDistributionFormat;
+  j["scenario"] = d.scenario;
+  j["scenario_hash"] = hash_hex(d.scenario_hash);
+  j["state_names"] = d.names;
+  j["lower"] = coords(d.lower);
+  j["upper"] = coords(d.upper);
+  j["bins"] = d.bins;
+  j["joint_bins"] = d.joint_bins;
+  j["m"] = d.m();
+  j["collection"] = collection_info;
+  OrderedJson samples = OrderedJson::array(), normalised = OrderedJson::array();
+  for (const State& s : d.samples) samples.push_back(coords(s));
+  for (const State& r : d.normalised) normalised.push_back(coords(r));
+  j["samples"] = std::move(samples);
+  j["normalised"] = std::move(normalised);
+  j["histograms"] = d.histograms;
+  OrderedJson joint = OrderedJson::array();
+  for (const JointCell& c : d.joint) joint.push_back(OrderedJson::array({c.cell, c.count}));
+  j["joint"] = std::move(joint);
+  return j;
+}
+
+OrderedJson distribution_to_json(const Distribution& d) {
+  return distribution_to_json(d, d.collection);
+}
+
+namespace {
+
+// Collects the problems of one file and throws them as one std::runtime_error.
+class FileErrors {
+ public:
+  explicit FileErrors(std::string file) : file_(std::move(file)) {}
+  void add(const std::string& pointer, const std::string& message) {
+    lines_.push_back(file_ + ": " + (pointer.empty() ? "" : pointer + ": ") + message);
+  }
+  void add(const Diagnostics& ds) {
+    for (const Diagnostic& d : ds) add(d.pointer, d.message);
+  }
+  bool empty() const { return lines_.empty(); }
+  [[noreturn]] void fail(const std::string& pointer, const std::string& message) {
+    add(pointer, message);
+    throw_all();
+  }
+  void throw_if_any() {
+    if (!lines_.empty()) throw_all();
+  }
+
+ private:
+  [[noreturn]] void throw_all() {
+    std::string msg;
+    for (std::size_t i = 0; i < lines_.size(); ++i) msg += (i ? "\n" : "") + lines_[i];
+    throw std::runtime_error(msg);
+  }
+  std::string file_;
+  std::vector<std::string> lines_;
+};
+
+const char* kind(const Json& j) {
+  if (j.is_object()) return "an object";
+  if (j.is_array()) return "an array";
+  if (j.is_string()) return "a string";
+  if (j.is_boolean()) return "a boolean";
+  if (j.is_null()) return "null";
+  return "a number";
+}
+
+// An array of exactly `n` finite numbers (n < 0: any length).
+std::optional<std::vector<double>> numbers(const JsonContext& ctx, const Json& j,
+                                           const std::string& pointer, long long n) {
+  if (!j.is_array()) {
+    ctx.error(pointer, std::string("expected an array of numbers, found ") + kind(j));
+    return std::nullopt;
+  }
+  if (n >= 0 && static_cast<long long>(j.size()) != n) {
+    ctx.error(pointer, "expected " + std::to_string(n) + " numbers, found " + std::to_string(j.size()));
+    return std::nullopt;
+  }
+  std::vector<double> out;
+  out.reserve(j.size());
+  for (std::size_t k = 0; k < j.size(); ++k) {
+    auto v = ctx.number(j[k], json_pointer_child(pointer, k));
+    if (!v) return std::nullopt;
+    out.push_back(*v);
+  }
+  return out;
+}
+
+std::optional<std::vector<std::uint64_t>> counts(const JsonContext& ctx, const Json& j,
+                                                 const std::string& pointer, long long n,
+                                                 long long hi) {
+  if (!j.is_array()) {
+    ctx.error(pointer, std::string("expected an array of integers, found ") + kind(j));
+    return std::nullopt;
+  }
+  if (n >= 0 && static_cast<long long>(j.size()) != n) {
+    ctx.error(pointer, "expected " + std::to_string(n) + " integers, found " + std::to_string(j.size()));
+    return std::nullopt;
+  }
+  std::vector<std::uint64_t> out;
+  out.reserve(j.size());
+  for (std::size_t k = 0; k < j.size(); ++k) {
+    auto v = ctx.integer(j[k], json_pointer_child(pointer, k), 0, hi);
+    if (!v) return std::nullopt;
+    out.push_back(static_cast<std::uint64_t>(*v));
+  }
+  return out;
+}
+
+std::string coords_text(const std::vector<double>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + num(v[i]);
+  return s + "]";
+}
+
+}  // namespace
+
+Distribution distribution_from_json(const Json& j, const std::string& file,
+                                    const Scenario& expected) {
+  FileErrors errors(file);
+  if (!j.is_object())
+    errors.fail("", std::string("expected a distribution object, found ") + kind(j));
+
+  // The format tag first: anything else is not worth reading key by key.
+  {
+    const auto it = j.find("format");
+    if (it == j.end())
+      errors.fail("", "missing key \"format\" (expected \"" + std::string(kDistributionFormat) +
+                          "\"): not an rrtbench distribution file");
+    if (!it->is_string() || it->get<std::string>() != kDistributionFormat)
+      errors.fail("/format", "format is " + it->dump() + ", expected \"" +
+                                 std::string(kDistributionFormat) + "\"");
+  }
+
+  Diagnostics diags;
+  const JsonContext ctx(file, diags);
+  ObjectReader r(ctx, j, "");
+  r.get("format");
+  const auto name = r.string("scenario");
+  const auto hash_text = r.string("scenario_hash");
+  std::optional<std::uint64_t> hash;
+  if (hash_text) {
+    const bool hex = hash_text->size() == 16 &&
+                     std::all_of(hash_text->begin(), hash_text->end(), [](char c) {
+                       return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F');
+                     });
+    if (hex)
+      hash = std::stoull(*hash_text, nullptr, 16);
+    else
+      ctx.error("/scenario_hash", "expected 16 hexadecimal digits, found \"" + *hash_text + "\"");
+  }
+  errors.add(diags);
+  errors.throw_if_any();
+  // A distribution must never be used silently with a changed scenario.
+  if (*name != expected.name || *hash != expected.content_hash)
+    errors.fail("", "written for scenario " + *name + " (hash " + hash_hex(*hash) + "), not for " +
+                        expected.name + " (hash " + hash_hex(expected.content_hash) + ")");
+
+  // The state space.
+  const StateSpace& space = expected.space;
+  const int dim = space.dim;
+  const std::vector<double> exp_lower(space.lower.begin(), space.lower.begin() + dim);
+  const std::vector<double> exp_upper(space.upper.begin(), space.upper.begin() + dim);
+  std::optional<std::vector<std::string>> names;
+  if (const Json* n = r.get("state_names")) {
+    if (!n->is_array() || !std::all_of(n->begin(), n->end(), [](const Json& e) { return e.is_string(); }))
+      ctx.error("/state_names", std::string("expected an array of strings, found ") + kind(*n));
+    else
+      names = n->get<std::vector<std::string>>();
+  }
+  std::optional<std::vector<double>> lower, upper;
+  if (const Json* v = r.get("lower")) lower = numbers(ctx, *v, "/lower", -1);
+  if (const Json* v = r.get("upper")) upper = numbers(ctx, *v, "/upper", -1);
+  const auto bins = r.integer("bins", 1, kMaxBins);
+  const auto joint_bins = r.integer("joint_bins", 1, std::numeric_limits<int>::max());
+  const auto m = r.integer("m", 0, std::numeric_limits<int>::max());
+  const Json* collection = r.get("collection");
+  if (collection && !collection->is_object())
+    ctx.error("/collection", std::string("expected an object, found ") + kind(*collection));
+  const Json* samples_j = r.get("samples");
+  const Json* normalised_j = r.get("normalised");
+  const Json* histograms_j = r.get("histograms");
+  const Json* joint_j = r.get("joint");
+  const std::pair<const Json*, const char*> arrays[] = {
+      {samples_j, "samples"}, {normalised_j, "normalised"}, {histograms_j, "histograms"},
+      {joint_j, "joint"}};
+  for (const auto& [p, key] : arrays)
+    if (p && !p->is_array())
+      ctx.error(std::string("/") + key, std::string("expected an array, found ") + kind(*p));
+  r.finish();
+  errors.add(diags);
+  errors.throw_if_any();
+
+  if (*names != space.names) {
+    std::string have, want;
+    for (const auto& s : *names) have += (have.empty() ? "" : ", ") + s;
+    for (const auto& s : space.names) want += (want.empty() ? "" : ", ") + s;
+    errors.fail("/state_names", "state names (" + have + ") differ from the scenario's (" + want + ")");
+  }
+  if (*lower != exp_lower || *upper != exp_upper)
+    errors.fail("", "state bounds lower " + coords_text(*lower) + ", upper " + coords_text(*upper) +
+                        " differ from the scenario's lower " + coords_text(exp_lower) + ", upper " +
+                        coords_text(exp_upper));
+  if (static_cast<std::size_t>(*m) != samples_j->size())
+    errors.fail("/m", "m is " + std::to_string(*m) + " but there are " +
+                          std::to_string(samples_j->size()) + " samples");
+
+  std::vector<State> samples(samples_j->size());
+  for (std::size_t k = 0; k < samples_j->size(); ++k) {
+    auto v = numbers(ctx, (*samples_j)[k], json_pointer_child("/samples", k), dim);
+    if (!v) break;
+    std::copy(v->begin(), v->end(), samples[k].begin());
+  }
+  errors.add(diags);
+  errors.throw_if_any();
+
+  Distribution d;
+  try {
+    d = make_distribution(*name, *hash, space, std::move(samples), static_cast<int>(*bins),
+                          static_cast<int>(*joint_bins));
+  } catch (const std::invalid_argument& e) {
+    errors.fail(std::string(e.what()).starts_with("sample ") ? "/samples" : "", e.what());
+  }
+  d.collection = OrderedJson::parse(collection->dump());
+
+  // The redundant copies must be what the samples give.
+  if (normalised_j->size() != d.m())
+    errors.fail("/normalised", "has " + std::to_string(normalised_j->size()) + " entries for " +
+                                   std::to_string(d.m()) + " samples");
+  for (std::size_t k = 0; k < d.m(); ++k) {
+    const std::string p = json_pointer_child("/normalised", k);
+    auto v = numbers(ctx, (*normalised_j)[k], p, dim);
+    if (!v) break;
+    for (int i = 0; i < dim; ++i)
+      if (!(std::fabs((*v)[i] - d.normalised[k][i]) <= 1e-12))
+        errors.fail(json_pointer_child(p, static_cast<std::size_t>(i)),
+                    "is " + num((*v)[i]) + " but eq. 10 of the sample gives " + num(d.normalised[k][i]));
+  }
+  errors.add(diags);
+  errors.throw_if_any();
+
+  if (histograms_j->size() != static_cast<std::size_t>(dim))
+    errors.fail("/histograms", "has " + std::to_string(histograms_j->size()) + " histograms for " +
+                                   std::to_string(dim) + " coordinates");
+  for (int i = 0; i < dim; ++i) {
+    const std::string p = json_pointer_child("/histograms", static_cast<std::size_t>(i));
+    auto h = counts(ctx, (*histograms_j)[static_cast<std::size_t>(i)], p, *bins,
+                    std::numeric_limits<long long>::max());
+    if (!h) break;
+    for (int b = 0; b < *bins; ++b)
+      if ((*h)[b] != d.histograms[i][b])
+        errors.fail(json_pointer_child(p, static_cast<std::size_t>(b)),
+                    "histogram of " + d.names[i] + ", bin " + std::to_string(b) + " is " +
+                        std::to_string((*h)[b]) + " but the samples give " +
+                        std::to_string(d.histograms[i][b]));
+  }
+  errors.add(diags);
+  errors.throw_if_any();
+
+  std::vector<JointCell> joint;
+  for (std::size_t k = 0; k < joint_j->size(); ++k) {
+    auto c = counts(ctx, (*joint_j)[k], json_pointer_child("/joint", k), 2,
+                    std::numeric_limits<long long>::max());
+    if (!c) break;
+    joint.push_back({(*c)[0], (*c)[1]});
+  }
+  errors.add(diags);
+  errors.throw_if_any();
+  if (joint != d.joint) {
+    std::size_t k = 0;
+    while (k < joint.size() && k < d.joint.size() && joint[k] == d.joint[k]) ++k;
+    auto text = [](const std::vector<JointCell>& v, std::size_t k) {
+      if (k >= v.size()) return std::string("nothing");
+      std::ostringstream out;  // (not "[" + std::to_string(...): GCC 12's -Wrestrict misfires)
+      out << "[" << v[k].cell << ", " << v[k].count << "]";
+      return out.str();
+    };
+    errors.fail(json_pointer_child("/joint", k),
+                "joint histogram disagrees with the samples: entry " + std::to_string(k) + " is " +
+                    text(joint, k) + ", the samples give " + text(d.joint, k) + " (" +
+                    std::to_string(joint.size()) + " vs " + std::to_string(d.joint.size()) +
+                    " non-empty cells)");
+  }
+  return d;
+}
+
+Distribution load_distribution_file(const std::string& path, const Scenario& expected) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw std::runtime_error(path + ": is a directory, not a distribution file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw std::runtime_error(path + ": cannot open the distribution file: " + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();  // sets text's failbit on an empty file, which parse_json then reports
+  if (in.bad()) throw std::runtime_error(path + ": cannot read the distribution file");
+  Diagnostics diags;
+  auto j = parse_json(text.str(), path, diags);
+  if (!j) {
+    FileErrors errors(path);
+    errors.add(diags);
+    errors.throw_if_any();
+    throw std::runtime_error(path + ": not JSON");
+  }
+  return distribution_from_json(*j, path, expected);
+}
+
+}  // namespace rrtbench

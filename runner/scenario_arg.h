@@ -1,0 +1,20 @@
+#pragma once
+// Loading the --scenario file of a command: every diagnostic becomes the usage error's text.
+#include <sstream>
+#include <string>
+
+#include "core/scenario.h"
+#include "runner/args.h"
+
+namespace rrtbench::cli {
+
+inline Scenario load_scenario_or_throw(const std::string& file) {
+  ScenarioLoad load = load_scenario_file(file);
+  if (load.scenario) return std::move(*load.scenario);
+  std::ostringstream msg;
+  for (std::size_t i = 0; i < load.diagnostics.size(); ++i)
+    msg << (i ? "\n" : "") << load.diagnostics[i].str();
+  throw UsageError(msg.str());
+}
+
+}  // namespace rrtbench::cli
