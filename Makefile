@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 EXE   := $(BUILD)/runner/rrtbench
 
-.PHONY: all deps configure build reproduce test bench asan clean
+.PHONY: all deps configure build reproduce baseline test bench asan clean
 
 all: build
 
@@ -17,10 +17,18 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-# For now: validate every scenario and plan each one once with U-PDF, printing its record.
+# The paper's experiments end to end (scenarios/experiments/paper.json) into results/latest/,
+# then the comparison with the paper's tables. A rerun after an interruption resumes.
 reproduce: build
-	@$(EXE) validate scenarios/*.json
-	@for f in scenarios/task*.json; do $(EXE) plan --scenario "$$f" --sampler uniform --seed 1 || exit 1; done
+	@$(EXE) validate scenarios/*.json >/dev/null
+	@$(EXE) reproduce --plan scenarios/experiments/paper.json --out results/latest
+	@column -s, -t < results/latest/comparison.csv 2>/dev/null || cat results/latest/comparison.csv
+
+# Regenerates CI's regression baseline (results/baseline/) from the quick plan, on purpose.
+baseline: build
+	@rm -rf $(BUILD)/baseline-run
+	@$(EXE) reproduce --plan scenarios/experiments/quick.json --out $(BUILD)/baseline-run
+	@/usr/bin/python3 scripts/check_baseline.py make results/baseline $(BUILD)/baseline-run
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE long
@@ -64,7 +72,7 @@ distributions: build
 asan: deps
 	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DRRTBENCH_SANITIZE=ON -DRRTBENCH_BUILD_BENCH=OFF >/dev/null
 	@cmake --build build-asan -j $(JOBS)
-	@cd build-asan && ctest --output-on-failure -j $(JOBS) -LE long
+	@cd build-asan && ctest --output-on-failure -j $(JOBS) -LE "long|regression"
 
 clean:
 	@rm -rf $(BUILD) build-asan

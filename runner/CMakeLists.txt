@@ -3,12 +3,20 @@ add_library(rrtbench_cli STATIC
   atomic_file.cpp
   batch_command.cpp
   collect_command.cpp
+  collection.cpp
+  experiment_plan.cpp
   describe_command.cpp
   plan_command.cpp
+  reproduce_command.cpp
+  runs_csv.cpp
   sampler_choice.cpp
+  table_command.cpp
+  tables.cpp
   validate_command.cpp
 )
 target_link_libraries(rrtbench_cli PUBLIC rrtbench_core Threads::Threads)
+# The manifest records the commit of the source tree the binary was built from.
+target_compile_definitions(rrtbench_cli PRIVATE RRTBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(rrtbench main.cpp)
 target_link_libraries(rrtbench PRIVATE rrtbench_cli)

@@ -61,6 +61,10 @@ int batch_command(const std::vector<std::string>& argv) {
     Rng rng(seed);
     records[index] = RunRecord{.scenario = scenario.name,
                                .scenario_hash = scenario.content_hash,
+                               .sampler = {},  // set by annotate() below
+                               .distribution = {},
+                               .draw = {},
+                               .uniform_mix = 0.0,
                                .seed = seed,
                                .query = query,
                                .trial = trial,

@@ -10,5 +10,7 @@ int describe_command(const std::vector<std::string>& args);
 int plan_command(const std::vector<std::string>& args);
 int batch_command(const std::vector<std::string>& args);
 int collect_command(const std::vector<std::string>& args);
+int reproduce_command(const std::vector<std::string>& args);
+int table_command(const std::vector<std::string>& args);
 
 }  // namespace rrtbench::cli

@@ -31,11 +31,16 @@ int main(int argc, char** argv) {
         plan_command}},
       {"collect",
        {"rrtbench collect --scenario F --out DIST.json [--seed BASE] [--jobs N]", collect_command}},
+      {"reproduce",
+       {"rrtbench reproduce [--plan F] [--tasks 1,3] [--trials N] [--jobs N] [--seed N] "
+        "[--out DIR] [--shard K/N] [--max-runs N] [--paper DIR]",
+        reproduce_command}},
       {"batch",
        {"rrtbench batch --scenario F --sampler NAME [--distribution DIST.json] "
         "[--draw alias|rejection] [--uniform-mix L] [--trials N] [--queries N] [--seed BASE] "
         "[--max-iterations N] [--jobs N] [--out RUNS.jsonl]",
         batch_command}},
+      {"table", {"rrtbench table DIR... --out DIR [--paper results/paper]", table_command}},
   };
   auto usage = [&](std::ostream& out) {
     out << kOverview << "\nusage:\n";

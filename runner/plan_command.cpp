@@ -64,7 +64,13 @@ int plan_command(const std::vector<std::string>& argv) {
   Rrt rrt(problem);
   RunRecord record{.scenario = scenario.name,
                    .scenario_hash = scenario.content_hash,
+                   .sampler = {},  // set by annotate() below, with the distribution options
+                   .distribution = {},
+                   .draw = {},
+                   .uniform_mix = 0.0,
                    .seed = seed,
+                   .query = -1,
+                   .trial = -1,
                    .start = problem.start,
                    .goal = problem.goal,
                    .result = rrt.plan(*sampler, rng)};

@@ -48,7 +48,7 @@ def main(argv):
     fd, tmp = tempfile.mkstemp(dir=directory, prefix=".collection.", suffix=".csv")
     try:
         with os.fdopen(fd, "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+            w = csv.DictWriter(f, fieldnames=list(rows[0].keys()), lineterminator="\n")
             w.writeheader()
             w.writerows(rows)
         os.replace(tmp, out_file)

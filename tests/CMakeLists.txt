@@ -133,3 +133,17 @@ rrtbench_test(stats_test)
 rrtbench_test(dynamic_bicycle_test)
 rrtbench_test(collect_test)
 rrtbench_test(distribution_test)
+rrtbench_test(tables_test)
+rrtbench_test(reproduce_test)
+
+# CI's regression of success rates: the quick plan (every task and sampler, 4 trials a query)
+# against results/baseline/ (`make baseline` regenerates it on purpose). Fails when a success
+# rate's Wilson interval no longer overlaps the baseline's, or when runs.csv without its time
+# column no longer hashes to the committed value.
+add_test(NAME quick_regression
+         COMMAND sh -c "rm -rf '${CMAKE_CURRENT_BINARY_DIR}/quick' && \
+'$<TARGET_FILE:rrtbench>' reproduce --plan '${PROJECT_SOURCE_DIR}/scenarios/experiments/quick.json' \
+--paper '${PROJECT_SOURCE_DIR}/results/paper' --out '${CMAKE_CURRENT_BINARY_DIR}/quick' && \
+/usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/check_baseline.py' check '${PROJECT_SOURCE_DIR}/results/baseline' \
+'${CMAKE_CURRENT_BINARY_DIR}/quick'")
+set_tests_properties(quick_regression PROPERTIES TIMEOUT 600 LABELS regression)

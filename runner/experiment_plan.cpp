@@ -1,0 +1,105 @@
+#include "runner/experiment_plan.h"
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/json_reader.h"
+#include "core/seeding.h"
+
+namespace rrtbench::cli {
+
+ExperimentPlan load_experiment_plan(const std::string& path) {
+  Diagnostics diags;
+  auto fail = [&]() {
+    std::string msg;
+    for (std::size_t i = 0; i < diags.size(); ++i) {
+      if (i) msg += '\n';
+      msg += diags[i].str();
+    }
+    throw std::runtime_error(msg);
+  };
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    diags.push_back({path, "", "cannot open file"});
+    fail();
+  }
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  const std::string text = buf.str();
+  auto root = parse_json(text, path, diags);
+  if (!root) fail();
+  ExperimentPlan plan;
+  plan.file = path;
+  plan.content_hash = fnv1a64(text);
+  const JsonContext ctx(path, diags);
+  ObjectReader top(ctx, *root, "");
+  if (!top.ok()) fail();
+  if (auto v = top.string("name")) plan.name = *v;
+  top.string("description", false);
+  if (auto v = top.integer("base_seed", 0, std::numeric_limits<long long>::max()))
+    plan.base_seed = static_cast<std::uint64_t>(*v);
+  if (auto v = top.integer("trials", 1, 1'000'000)) plan.trials = static_cast<int>(*v);
+  if (auto v = top.string("draw")) {
+    if (auto d = parse_draw_method(*v))
+      plan.draw = *d;
+    else
+      ctx.error(top.child("draw"), "unknown draw method \"" + *v + "\" (known: alias, rejection)");
+  }
+  const auto samplers = builtin_samplers();
+  const std::filesystem::path base = std::filesystem::path(path).parent_path();
+  std::set<int> seen;
+  if (const Json* tasks = top.get("tasks")) {
+    if (!tasks->is_array() || tasks->empty()) {
+      ctx.error(top.child("tasks"), "expected a non-empty array of tasks");
+    } else {
+      for (std::size_t i = 0; i < tasks->size(); ++i) {
+        const std::string ptr = json_pointer_child(top.child("tasks"), i);
+        ObjectReader t(ctx, (*tasks)[i], ptr);
+        if (!t.ok()) continue;
+        PlanTask pt;
+        if (auto v = t.integer("task", 1, 1000)) {
+          pt.task = static_cast<int>(*v);
+          if (!seen.insert(pt.task).second) ctx.error(t.child("task"), "task " + std::to_string(pt.task) + " appears twice");
+        }
+        if (auto v = t.integer("queries", 1, 1'000'000)) pt.queries = static_cast<int>(*v);
+        if (auto v = t.string("scenario")) {
+          pt.scenario_file = (base / *v).lexically_normal().string();
+          ScenarioLoad load = load_scenario_file(pt.scenario_file);
+          for (const Diagnostic& d : load.diagnostics)
+            ctx.error(t.child("scenario"), "scenario does not load: " + d.str());
+          if (load.scenario) pt.scenario = std::move(*load.scenario);
+        }
+        if (const Json* s = t.get("samplers")) {
+          if (!s->is_array() || s->empty()) {
+            ctx.error(t.child("samplers"), "expected a non-empty array of sampler names");
+          } else {
+            for (std::size_t k = 0; k < s->size(); ++k) {
+              const std::string sp = json_pointer_child(t.child("samplers"), k);
+              if (!(*s)[k].is_string()) {
+                ctx.error(sp, "expected a sampler name");
+                continue;
+              }
+              const std::string name = (*s)[k].get<std::string>();
+              if (!samplers.count(name)) {
+                std::string known;
+                for (const auto& [n, spec] : samplers) known += (known.empty() ? "" : ", ") + n;
+                ctx.error(sp, "unknown sampler \"" + name + "\" (known: " + known + ")");
+              }
+              pt.samplers.push_back(name);
+            }
+          }
+        }
+        t.finish();
+        plan.tasks.push_back(std::move(pt));
+      }
+    }
+  }
+  top.finish();
+  if (!diags.empty()) fail();
+  return plan;
+}
+
+}  // namespace rrtbench::cli

@@ -1,0 +1,35 @@
+#pragma once
+// An experiment plan (scenarios/experiments/*.json): which tasks, which samplers on each, how
+// many random queries and trials, the base seed. Validated whole before any run starts.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/samplers/discrete_draw.h"
+#include "core/scenario.h"
+
+namespace rrtbench::cli {
+
+struct PlanTask {
+  int task = 0;                       // the paper's task number
+  std::string scenario_file;          // resolved against the plan's directory
+  Scenario scenario;
+  int queries = 0;                    // the first `queries` random-query starts of the scenario
+  std::vector<std::string> samplers;  // registry names, in the plan's order
+};
+
+struct ExperimentPlan {
+  std::string name;
+  std::string file;
+  std::uint64_t content_hash = 0;
+  std::uint64_t base_seed = 1;
+  int trials = 10;
+  DrawMethod draw = DrawMethod::kAlias;
+  std::vector<PlanTask> tasks;
+};
+
+/// Throws std::runtime_error listing every problem ("FILE: /pointer: what"): unknown keys,
+/// unknown samplers, scenarios that do not load, trials or queries <= 0, repeated tasks.
+ExperimentPlan load_experiment_plan(const std::string& path);
+
+}  // namespace rrtbench::cli

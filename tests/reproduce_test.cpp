@@ -1,0 +1,167 @@
+// `rrtbench reproduce` as CI and a cluster use it: thread-count independence, resume after an
+// interruption, replay of single rows, shards merged by `rrtbench table`, bad plans.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kExe = RRTBENCH_EXE;
+const std::string kSource = RRTBENCH_SOURCE_DIR;
+
+struct Result {
+  int status = -1;
+  std::string out, err;
+};
+
+Result sh(const std::string& cmd) {
+  const std::string err_file = (fs::temp_directory_path() / ("rrtbench_rep_err_" + std::to_string(::getpid()))).string();
+  Result r;
+  FILE* p = ::popen((cmd + " 2>" + err_file).c_str(), "r");
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
+  const int st = ::pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  std::ifstream e(err_file);
+  r.err.assign(std::istreambuf_iterator<char>(e), {});
+  fs::remove(err_file);
+  return r;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// runs.csv with its last column (time_s) cut from every line.
+std::string runs_without_time(const fs::path& dir) {
+  std::ifstream in(dir / "runs.csv");
+  std::string out;
+  for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
+class Reproduce : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() / ("rrtbench_reproduce_" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+  // Task 2 with every sampler it has in the paper's plan, one trial per query: 30 runs.
+  std::string run(const std::string& dir, const std::string& extra = "") {
+    return kExe + " reproduce --plan " + kSource + "/scenarios/experiments/paper.json --paper " + kSource +
+           "/results/paper --tasks 2 --trials 1 --out " + (root_ / dir).string() + " " + extra;
+  }
+  void expect_same_outputs(const std::string& a, const std::string& b) {
+    EXPECT_EQ(runs_without_time(root_ / a), runs_without_time(root_ / b));
+    for (const char* f : {"table.csv", "comparison.csv", "claims.csv", "collection.csv", "distributions/task2.json"})
+      EXPECT_EQ(read(root_ / a / f), read(root_ / b / f)) << f;
+  }
+  fs::path root_;
+};
+
+TEST_F(Reproduce, OutputsDoNotDependOnTheNumberOfThreads) {
+  ASSERT_EQ(sh(run("one", "--jobs 1")).status, 0);
+  ASSERT_EQ(sh(run("two", "--jobs 2")).status, 0);
+  expect_same_outputs("one", "two");
+  for (const char* f : {"runs.csv", "table.csv", "comparison.csv", "claims.csv", "collection.csv", "manifest.json"})
+    EXPECT_TRUE(fs::exists(root_ / "one" / f)) << f;
+  EXPECT_FALSE(fs::exists(root_ / "one" / "runs.journal.csv"));
+  // 3 samplers x 10 queries x 1 trial, plus the header.
+  const std::string runs = runs_without_time(root_ / "one");
+  EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 31);
+}
+
+TEST_F(Reproduce, AnInterruptedRunResumesToTheSameOutputs) {
+  ASSERT_EQ(sh(run("whole")).status, 0);
+  // Stopped on purpose after 7 runs (exit 3), then resumed.
+  const Result part = sh(run("resumed", "--max-runs 7"));
+  EXPECT_EQ(part.status, 3) << part.err;
+  EXPECT_NE(part.err.find("run the same command again to resume"), std::string::npos);
+  EXPECT_FALSE(fs::exists(root_ / "resumed" / "runs.csv"));  // no output before the end
+  ASSERT_EQ(sh(run("resumed")).status, 0);
+  expect_same_outputs("whole", "resumed");
+  // Killed without warning partway (SIGKILL: no chance to clean up), then resumed.
+  sh("timeout -s KILL 1.5 " + run("killed", "--jobs 1"));
+  ASSERT_EQ(sh(run("killed")).status, 0);
+  expect_same_outputs("whole", "killed");
+}
+
+TEST_F(Reproduce, EveryRowReplaysWithPlan) {
+  ASSERT_EQ(sh(run("r")).status, 0);
+  std::ifstream in(root_ / "r" / "runs.csv");
+  std::string line;
+  std::getline(in, line);
+  int checked = 0;
+  for (int n = 0; std::getline(in, line); ++n) {
+    if (n % 7 != 0) continue;  // a sample of the rows, every sampler among them
+    std::vector<std::string> f;
+    std::size_t b = 0;
+    for (std::size_t c; (c = line.find(',', b)) != std::string::npos; b = c + 1) f.push_back(line.substr(b, c - b));
+    f.push_back(line.substr(b));
+    const std::string sampler = f[1], seed = f[4], start = f[5] + "," + f[6] + "," + f[7];
+    std::string cmd = kExe + " plan --scenario " + kSource + "/scenarios/task2.json --sampler " + sampler + " --seed " + seed +
+                      " --start " + start;
+    if (sampler.rfind("custom", 0) == 0) cmd += " --distribution " + (root_ / "r" / "distributions" / "task2.json").string();
+    const Result p = sh(cmd);
+    ASSERT_EQ(p.status, 0) << p.err;
+    const auto j = nlohmann::json::parse(p.out);
+    EXPECT_EQ(j["success"].get<bool>() ? "1" : "0", f[11]) << line;
+    EXPECT_EQ(std::to_string(j["iterations"].get<int>()), f[12]) << line;
+    EXPECT_EQ(std::to_string(j["tree_vertices"].get<int>()), f[13]) << line;
+    EXPECT_EQ(std::to_string(j["collision_checks"].get<long long>()), f[18]) << line;
+    ++checked;
+  }
+  EXPECT_GE(checked, 4);
+}
+
+TEST_F(Reproduce, ShardsMergeIntoTheTablesOfOneRun) {
+  ASSERT_EQ(sh(run("all")).status, 0);
+  ASSERT_EQ(sh(run("s1", "--shard 1/3")).status, 0);
+  ASSERT_EQ(sh(run("s2", "--shard 2/3")).status, 0);
+  ASSERT_EQ(sh(run("s3", "--shard 3/3")).status, 0);
+  const Result merge = sh(kExe + " table " + (root_ / "s1").string() + " " + (root_ / "s2").string() + " " +
+                          (root_ / "s3").string() + " --paper " + kSource + "/results/paper --out " + (root_ / "merged").string());
+  ASSERT_EQ(merge.status, 0) << merge.err;
+  expect_same_outputs("all", "merged");
+}
+
+TEST_F(Reproduce, BadPlansFailBeforeAnyRun) {
+  auto plan_with = [&](const std::string& from, const std::string& to) {
+    std::string text = read(kSource + "/scenarios/experiments/paper.json");
+    text.replace(text.find(from), from.size(), to);
+    for (std::size_t at; (at = text.find("\"../task")) != std::string::npos;)
+      text.replace(at, 4, "\"" + kSource + "/scenarios/");  // the plan now lives elsewhere
+    const fs::path p = root_ / "bad_plan.json";
+    std::ofstream(p) << text;
+    return p;
+  };
+  struct Case {
+    std::string from, to, message;
+  };
+  for (const Case& c : {Case{R"("uniform", "goal-bias", "custom"]},)", R"("uniform", "gaussian", "custom"]},)", "unknown sampler \"gaussian\""},
+                        Case{R"("../task3.json")", R"("../task9.json")", "cannot open file"},
+                        Case{R"("trials": 10)", R"("trials": 0)", "/trials: must be in [1, 1000000]"}}) {
+    const fs::path plan = plan_with(c.from, c.to);
+    const Result r = sh(kExe + " reproduce --plan " + plan.string() + " --out " + (root_ / "bad").string());
+    EXPECT_EQ(r.status, 2) << c.to;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(root_ / "bad" / "runs.journal.csv"));
+    EXPECT_FALSE(fs::exists(root_ / "bad" / "runs.csv"));
+  }
+  const Result t = sh(run("t", "--trials 0"));
+  EXPECT_EQ(t.status, 2);
+  const Result s = sh(run("s", "--shard 3/2"));
+  EXPECT_EQ(s.status, 2);
+}
+
+}  // namespace
