@@ -217,20 +217,12 @@ class FileErrors {
   std::vector<std::string> lines_;
 };
 
-const char* kind(const Json& j) {
-  if (j.is_object()) return "an object";
-  if (j.is_array()) return "an array";
-  if (j.is_string()) return "a string";
-  if (j.is_boolean()) return "a boolean";
-  if (j.is_null()) return "null";
-  return "a number";
-}
 
 // An array of exactly `n` finite numbers (n < 0: any length).
 std::optional<std::vector<double>> numbers(const JsonContext& ctx, const Json& j,
                                            const std::string& pointer, long long n) {
   if (!j.is_array()) {
-    ctx.error(pointer, std::string("expected an array of numbers, found ") + kind(j));
+    ctx.error(pointer, std::string("expected an array of numbers, found ") + json_type_name(j));
     return std::nullopt;
   }
   if (n >= 0 && static_cast<long long>(j.size()) != n) {
@@ -251,7 +243,7 @@ std::optional<std::vector<std::uint64_t>> counts(const JsonContext& ctx, const J
                                                  const std::string& pointer, long long n,
                                                  long long hi) {
   if (!j.is_array()) {
-    ctx.error(pointer, std::string("expected an array of integers, found ") + kind(j));
+    ctx.error(pointer, std::string("expected an array of integers, found ") + json_type_name(j));
     return std::nullopt;
   }
   if (n >= 0 && static_cast<long long>(j.size()) != n) {
@@ -280,7 +272,7 @@ Distribution distribution_from_json(const Json& j, const std::string& file,
                                     const Scenario& expected) {
   FileErrors errors(file);
   if (!j.is_object())
-    errors.fail("", std::string("expected a distribution object, found ") + kind(j));
+    errors.fail("", std::string("expected a distribution object, found ") + json_type_name(j));
 
   // The format tag first: anything else is not worth reading key by key.
   {
@@ -325,7 +317,7 @@ Distribution distribution_from_json(const Json& j, const std::string& file,
   std::optional<std::vector<std::string>> names;
   if (const Json* n = r.get("state_names")) {
     if (!n->is_array() || !std::all_of(n->begin(), n->end(), [](const Json& e) { return e.is_string(); }))
-      ctx.error("/state_names", std::string("expected an array of strings, found ") + kind(*n));
+      ctx.error("/state_names", std::string("expected an array of strings, found ") + json_type_name(*n));
     else
       names = n->get<std::vector<std::string>>();
   }
@@ -337,7 +329,7 @@ Distribution distribution_from_json(const Json& j, const std::string& file,
   const auto m = r.integer("m", 0, std::numeric_limits<int>::max());
   const Json* collection = r.get("collection");
   if (collection && !collection->is_object())
-    ctx.error("/collection", std::string("expected an object, found ") + kind(*collection));
+    ctx.error("/collection", std::string("expected an object, found ") + json_type_name(*collection));
   const Json* samples_j = r.get("samples");
   const Json* normalised_j = r.get("normalised");
   const Json* histograms_j = r.get("histograms");
@@ -347,7 +339,7 @@ Distribution distribution_from_json(const Json& j, const std::string& file,
       {joint_j, "joint"}};
   for (const auto& [p, key] : arrays)
     if (p && !p->is_array())
-      ctx.error(std::string("/") + key, std::string("expected an array, found ") + kind(*p));
+      ctx.error(std::string("/") + key, std::string("expected an array, found ") + json_type_name(*p));
   r.finish();
   errors.add(diags);
   errors.throw_if_any();

@@ -22,9 +22,7 @@ std::string json_pointer_child(const std::string& parent, std::size_t index) {
   return parent + "/" + std::to_string(index);
 }
 
-namespace {
-
-const char* type_name(const Json& j) {
+const char* json_type_name(const Json& j) {
   if (j.is_object()) return "an object";
   if (j.is_array()) return "an array";
   if (j.is_string()) return "a string";
@@ -32,6 +30,8 @@ const char* type_name(const Json& j) {
   if (j.is_null()) return "null";
   return "a number";
 }
+
+namespace {
 
 // Tracks where the parser is, so a duplicate key can be reported with its pointer.
 struct Frame {
@@ -124,7 +124,7 @@ std::optional<Json> parse_json(const std::string& text, const std::string& file,
 
 std::optional<double> JsonContext::number(const Json& j, const std::string& pointer) const {
   if (!j.is_number()) {
-    error(pointer, std::string("expected a number, found ") + type_name(j));
+    error(pointer, std::string("expected a number, found ") + json_type_name(j));
     return std::nullopt;
   }
   const double v = j.get<double>();
@@ -138,7 +138,7 @@ std::optional<double> JsonContext::number(const Json& j, const std::string& poin
 std::optional<long long> JsonContext::integer(const Json& j, const std::string& pointer,
                                               long long lo, long long hi) const {
   if (!j.is_number_integer()) {
-    std::string found = type_name(j);
+    std::string found = json_type_name(j);
     if (j.is_number()) {
       const double d = j.get<double>();
       found = std::trunc(d) == d
@@ -169,7 +169,7 @@ std::optional<long long> JsonContext::integer(const Json& j, const std::string& 
 
 ObjectReader::ObjectReader(const JsonContext& ctx, const Json& j, std::string pointer)
     : ctx_(ctx), object_(j.is_object() ? &j : nullptr), pointer_(std::move(pointer)) {
-  if (!object_) ctx_.error(pointer_, std::string("expected an object, found ") + type_name(j));
+  if (!object_) ctx_.error(pointer_, std::string("expected an object, found ") + json_type_name(j));
 }
 
 bool ObjectReader::has(const std::string& key) const {
@@ -222,7 +222,7 @@ std::optional<std::string> ObjectReader::string(const std::string& key, bool req
   const Json* j = get(key, required);
   if (!j) return std::nullopt;
   if (!j->is_string()) {
-    ctx_.error(child(key), std::string("expected a string, found ") + type_name(*j));
+    ctx_.error(child(key), std::string("expected a string, found ") + json_type_name(*j));
     return std::nullopt;
   }
   return j->get<std::string>();

@@ -19,6 +19,9 @@ using OrderedJson = nlohmann::ordered_json;  // output keeps the order fields ar
 std::string json_pointer_child(const std::string& parent, const std::string& key);
 std::string json_pointer_child(const std::string& parent, std::size_t index);
 
+/// "an object", "an array", "a string", ...: for messages saying what was found instead.
+const char* json_type_name(const Json& j);
+
 /// Parses text; syntax errors, number overflow and duplicate keys become diagnostics.
 std::optional<Json> parse_json(const std::string& text, const std::string& file, Diagnostics& out);
 

@@ -29,18 +29,7 @@
 #include "core/samplers/discrete_draw.h"
 #include "core/samplers/sampler.h"
 
-// Counts heap allocations so a test can show that drawing makes none (as in rrt_test.cpp).
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-namespace {
-std::atomic<long> g_allocations{0};
-}
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "allocation_counter.h"
 
 namespace rrtbench {
 namespace {
@@ -857,10 +846,10 @@ TEST(CustomSamplers, DrawingDoesNotAllocate) {
       for (double mix : {0.0, 0.5}) {
         auto sampler = f.build(name, m, mix);
         Rng rng(7);
-        const long before = g_allocations.load();
+        const long before = testing::allocation_count();
         State sum{};
         for (int k = 0; k < 10000; ++k) sum[0] += sampler->sample(rng)[0];
-        EXPECT_EQ(g_allocations.load() - before, 0) << name << ", " << draw_method_name(m) << ", mix " << mix;
+        EXPECT_EQ(testing::allocation_count() - before, 0) << name << ", " << draw_method_name(m) << ", mix " << mix;
         EXPECT_GT(sum[0], 0.0);
       }
 }

@@ -17,20 +17,7 @@
 #include "core/samplers/sampler.h"
 #include "test_support.h"
 
-// Counts every allocation, for the propagate_all test (as in rrt_test.cpp).
-namespace {
-std::atomic<long> g_allocations{0};
-}
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "allocation_counter.h"
 
 namespace rrtbench {
 namespace {
@@ -223,9 +210,9 @@ TEST(DynamicBicycle, Rk4ConvergesAtFourthOrder) {
 TEST(DynamicBicycle, PropagateAllAllocatesNothing) {
   const DynamicBicycle car = bicycle(task5_inputs(), {0.5, 4, Integrator::kRk4});
   std::vector<State> all(58);
-  const long before = g_allocations.load();
+  const long before = testing::allocation_count();
   for (int k = 0; k < 100; ++k) car.propagate_all(State{0.6, 1.0, 1.5, 0.4, 0.01 * k, 0.0}, all);
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(testing::allocation_count() - before, 0);
 }
 
 StateSpace dynamic_space() {

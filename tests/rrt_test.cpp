@@ -11,19 +11,7 @@
 #include "core/samplers/goal_bias_sampler.h"
 #include "test_support.h"
 
-// Counts heap allocations so a test can show the planner's loop makes none. (GCC cannot see
-// that the replaced new and delete pair malloc with free.)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-namespace {
-std::atomic<long> g_allocations{0};
-}
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "allocation_counter.h"
 
 namespace rrtbench {
 namespace {
@@ -236,9 +224,9 @@ TEST(Rrt, HotLoopAllocatesNothing) {
   auto sampler = builtin_samplers().at("uniform").build({&s.space, s.goal, s.planner.goal_bias});
   Rrt rrt(setup.problem(s));
   Rng rng(3);
-  const long before = g_allocations.load();
+  const long before = testing::allocation_count();
   const PlanResult r = rrt.plan(*sampler, rng);
-  EXPECT_EQ(g_allocations.load() - before, 0) << "allocations during a " << r.iterations << "-iteration run";
+  EXPECT_EQ(testing::allocation_count() - before, 0) << "allocations during a " << r.iterations << "-iteration run";
   EXPECT_EQ(r.iterations, s.planner.max_iterations);
 }
 
