@@ -143,12 +143,22 @@ int reproduce_command(const std::vector<std::string>& argv) {
   }
   const fs::path config_file = out / "run_config.json";
   const fs::path journal_file = out / "runs.journal.csv";
-  if (fs::exists(journal_file)) {
+  const fs::path runs_file = out / "runs.csv";
+  std::string previous;
+  {
     std::ifstream in(config_file);
-    std::string previous((std::istreambuf_iterator<char>(in)), {});
-    if (previous != config.dump(2) + "\n")
+    previous.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const bool same_config = previous == config.dump(2) + "\n";
+  if (!same_config) {
+    if (fs::exists(journal_file))
       throw UsageError(out.string() + " holds an unfinished run of another configuration (" + config_file.string() +
                        "); rerun that command to finish it, or use another --out");
+    if (fs::exists(runs_file))
+      std::fprintf(stderr, "replacing the results of another configuration in %s\n", out.c_str());
+    // Distributions of another configuration may be for other scenario contents.
+    for (const auto& e : fs::directory_iterator(out / "distributions"))
+      if (e.path().extension() == ".json") fs::remove(e.path());
   }
   write_file_atomically(config_file.string(), config.dump(2) + "\n");
 
@@ -195,11 +205,18 @@ int reproduce_command(const std::vector<std::string>& argv) {
   auto sampler_of = [&](const RunKey& k) { return plan.tasks[k.task_index].samplers[k.sampler_index]; };
   auto seed_of = [&](const RunKey& k) { return run_seed(plan.base_seed, name_of(k), sampler_of(k), k.query, k.trial); };
 
-  // Resume: keep the complete lines of the journal (a kill can cut the last one short).
+  // Resume: runs already in runs.csv (a finished run of the same configuration) and the
+  // complete lines of the journal (a kill can cut the last one short) are not redone.
   std::map<std::string, RunRow> done;
   {
     std::set<std::string> wanted;
     for (const RunKey& k : mine) wanted.insert(key_of(name_of(k), sampler_of(k), k.query, k.trial));
+    if (same_config && fs::exists(runs_file))
+      for (const RunRow& row : read_runs_csv(runs_file.string())) {
+        const std::string key = key_of(row.task, row.sampler, row.query, row.trial);
+        if (!wanted.count(key)) throw UsageError(runs_file.string() + ": run " + key + " is not in this plan");
+        done[key] = row;
+      }
     std::ifstream in(journal_file, std::ios::binary);
     std::string text((std::istreambuf_iterator<char>(in)), {});
     std::size_t begin = 0;
@@ -276,7 +293,7 @@ int reproduce_command(const std::vector<std::string>& argv) {
   std::sort(rows.begin(), rows.end(), run_order);
   std::string csv = runs_csv_header();
   for (const RunRow& r : rows) csv += to_csv_line(r);
-  write_file_atomically((out / "runs.csv").string(), csv);
+  write_file_atomically(runs_file.string(), csv);
   write_tables(rows, paper_dir, distribution_files, out.string());
 
   double run_seconds = 0.0;

@@ -83,6 +83,12 @@ TEST_F(Reproduce, OutputsDoNotDependOnTheNumberOfThreads) {
 
 TEST_F(Reproduce, AnInterruptedRunResumesToTheSameOutputs) {
   ASSERT_EQ(sh(run("whole")).status, 0);
+  // Run again when finished: nothing is redone, runs.csv keeps even its time column.
+  const std::string before = read(root_ / "whole" / "runs.csv");
+  const Result again = sh(run("whole"));
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_NE(again.err.find("0 runs in"), std::string::npos) << again.err;
+  EXPECT_EQ(read(root_ / "whole" / "runs.csv"), before);
   // Stopped on purpose after 7 runs (exit 3), then resumed.
   const Result part = sh(run("resumed", "--max-runs 7"));
   EXPECT_EQ(part.status, 3) << part.err;
@@ -91,7 +97,10 @@ TEST_F(Reproduce, AnInterruptedRunResumesToTheSameOutputs) {
   ASSERT_EQ(sh(run("resumed")).status, 0);
   expect_same_outputs("whole", "resumed");
   // Killed without warning partway (SIGKILL: no chance to clean up), then resumed.
-  sh("timeout -s KILL 1.5 " + run("killed", "--jobs 1"));
+  // (The whole run takes about 1.3 s on one thread here; 0.4 s stops it in the collection or
+  // in the runs, and either must resume.)
+  sh("timeout -s KILL 0.4 " + run("killed", "--jobs 1"));
+  EXPECT_FALSE(fs::exists(root_ / "killed" / "runs.csv")) << "the kill came after the end";
   ASSERT_EQ(sh(run("killed")).status, 0);
   expect_same_outputs("whole", "killed");
 }
