@@ -6,6 +6,8 @@ set -euo pipefail
 packages=(cmake make g++ libbox2d-dev libeigen3-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev)
 # scripts/render_scenario.py (make pictures) runs on Debian's /usr/bin/python3.
 packages+=(python3-matplotlib python3-numpy)
+# `make reproduce` prints the comparison table aligned with column(1).
+packages+=(bsdextrautils)
 
 missing=()
 for p in "${packages[@]}"; do
