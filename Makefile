@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 EXE   := $(BUILD)/runner/rrtbench
 
-.PHONY: all deps configure build reproduce baseline test bench asan clean
+.PHONY: all deps configure build reproduce figures report-sample baseline test bench asan clean
 
 all: build
 
@@ -18,11 +18,60 @@ build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
 # The paper's experiments end to end (scenarios/experiments/paper.json) into results/latest/,
-# then the comparison with the paper's tables. A rerun after an interruption resumes.
+# then its figures and REPORT.md (`make figures`), then the comparison with the paper's tables.
+# A rerun after an interruption resumes.
 reproduce: build
 	@$(EXE) validate scenarios/*.json >/dev/null
 	@$(EXE) reproduce --plan scenarios/experiments/paper.json --out results/latest
+	@$(MAKE) --no-print-directory figures RUN_DIR=results/latest
 	@column -s, -t < results/latest/comparison.csv 2>/dev/null || cat results/latest/comparison.csv
+
+# Redraws a finished run's figures into $(RUN_DIR)/figures/ from its files, without planning again:
+# distribution_taskN.png (plot_distribution.py; --joint for JOINT_TASKS), trees_taskN.png
+# (plot_trees.py), growth_task4.png (plot_trees.py --growth), metrics_taskN.png (plot_metrics.py),
+# then $(RUN_DIR)/REPORT.md (make_report.py). A figure script that does not exist is skipped with
+# a message; one that exists and fails is reported, the others still run, and the target fails.
+RUN_DIR ?= results/latest
+GROWTH_TASKS ?= 4
+PY := /usr/bin/python3
+figures: build
+	@test -d $(RUN_DIR) || { echo "figures: no run directory $(RUN_DIR)" >&2; exit 2; }
+	@mkdir -p $(RUN_DIR)/figures
+	@failed=0; fig=$(RUN_DIR)/figures; \
+	tasks=$$(for d in $(RUN_DIR)/distributions/task*.json; do [ -e "$$d" ] && basename "$$d" .json | sed 's/^task//'; done); \
+	if [ -f scripts/plot_distribution.py ]; then \
+	  for n in $$tasks; do \
+	    joint=; case " $(JOINT_TASKS) " in *" task$$n "*) joint=--joint;; esac; \
+	    if $(PY) scripts/plot_distribution.py --rrtbench $(EXE) --scenario scenarios/task$$n.json $$joint \
+	         $(RUN_DIR)/distributions/task$$n.json $$fig/distribution_task$$n.png; \
+	    then echo "$$fig/distribution_task$$n.png"; else echo "figures: plot_distribution.py failed for task $$n" >&2; failed=1; fi; \
+	  done; \
+	else echo "figures: scripts/plot_distribution.py does not exist yet; skipping distribution figures"; fi; \
+	if [ -f scripts/plot_trees.py ]; then \
+	  for n in $$tasks; do \
+	    if $(PY) scripts/plot_trees.py --rrtbench $(EXE) --run-dir $(RUN_DIR) --task $$n --out $$fig/trees_task$$n.png; \
+	    then :; else echo "figures: plot_trees.py failed for task $$n" >&2; failed=1; fi; \
+	  done; \
+	  for n in $(GROWTH_TASKS); do \
+	    [ -f $(RUN_DIR)/distributions/task$$n.json ] || continue; \
+	    if $(PY) scripts/plot_trees.py --rrtbench $(EXE) --run-dir $(RUN_DIR) --task $$n --out $$fig/growth_task$$n.png --growth; \
+	    then :; else echo "figures: plot_trees.py --growth failed for task $$n" >&2; failed=1; fi; \
+	  done; \
+	else echo "figures: scripts/plot_trees.py does not exist yet; skipping tree figures"; fi; \
+	if [ -f scripts/plot_metrics.py ]; then \
+	  if $(PY) scripts/plot_metrics.py --table $(RUN_DIR)/table.csv --paper results/paper --out-dir $$fig; \
+	  then :; else echo "figures: plot_metrics.py failed" >&2; failed=1; fi; \
+	else echo "figures: scripts/plot_metrics.py does not exist yet; skipping metrics figures"; fi; \
+	$(PY) scripts/make_report.py $(RUN_DIR) --figures-dir $$fig || failed=1; \
+	exit $$failed
+
+# Copies $(RUN_DIR)/REPORT.md and $(RUN_DIR)/figures/ into docs/report/ as the committed sample.
+report-sample:
+	@test -f $(RUN_DIR)/REPORT.md || { echo "report-sample: no $(RUN_DIR)/REPORT.md (run make figures)" >&2; exit 2; }
+	@mkdir -p docs/report/figures
+	@cp $(RUN_DIR)/REPORT.md docs/report/REPORT.md
+	@if [ -d $(RUN_DIR)/figures ]; then cp -R $(RUN_DIR)/figures/. docs/report/figures/; fi
+	@echo docs/report/REPORT.md
 
 # Regenerates CI's regression baseline (results/baseline/) from the quick plan, on purpose.
 baseline: build

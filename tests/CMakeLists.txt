@@ -147,3 +147,115 @@ add_test(NAME quick_regression
 /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/check_baseline.py' check '${PROJECT_SOURCE_DIR}/results/baseline' \
 '${CMAKE_CURRENT_BINARY_DIR}/quick'")
 set_tests_properties(quick_regression PROPERTIES TIMEOUT 600 LABELS regression)
+
+# scripts/plot_trees.py and scripts/plot_metrics.py on a tiny reproduce run built on the fly
+# (task 2, one trial a query): every PNG must be substantial and many-coloured, bad input exit 2.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/figure_scripts_check.py [=[
+import os, shutil, subprocess, sys
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.image
+    import numpy
+except ImportError as e:
+    print(f"skipped: {e}")
+    sys.exit(77)
+exe, source, out_dir = sys.argv[1:4]
+shutil.rmtree(out_dir, ignore_errors=True)
+run_dir = os.path.join(out_dir, "run")
+r = subprocess.run([exe, "reproduce", "--plan", os.path.join(source, "scenarios/experiments/paper.json"),
+                    "--paper", os.path.join(source, "results/paper"), "--tasks", "2", "--trials", "1",
+                    "--out", run_dir], capture_output=True, text=True)
+assert r.returncode == 0, f"reproduce exited {r.returncode}: {r.stderr}"
+
+def check(out):
+    size = os.path.getsize(out)
+    assert size > 10_000, f"{out}: only {size} bytes"
+    img = matplotlib.image.imread(out)
+    rgb = (img[..., :3].reshape(-1, 3) * 255).round().astype(numpy.uint8)
+    colours = len(numpy.unique(rgb, axis=0))
+    assert colours > 200, f"{out}: only {colours} colours"
+    print(f"ok: {out}: {size} bytes, {img.shape[1]} x {img.shape[0]} px, {colours} colours")
+
+trees, metrics = (os.path.join(source, "scripts", s) for s in ("plot_trees.py", "plot_metrics.py"))
+for name, extra in (("trees_task2.png", []), ("growth_task2.png", ["--growth"]),
+                    ("trees_task2_q1.png", ["--query", "1"])):
+    out = os.path.join(out_dir, name)
+    r = subprocess.run([sys.executable, trees, "--rrtbench", exe, "--run-dir", run_dir, "--task", "2",
+                        "--out", out, *extra])
+    assert r.returncode == 0, f"plot_trees.py {extra} exited {r.returncode}"
+    check(out)
+fig_dir = os.path.join(run_dir, "figures")
+r = subprocess.run([sys.executable, metrics, "--table", os.path.join(run_dir, "table.csv"),
+                    "--paper", os.path.join(source, "results/paper"), "--out-dir", fig_dir])
+assert r.returncode == 0, f"plot_metrics.py exited {r.returncode}"
+assert os.listdir(fig_dir) == ["metrics_task2.png"], f"figures: {os.listdir(fig_dir)}"
+check(os.path.join(fig_dir, "metrics_task2.png"))
+for args in ([trees, "--rrtbench", exe, "--run-dir", run_dir, "--task", "9", "--out", os.path.join(out_dir, "bad.png")],
+             [trees, "--rrtbench", exe, "--run-dir", run_dir, "--task", "2", "--query", "99",
+              "--out", os.path.join(out_dir, "bad.png")],
+             [metrics, "--table", os.path.join(out_dir, "none.csv"), "--paper", os.path.join(source, "results/paper"),
+              "--out-dir", fig_dir]):
+    r = subprocess.run([sys.executable, *args], capture_output=True, text=True)
+    assert r.returncode == 2 and "plot_" in r.stderr, f"{args}: exit {r.returncode}: {r.stderr}"
+assert not os.path.exists(os.path.join(out_dir, "bad.png")), "bad input wrote a PNG"
+]=])
+if(EXISTS /usr/bin/python3)
+  add_test(NAME figure_scripts
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_BINARY_DIR}/figure_scripts_check.py
+                   $<TARGET_FILE:rrtbench> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/figure_scripts_out)
+else()
+  add_test(NAME figure_scripts COMMAND sh -c "echo 'skipped: no /usr/bin/python3'; exit 77")
+endif()
+set_tests_properties(figure_scripts PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+
+# scripts/make_report.py on a small run made on the fly (task 2, one trial a query): every row of
+# table.csv and comparison.csv appears cell by cell in a table of REPORT.md, and every claim id of
+# the task appears with its verdict.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/report_tables_check.py [=[
+import csv, os, re, subprocess, sys
+script, run_dir = sys.argv[1], sys.argv[2]
+r = subprocess.run([sys.executable, script, run_dir], capture_output=True, text=True)
+assert r.returncode == 0, f"make_report.py exited {r.returncode}: {r.stderr}"
+report = open(os.path.join(run_dir, "REPORT.md")).read()
+
+def cells(line):
+    body = line.strip()[1:-1]
+    parts = re.split(r"(?<!\\)\|", body)
+    return [p.strip().replace("\\|", "|").replace("\\\\", "\\") for p in parts]
+
+md_rows = [cells(l) for l in report.splitlines() if l.startswith("|") and l.rstrip().endswith("|")]
+for name in ("table.csv", "comparison.csv", "collection.csv"):
+    with open(os.path.join(run_dir, name), newline="") as f:
+        rows = list(csv.reader(f))
+    assert rows[0] in md_rows, f"{name}: header not in REPORT.md"
+    for row in rows[1:]:
+        assert row in md_rows, f"{name}: row not in REPORT.md: {row}"
+    print(f"ok: {name}: {len(rows) - 1} rows")
+with open(os.path.join(run_dir, "claims.csv"), newline="") as f:
+    claims = list(csv.DictReader(f))
+text = [c for c in claims if c["task"] == "task2" and not c["id"].startswith("H-")]
+assert text, "no text claims for task 2"
+for c in text:
+    row = next((m for m in md_rows if m and m[0] == c["id"]), None)
+    assert row is not None, f"claim {c['id']} not in a table of REPORT.md"
+    assert row[-1] == c["verdict"], f"claim {c['id']}: verdict {row[-1]!r}, claims.csv {c['verdict']!r}"
+    assert f"(`{c['id']}`): {c['verdict']}" in report, f"claim {c['id']}: no sentence with its verdict"
+for c in claims:
+    if c["task"] == "task2":
+        assert f"`{c['id']}`" in report, f"claim {c['id']} not in REPORT.md"
+print(f"ok: {len(text)} text claims with their verdicts")
+r = subprocess.run([sys.executable, script, os.path.join(run_dir, "missing")], capture_output=True, text=True)
+assert r.returncode == 2 and "not a directory" in r.stderr, f"missing dir: exit {r.returncode}: {r.stderr}"
+]=])
+if(EXISTS /usr/bin/python3)
+  add_test(NAME report_tables
+           COMMAND sh -c "rm -rf '${CMAKE_CURRENT_BINARY_DIR}/report_fixture' && \
+'$<TARGET_FILE:rrtbench>' reproduce --plan '${PROJECT_SOURCE_DIR}/scenarios/experiments/paper.json' \
+--paper '${PROJECT_SOURCE_DIR}/results/paper' --tasks 2 --trials 1 --out '${CMAKE_CURRENT_BINARY_DIR}/report_fixture' >/dev/null && \
+/usr/bin/python3 '${CMAKE_CURRENT_BINARY_DIR}/report_tables_check.py' '${PROJECT_SOURCE_DIR}/scripts/make_report.py' \
+'${CMAKE_CURRENT_BINARY_DIR}/report_fixture'")
+else()
+  add_test(NAME report_tables COMMAND sh -c "echo 'skipped: no /usr/bin/python3'; exit 77")
+endif()
+set_tests_properties(report_tables PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)

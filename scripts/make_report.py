@@ -1,0 +1,266 @@
+#!/usr/bin/python3
+"""Writes RUN_DIR/REPORT.md from a `rrtbench reproduce` run directory.
+
+    make_report.py RUN_DIR [--figures-dir DIR] [--repo-root DIR]
+
+Reads manifest.json, table.csv, comparison.csv, claims.csv and (when present) collection.csv;
+embeds the figures found in the figures directory (default RUN_DIR/figures). Every table cell is
+copied verbatim from its CSV. Standard library only; the report is written atomically. Errors
+(missing or malformed input) exit 2 with a message.
+"""
+import argparse
+import csv
+import json
+import os
+import sys
+import tempfile
+
+SAMPLER_NAMES = {"uniform": "U-PDF", "goal-bias": "GB-PDF", "custom": "C-PDF", "custom-joint": "C*-PDF"}
+VERDICTS = ("holds", "does not hold", "inconclusive", "not run")
+VERDICT_LABELS = {"holds": "hold", "does not hold": "do not hold", "inconclusive": "inconclusive",
+                  "not run": "not run"}
+PHRASES = {"success_rate": ("a higher success rate", "a lower success rate"),
+           "tree_density": ("a higher tree density", "a lower tree density"),
+           "connectivity": ("a higher connectivity", "a lower connectivity"),
+           "path_vertices": ("more path vertices", "fewer path vertices"),
+           "path_m": ("a longer path (m)", "a shorter path (m)")}
+CLAIM_COLUMNS = ["id", "metric", "sampler_a", "direction", "sampler_b", "paper_a", "paper_b", "paper_agrees",
+                 "n_queries", "estimate", "ci_low", "ci_high", "verdict"]
+
+
+class ReportError(Exception):
+    pass
+
+
+def sampler_name(s):
+    return SAMPLER_NAMES.get(s, s)
+
+
+def read_csv(path, required):
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.reader(f))
+    except OSError as e:
+        raise ReportError(f"cannot read {path}: {e.strerror}")
+    if not rows:
+        raise ReportError(f"{path}: empty file")
+    header = rows[0]
+    missing = [c for c in required if c not in header]
+    if missing:
+        raise ReportError(f"{path}: missing column(s) {', '.join(missing)}")
+    for n, row in enumerate(rows[1:], start=2):
+        if len(row) != len(header):
+            raise ReportError(f"{path}:{n}: {len(row)} cells, the header has {len(header)}")
+    return header, rows[1:]
+
+
+def cell(text):
+    return text.replace("\\", "\\\\").replace("|", "\\|")
+
+
+def md_table(header, rows):
+    lines = ["| " + " | ".join(cell(h) for h in header) + " |",
+             "|" + "|".join("---" for _ in header) + "|"]
+    lines += ["| " + " | ".join(cell(c) for c in row) + " |" for row in rows]
+    return "\n".join(lines)
+
+
+def fmt(x, signed=False):
+    if abs(x) < 1e-9:
+        return "0.00"
+    if abs(x) < 0.005:  # would round to 0.00: two significant digits instead
+        return f"{x:+.2g}" if signed else f"{x:.2g}"
+    return f"{x:+.2f}" if signed else f"{x:.2f}"
+
+
+def claim_sentence(c):
+    """E.g. "C-PDF has a higher success rate than U-PDF: holds (+0.35 [0.18, 0.52])"."""
+    phrases = PHRASES.get(c["metric"], (f"a higher {c['metric']}", f"a lower {c['metric']}"))
+    relation = {">": phrases[0], "<": phrases[1]}.get(c["direction"], f"{c['metric']} {c['direction']}")
+    text = f"{sampler_name(c['sampler_a'])} has {relation} than {sampler_name(c['sampler_b'])}"
+    text += f" (`{c['id']}`): {c['verdict']}"
+    try:
+        text += f" ({fmt(float(c['estimate']), True)} [{fmt(float(c['ci_low']))}, {fmt(float(c['ci_high']))}])"
+    except ValueError:
+        pass
+    if c.get("paper_agrees") == "false":
+        text += (f"; the paper's own values ({c['paper_a']} against {c['paper_b']}) "
+                 "do not show this direction")
+    return text
+
+
+def verdict_summary(claims, label):
+    if not claims:
+        return f"{label}: none."
+    parts = []
+    for v in VERDICTS:
+        ids = [c["id"] for c in claims if c["verdict"] == v]
+        if ids:
+            parts.append(f"{VERDICT_LABELS[v]}: {len(ids)} ({', '.join('`' + i + '`' for i in ids)})")
+    other = [c["id"] for c in claims if c["verdict"] not in VERDICTS]
+    if other:
+        parts.append(f"other verdicts: {len(other)} ({', '.join('`' + i + '`' for i in other)})")
+    return f"{label} ({len(claims)}): " + "; ".join(parts) + "."
+
+
+def success_summary(comp):
+    rows = [r for r in comp if r["metric"] == "success_rate"]
+    if not rows:
+        return "No success rates from the paper to compare with."
+    inside, outside, missing = [], [], []
+    for r in rows:
+        if r["ours"] == "":
+            missing.append(sampler_name(r["sampler"]))
+            continue
+        try:
+            desc = (f"{sampler_name(r['sampler'])} (paper {r['paper']}, ours {fmt(float(r['ours']))} "
+                    f"[{fmt(float(r['ci_low']))}, {fmt(float(r['ci_high']))}])")
+        except ValueError:
+            desc = f"{sampler_name(r['sampler'])} (paper {r['paper']}, ours {r['ours']})"
+        (inside if r["paper_in_ci"] == "true" else outside).append(desc)
+    text = ""
+    if inside or outside:
+        text = "The paper's success rate lies within our 95% interval for "
+        text += (", ".join(inside) if inside else "no sampler")
+        text += "; outside it for " + (", ".join(outside) if outside else "no sampler") + "."
+    if missing:
+        text += (" " if text else "") + "Not run here: " + ", ".join(missing) + "."
+    return text
+
+
+def task_key(t):
+    digits = "".join(ch for ch in t if ch.isdigit())
+    return (int(digits) if digits else 0, t)
+
+
+def build(run_dir, figures_dir, repo_root):
+    try:
+        with open(os.path.join(run_dir, "manifest.json")) as f:
+            manifest = json.load(f)
+    except OSError as e:
+        raise ReportError(f"cannot read {os.path.join(run_dir, 'manifest.json')}: {e.strerror}")
+    except json.JSONDecodeError as e:
+        raise ReportError(f"{os.path.join(run_dir, 'manifest.json')}: not JSON: {e}")
+    if not isinstance(manifest, dict):
+        raise ReportError(f"{os.path.join(run_dir, 'manifest.json')}: not a JSON object")
+
+    t_header, t_rows = read_csv(os.path.join(run_dir, "table.csv"), ["task", "sampler"])
+    c_header, c_rows = read_csv(os.path.join(run_dir, "comparison.csv"),
+                                ["task", "sampler", "metric", "paper", "ours", "ci_low", "ci_high", "paper_in_ci"])
+    k_header, k_rows = read_csv(os.path.join(run_dir, "claims.csv"), CLAIM_COLUMNS + ["task", "description"])
+    comp = [dict(zip(c_header, r)) for r in c_rows]
+    claims = [dict(zip(k_header, r)) for r in k_rows]
+    t_task = t_header.index("task")
+    c_task = c_header.index("task")
+
+    tasks = sorted({r[t_task] for r in t_rows} | {r[c_task] for r in c_rows} | {c["task"] for c in claims},
+                   key=task_key)
+
+    config = manifest.get("config", {}) if isinstance(manifest.get("config"), dict) else {}
+    machine = manifest.get("machine", {}) if isinstance(manifest.get("machine"), dict) else {}
+    commit = str(manifest.get("git_commit", "unknown"))
+    if manifest.get("git_dirty"):
+        commit += " (with uncommitted changes)"
+    wall = manifest.get("wall_time_s")
+    wall_text = f"{wall:.1f} s" if isinstance(wall, (int, float)) else "unknown"
+    machine_text = ", ".join(f"{k} {v}" for k, v in machine.items()) or "unknown"
+
+    fidelity = os.path.relpath(os.path.join(repo_root, "docs", "FIDELITY.md"), run_dir).replace(os.sep, "/")
+    out = ["# rrtbench reproduction report", "",
+           "Generated by `scripts/make_report.py` from the CSV files of this run directory; "
+           "every table below is copied cell by cell from its CSV.", "",
+           f"- Commit: `{commit}`",
+           f"- Plan: `{config.get('plan', 'unknown')}`"
+           + (f" (hash `{config['plan_hash']}`)" if config.get("plan_hash") else ""),
+           f"- Trials per query: {config.get('trials', 'unknown')}; base seed: {config.get('base_seed', 'unknown')}",
+           f"- Runs: {manifest.get('runs', 'unknown')}; wall time: {wall_text}"
+           + (f" on {manifest['jobs']} job(s)" if manifest.get("jobs") else ""),
+           f"- Machine: {machine_text}",
+           f"- How each choice was made: [docs/FIDELITY.md]({fidelity})", ""]
+
+    for task in tasks:
+        n = "".join(ch for ch in task if ch.isdigit()) or task
+        out += [f"## Task {n}", ""]
+        figures = [(f"trees_task{n}.png", "Trees"), (f"growth_task{n}.png", "Tree growth"),
+                   (f"metrics_task{n}.png", "Metrics against the paper"),
+                   (f"distribution_task{n}.png", "Collected distribution")]
+        for name, caption in figures:
+            path = os.path.join(figures_dir, name)
+            if os.path.isfile(path):
+                rel = os.path.relpath(path, run_dir).replace(os.sep, "/")
+                out += [f"![{caption}, task {n}]({rel})", ""]
+
+        task_comp = [r for r in comp if r["task"] == task]
+        task_claims = [c for c in claims if c["task"] == task]
+        text_claims = [c for c in task_claims if not c["id"].startswith("H-")]
+        bold_claims = [c for c in task_claims if c["id"].startswith("H-")]
+
+        if not any(r[t_task] == task for r in t_rows):
+            out += ["Not run in this run directory; the tables below hold only the paper's values.", ""]
+        out += ["### Summary", "", success_summary(task_comp), "",
+                verdict_summary(text_claims, "The paper's text claims for this task"), "",
+                verdict_summary(bold_claims, "The table's bold cells for this task"), ""]
+        if text_claims:
+            out += ["Text claims:", ""] + [f"- {claim_sentence(c)}" for c in text_claims] + [""]
+
+        out += ["### table.csv", ""]
+        rows = [r for r in t_rows if r[t_task] == task]
+        out += [md_table(t_header, rows) if rows else "No rows.", ""]
+        out += ["### comparison.csv", ""]
+        rows = [r for r in c_rows if r[c_task] == task]
+        out += [md_table(c_header, rows) if rows else "No rows.", ""]
+        out += ["### Text claims (claims.csv)", ""]
+        if text_claims:
+            out += [md_table(CLAIM_COLUMNS, [[c[k] for k in CLAIM_COLUMNS] for c in text_claims]), ""]
+            descriptions = {}
+            for c in text_claims:
+                descriptions.setdefault(c["description"], []).append(c["id"])
+            out += ["Sources:", ""]
+            out += [f"- {', '.join('`' + i + '`' for i in ids)}: {d}" for d, ids in descriptions.items()] + [""]
+        else:
+            out += ["No text claims for this task.", ""]
+
+    collection = os.path.join(run_dir, "collection.csv")
+    out += ["## Collection (collection.csv)", ""]
+    if os.path.exists(collection):
+        header, rows = read_csv(collection, ["task"])
+        out += [md_table(header, rows), ""]
+    else:
+        out += ["No collection.csv in this run directory.", ""]
+    return "\n".join(out)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("run_dir")
+    p.add_argument("--figures-dir", help="default: RUN_DIR/figures")
+    p.add_argument("--repo-root", default=os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
+                   help="repository root, for the link to docs/FIDELITY.md (default: the script's parent directory)")
+    a = p.parse_args()
+    run_dir = os.path.abspath(a.run_dir)
+    if not os.path.isdir(run_dir):
+        print(f"make_report.py: {a.run_dir}: not a directory", file=sys.stderr)
+        return 2
+    figures_dir = os.path.abspath(a.figures_dir) if a.figures_dir else os.path.join(run_dir, "figures")
+    try:
+        text = build(run_dir, figures_dir, os.path.abspath(a.repo_root))
+    except ReportError as e:
+        print(f"make_report.py: {e}", file=sys.stderr)
+        return 2
+    target = os.path.join(run_dir, "REPORT.md")
+    fd, tmp = tempfile.mkstemp(dir=run_dir, prefix=".REPORT.md.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, target)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+    print(target)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

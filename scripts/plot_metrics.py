@@ -1,0 +1,150 @@
+#!/usr/bin/python3
+"""Plots a run's per-cell metrics against the paper: one PNG per task, five panels (tree density,
+connectivity, path vertices, path metres, success rate), each sampler a point with its 95%
+interval, the paper's value a red x beside it.
+
+    plot_metrics.py --table DIR/table.csv --paper results/paper --out-dir DIR/figures
+
+Writes OUT-DIR/metrics_taskN.png for every task in table.csv (atomically). The paper's values
+come from results/paper/table2.csv (tasks 1-3), table3.csv (task 4) and table4.csv (task 5);
+empty values (e.g. task 5 path metres) are skipped. Needs matplotlib (Debian python3-matplotlib).
+"""
+
+import argparse
+import csv
+import glob
+import os
+import sys
+import tempfile
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
+
+DPI = 150
+RUN = "#2c7bb6"
+PAPER = "#d7191c"
+METRICS = (("tree_density", "tree density (vertices)", "tree_density"),
+           ("connectivity", "connectivity", "connectivity"),
+           ("path_vertices", "path vertices", "path_vertices"),
+           ("path_m", "path length (m)", "path_m"),
+           ("success", "success rate", "success_rate"))
+
+
+def fail(msg):
+    sys.stderr.write(f"plot_metrics.py: {msg}\n")
+    sys.exit(2)
+
+
+def number(s):
+    try:
+        return float(s) if s not in (None, "") else None
+    except ValueError:
+        return None
+
+
+def read_table(path):
+    if not os.path.isfile(path):
+        fail(f"{path}: no such file")
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    need = {"task", "sampler", "success_rate", "success_ci_low", "success_ci_high"}
+    if not rows or not need <= set(rows[0]):
+        fail(f"{path}: not a rrtbench table.csv (needs columns {', '.join(sorted(need))})")
+    return rows
+
+
+def read_paper(paper_dir):
+    if not os.path.isdir(paper_dir):
+        fail(f"{paper_dir}: no such directory")
+    values = {}
+    for path in sorted(glob.glob(os.path.join(paper_dir, "table*.csv"))):
+        with open(path, newline="") as f:
+            for r in csv.DictReader(f):
+                if "task" in r and "sampler" in r:
+                    values[(str(r["task"]).removeprefix("task"), r["sampler"])] = r
+    if not values:
+        fail(f"{paper_dir}: no paper tables (table*.csv with task,sampler columns)")
+    return values
+
+
+def value_and_ci(row, key):
+    if key == "success":
+        v, lo, hi = (number(row.get(k)) for k in ("success_rate", "success_ci_low", "success_ci_high"))
+    else:
+        v, lo, hi = (number(row.get(k)) for k in (key, key + "_ci_low", key + "_ci_high"))
+    return v, lo, hi
+
+
+def save(fig, out):
+    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(out) + ".", suffix=".tmp",
+                               dir=os.path.dirname(os.path.abspath(out)))
+    os.close(fd)
+    try:
+        fig.savefig(tmp, dpi=DPI, format="png")
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, out)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+        raise
+
+
+def plot_task(task, rows, paper, out):
+    samplers = [r["sampler"] for r in rows]
+    fig, axes = plt.subplots(1, len(METRICS), figsize=(3.0 * len(METRICS), 3.4), dpi=DPI)
+    for ax, (key, label, paper_key) in zip(axes, METRICS):
+        xs = range(len(samplers))
+        any_paper = False
+        for i, r in enumerate(rows):
+            v, lo, hi = value_and_ci(r, key)
+            if v is not None:
+                err = [[v - lo], [hi - v]] if lo is not None and hi is not None else None
+                ax.errorbar([i - 0.1], [v], yerr=err, fmt="o", color=RUN, ms=5, capsize=3, lw=1.2)
+            pv = number(paper.get((task, r["sampler"]), {}).get(paper_key))
+            if pv is not None:
+                any_paper = True
+                ax.plot([i + 0.12], [pv], "x", color=PAPER, ms=7, mew=2)
+        ax.set_xticks(list(xs))
+        ax.set_xticklabels(samplers, rotation=30, ha="right", fontsize=8)
+        ax.set_xlim(-0.6, len(samplers) - 0.4)
+        ax.set_title(label, fontsize=9)
+        ax.tick_params(axis="y", labelsize=7)
+        ax.grid(axis="y", color="#dddddd", lw=0.6)
+        ax.set_axisbelow(True)
+        if key == "success":
+            ax.set_ylim(0.0, 1.02)
+        if not any_paper:
+            ax.text(0.5, 0.97, "no paper value", transform=ax.transAxes, ha="center", va="top",
+                    fontsize=7, color=PAPER)
+    runs = rows[0].get("runs", "?")
+    fig.suptitle(f"Task {task}: this run ({runs} runs per sampler, 95% intervals) vs. the paper", fontsize=11)
+    fig.legend(handles=[Line2D([], [], marker="o", color=RUN, label="this run (95% interval)"),
+                        Line2D([], [], marker="x", color=PAPER, ls="none", mew=2, label="paper")],
+               loc="upper right", fontsize=8, frameon=False)
+    fig.tight_layout(rect=(0, 0, 1, 0.92))
+    save(fig, out)
+    plt.close(fig)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--table", required=True, help="table.csv of a `rrtbench reproduce` run")
+    p.add_argument("--paper", required=True, help="directory of the paper's tables (results/paper)")
+    p.add_argument("--out-dir", required=True, help="directory for metrics_taskN.png (created)")
+    a = p.parse_args()
+    rows = read_table(a.table)
+    paper = read_paper(a.paper)
+    os.makedirs(a.out_dir, exist_ok=True)
+    tasks = list(dict.fromkeys(r["task"] for r in rows))
+    for t in tasks:
+        n = t.removeprefix("task")
+        out = os.path.join(a.out_dir, f"metrics_task{n}.png")
+        plot_task(n, [r for r in rows if r["task"] == t], paper, out)
+        print(f"wrote {out}")
+
+
+if __name__ == "__main__":
+    main()
