@@ -312,10 +312,22 @@ int reproduce_command(const std::vector<std::string>& argv) {
                                                     std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." +
                                                     std::to_string(NLOHMANN_JSON_VERSION_PATCH)},
                               {"compiler", __VERSION__}};
+  // Wall time adds up over the invocations that made these results (a resumed run has several;
+  // a rerun of a finished one adds only its own few milliseconds).
+  double earlier_wall = 0.0;
+  if (same_config) {
+    std::ifstream in(out / "manifest.json");
+    const Json previous_manifest = Json::parse(in, nullptr, /*allow_exceptions=*/false);
+    if (previous_manifest.is_object() && previous_manifest.contains("wall_time_s") &&
+        previous_manifest["wall_time_s"].is_number())
+      earlier_wall = previous_manifest["wall_time_s"].get<double>();
+  }
+  const double total_wall = earlier_wall + wall;
   manifest["runs"] = rows.size();
   manifest["runs_this_invocation"] = pending.size();
-  manifest["wall_time_s"] = wall;
-  manifest["runs_per_s"] = wall > 0 ? static_cast<double>(pending.size()) / wall : 0.0;
+  manifest["wall_time_s"] = total_wall;
+  manifest["wall_time_this_invocation_s"] = wall;
+  manifest["runs_per_s"] = total_wall > 0 ? static_cast<double>(rows.size()) / total_wall : 0.0;
   manifest["planner_time_s"] = run_seconds;
   write_file_atomically((out / "manifest.json").string(), manifest.dump(2) + "\n");
   fs::remove(journal_file);
