@@ -9,11 +9,11 @@ check:  check_baseline.py check BASELINE_DIR RUN_DIR
 make:   check_baseline.py make BASELINE_DIR RUN_DIR
         Writes BASELINE_DIR/quick.csv and BASELINE_DIR/quick.sha256 from a run (`make baseline`).
 """
+from atomic_write import write_atomically
 import csv
 import hashlib
 import os
 import sys
-import tempfile
 
 
 def runs_hash(run_dir):
@@ -39,11 +39,8 @@ def read_table(run_dir):
     return out
 
 
-def write_atomically(path, text):
-    fd, tmp = tempfile.mkstemp(dir=os.path.dirname(os.path.abspath(path)), prefix=".baseline.")
-    with os.fdopen(fd, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)
+def write_text(path, text):
+    write_atomically(path, lambda f: f.write(text), binary=False)
 
 
 def make(baseline_dir, run_dir):
@@ -52,8 +49,8 @@ def make(baseline_dir, run_dir):
     for (task, sampler), c in table.items():
         lines.append(f"{task},{sampler},{c['runs']},{c['successes']},{c['rate']:.6g},{c['low']:.6g},{c['high']:.6g}")
     os.makedirs(baseline_dir, exist_ok=True)
-    write_atomically(os.path.join(baseline_dir, "quick.csv"), "\n".join(lines) + "\n")
-    write_atomically(os.path.join(baseline_dir, "quick.sha256"), runs_hash(run_dir) + "\n")
+    write_text(os.path.join(baseline_dir, "quick.csv"), "\n".join(lines) + "\n")
+    write_text(os.path.join(baseline_dir, "quick.sha256"), runs_hash(run_dir) + "\n")
     print(f"baseline written to {baseline_dir}: {len(table)} cells")
 
 

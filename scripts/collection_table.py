@@ -4,11 +4,11 @@ interval) and m per task, from the distribution files `rrtbench collect` wrote.
 
 usage: collection_table.py PAPER_TABLE1.csv OUT.csv DIST.json...
 """
+from atomic_write import write_atomically
 import csv
 import json
 import os
 import sys
-import tempfile
 
 
 def main(argv):
@@ -44,17 +44,12 @@ def main(argv):
             "paper_m": p["m"],
         })
     rows.sort(key=lambda r: r["task"])
-    directory = os.path.dirname(os.path.abspath(out_file))
-    fd, tmp = tempfile.mkstemp(dir=directory, prefix=".collection.", suffix=".csv")
-    try:
-        with os.fdopen(fd, "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=list(rows[0].keys()), lineterminator="\n")
-            w.writeheader()
-            w.writerows(rows)
-        os.replace(tmp, out_file)
-    except BaseException:
-        os.unlink(tmp)
-        raise
+    def write(f):
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()), lineterminator="\n")
+        w.writeheader()
+        w.writerows(rows)
+
+    write_atomically(out_file, write, binary=False)
 
 
 if __name__ == "__main__":

@@ -8,12 +8,12 @@ embeds the figures found in the figures directory (default RUN_DIR/figures). Eve
 copied verbatim from its CSV. Standard library only; the report is written atomically. Errors
 (missing or malformed input) exit 2 with a message.
 """
+from atomic_write import write_atomically
 import argparse
 import csv
 import json
 import os
 import sys
-import tempfile
 
 SAMPLER_NAMES = {"uniform": "U-PDF", "goal-bias": "GB-PDF", "custom": "C-PDF", "custom-joint": "C*-PDF"}
 VERDICTS = ("holds", "does not hold", "inconclusive", "not run")
@@ -248,16 +248,7 @@ def main():
         print(f"make_report.py: {e}", file=sys.stderr)
         return 2
     target = os.path.join(run_dir, "REPORT.md")
-    fd, tmp = tempfile.mkstemp(dir=run_dir, prefix=".REPORT.md.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, target)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    write_atomically(target, lambda f: f.write(text), binary=False)
     print(target)
     return 0
 

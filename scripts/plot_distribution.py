@@ -18,13 +18,13 @@ runs it with /usr/bin/python3). OUT.png is written atomically. Exit status 2 for
 or malformed distribution file or a scenario that does not match it.
 """
 
+from atomic_write import save_png
 import argparse
 import json
 import math
 import os
 import subprocess
 import sys
-import tempfile
 
 import matplotlib
 
@@ -490,19 +490,8 @@ def render(d, out, desc, dist_path, scenario_path, joint):
     fig.text(0.5, 0.15 / fig_h, caption, fontsize=SMALL, ha="center", va="bottom", color="#444444",
              linespacing=1.5)
 
-    out_dir = os.path.dirname(os.path.abspath(out))
-    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(out) + ".", suffix=".tmp", dir=out_dir)
     try:
-        with os.fdopen(fd, "wb") as f:
-            fig.savefig(f, format="png", dpi=DPI)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, out)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
-        raise
+        save_png(fig, out, DPI)
     finally:
         plt.close(fig)
 

@@ -10,12 +10,12 @@ come from results/paper/table2.csv (tasks 1-3), table3.csv (task 4) and table4.c
 empty values (e.g. task 5 path metres) are skipped. Needs matplotlib (Debian python3-matplotlib).
 """
 
+from atomic_write import save_png
 import argparse
 import csv
 import glob
 import os
 import sys
-import tempfile
 
 import matplotlib
 
@@ -79,17 +79,7 @@ def value_and_ci(row, key):
 
 
 def save(fig, out):
-    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(out) + ".", suffix=".tmp",
-                               dir=os.path.dirname(os.path.abspath(out)))
-    os.close(fd)
-    try:
-        fig.savefig(tmp, dpi=DPI, format="png")
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, out)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.remove(tmp)
-        raise
+    save_png(fig, out, DPI)
 
 
 def plot_task(task, rows, paper, out):

@@ -14,6 +14,7 @@ solution path is bold. Needs matplotlib and numpy (Debian python3-matplotlib, py
 OUT.png is written atomically.
 """
 
+from atomic_write import save_png
 import argparse
 import csv
 import json
@@ -199,16 +200,7 @@ def save(fig, out):
     out_dir = os.path.dirname(os.path.abspath(out))
     if not os.path.isdir(out_dir):
         fail(f"{out_dir}: no such directory")
-    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(out) + ".", suffix=".tmp", dir=out_dir)
-    os.close(fd)
-    try:
-        fig.savefig(tmp, dpi=DPI, format="png")
-        os.chmod(tmp, 0o644)  # mkstemp makes it 0600
-        os.replace(tmp, out)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.remove(tmp)
-        raise
+    save_png(fig, out, DPI)
 
 
 def main():

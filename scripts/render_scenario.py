@@ -10,6 +10,7 @@ semantics of its own. Needs matplotlib and numpy (Debian: python3-matplotlib, py
 `make pictures` runs it with /usr/bin/python3). OUT.png is written atomically.
 """
 
+from atomic_write import save_png
 import argparse
 import json
 import math
@@ -17,7 +18,6 @@ import os
 import re
 import subprocess
 import sys
-import tempfile
 import textwrap
 
 import matplotlib
@@ -304,19 +304,8 @@ def render(d, out):
     fig.text(0.5, (fig_h - 0.15) / fig_h, title, fontsize=13, weight="bold", ha="center", va="top")
     fig.text(0.5, 0.15 / fig_h, caption, fontsize=FONT, ha="center", va="bottom")
 
-    out_dir = os.path.dirname(os.path.abspath(out))
-    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(out) + ".", suffix=".tmp", dir=out_dir)
     try:
-        with os.fdopen(fd, "wb") as f:
-            fig.savefig(f, format="png", dpi=DPI)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, out)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
-        raise
+        save_png(fig, out, DPI)
     finally:
         plt.close(fig)
 

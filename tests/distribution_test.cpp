@@ -23,6 +23,7 @@
 
 #include <unistd.h>
 
+#include "test_support.h"
 #include "core/distribution.h"
 #include "core/samplers/custom_joint_sampler.h"
 #include "core/samplers/custom_sampler.h"
@@ -87,16 +88,7 @@ double chi_square_two_sample(const std::vector<std::uint64_t>& a, const std::vec
   return chi2;
 }
 
-// Task 1's state space (1.8 x 1.125 m world, heading in [-pi, pi]).
-StateSpace car_space() {
-  StateSpace s;
-  s.dim = 3;
-  s.names = {"x_m", "y_m", "theta_rad"};
-  s.is_angle = {false, false, true};
-  s.lower = {0.0, 0.0, -std::numbers::pi};
-  s.upper = {1.8, 1.125, std::numbers::pi};
-  return s;
-}
+StateSpace car_space() { return testing::task1_space(); }
 
 // Task 5's 6-D state space.
 StateSpace bicycle_space() {

@@ -9,15 +9,7 @@
 namespace rrtbench {
 namespace {
 
-StateSpace task_space() {
-  StateSpace s;
-  s.dim = 3;
-  s.names = {"x_m", "y_m", "theta_rad"};
-  s.is_angle = {false, false, true};
-  s.lower = {0.0, 0.0, -std::numbers::pi};
-  s.upper = {1.8, 1.125, std::numbers::pi};
-  return s;
-}
+StateSpace task_space() { return testing::task1_space(); }
 
 Metric kinematic(double w1, double w2) {
   return builtin_metrics().at("kinematic").build({{"position_weight", w1}, {"heading_weight", w2}},

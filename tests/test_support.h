@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <numbers>
 #include <string>
 
 #include "core/scenario.h"
@@ -20,6 +21,17 @@ inline Scenario load_or_die(const std::string& relative) {
   for (const auto& d : load.diagnostics) errors += d.str() + "\n";
   if (!load.scenario) throw std::runtime_error("cannot load " + relative + ":\n" + errors);
   return *load.scenario;
+}
+
+/// Tasks 1-3's state space: (x, y, theta) in [0, 1.8] x [0, 1.125] x [-pi, pi].
+inline StateSpace task1_space() {
+  StateSpace s;
+  s.dim = 3;
+  s.names = {"x_m", "y_m", "theta_rad"};
+  s.is_angle = {false, false, true};
+  s.lower = {0.0, 0.0, -std::numbers::pi};
+  s.upper = {1.8, 1.125, std::numbers::pi};
+  return s;
 }
 
 /// FNV-1a over the bytes of every vertex's state, parent, input and sample.
