@@ -1,6 +1,5 @@
 // The rrtbench executable as a researcher calls it: records, replay, errors, tree output.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -9,28 +8,13 @@
 #include <regex>
 #include <string>
 
+#include "shell_run.h"
+
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
+using CliRun = rrtbench::testing::ShellRun;
 
-CliRun run(const std::string& args) {
-  const std::string err_file = std::filesystem::temp_directory_path() / ("rrtbench_cli_err_" + std::to_string(::getpid()));
-  const std::string cmd = std::string(RRTBENCH_EXE) + " " + args + " 2>" + err_file;
-  CliRun r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
-  const int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  std::ifstream e(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(e), {});
-  std::filesystem::remove(err_file);
-  return r;
-}
+CliRun run(const std::string& args) { return rrtbench::testing::run_rrtbench(args); }
 
 const std::string kTask1 = std::string(RRTBENCH_SOURCE_DIR) + "/scenarios/task1.json";
 

@@ -1,6 +1,5 @@
 // rrtbench describe: the JSON a picture is drawn from, checked against the core it comes from.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -9,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "shell_run.h"
 #include "test_support.h"
 
 namespace {
@@ -17,27 +17,9 @@ using nlohmann::json;
 using rrtbench::testing::load_or_die;
 using rrtbench::testing::source_path;
 
-struct CliRun {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
+using CliRun = rrtbench::testing::ShellRun;
 
-CliRun run(const std::string& args) {
-  const std::string err_file =
-      std::filesystem::temp_directory_path() / ("rrtbench_describe_err_" + std::to_string(::getpid()));
-  const std::string cmd = std::string(RRTBENCH_EXE) + " " + args + " 2>" + err_file;
-  CliRun r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
-  const int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  std::ifstream e(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(e), {});
-  std::filesystem::remove(err_file);
-  return r;
-}
+CliRun run(const std::string& args) { return rrtbench::testing::run_rrtbench(args); }
 
 // Corners as [[x, y], ...] equal the core's, exactly (the JSON numbers round-trip).
 void expect_corners(const json& j, const std::vector<rrtbench::Vec2>& corners, const std::string& what) {

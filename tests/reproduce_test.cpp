@@ -1,13 +1,14 @@
 // `rrtbench reproduce` as CI and a cluster use it: thread-count independence, resume after an
 // interruption, replay of single rows, shards merged by `rrtbench table`, bad plans.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+
+#include "shell_run.h"
 
 namespace {
 
@@ -16,24 +17,9 @@ namespace fs = std::filesystem;
 const std::string kExe = RRTBENCH_EXE;
 const std::string kSource = RRTBENCH_SOURCE_DIR;
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
+using Result = rrtbench::testing::ShellRun;
 
-Result sh(const std::string& cmd) {
-  const std::string err_file = (fs::temp_directory_path() / ("rrtbench_rep_err_" + std::to_string(::getpid()))).string();
-  Result r;
-  FILE* p = ::popen((cmd + " 2>" + err_file).c_str(), "r");
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
-  const int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  std::ifstream e(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(e), {});
-  fs::remove(err_file);
-  return r;
-}
+Result sh(const std::string& cmd) { return rrtbench::testing::run_shell(cmd); }
 
 std::string read(const fs::path& p) {
   std::ifstream in(p);

@@ -1,9 +1,9 @@
 // The aggregation of runs into the paper's tables (runner/tables.h) and `rrtbench table`, on
 // hand-built runs with answers worked out by hand.
+#include "shell_run.h"
 #include "runner/tables.h"
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -137,24 +137,9 @@ std::string write_runs(const fs::path& dir, std::vector<RunRow> rows, bool sorte
   return csv;
 }
 
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
+using CliRun = rrtbench::testing::ShellRun;
 
-CliRun run_exe(const std::string& args) {
-  const std::string err_file = (fs::temp_directory_path() / ("rrtbench_tables_err_" + std::to_string(::getpid()))).string();
-  const std::string cmd = std::string(RRTBENCH_EXE) + " " + args + " 2>" + err_file;
-  CliRun r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
-  const int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  r.err = read_text(err_file);
-  fs::remove(err_file);
-  return r;
-}
+CliRun run_exe(const std::string& args) { return rrtbench::testing::run_rrtbench(args); }
 
 // ---- table.csv --------------------------------------------------------------------------------
 
