@@ -7,11 +7,13 @@ add_library(rrtbench_cli STATIC
   experiment_plan.cpp
   describe_command.cpp
   plan_command.cpp
+  plan_request.cpp
   reproduce_command.cpp
   runs_csv.cpp
   sampler_choice.cpp
   table_command.cpp
   tables.cpp
+  tree_csv.cpp
   validate_command.cpp
 )
 target_link_libraries(rrtbench_cli PUBLIC rrtbench_core Threads::Threads)

@@ -1,0 +1,25 @@
+#include "runner/tree_csv.h"
+
+#include <sstream>
+
+namespace rrtbench::cli {
+
+std::string tree_csv(const Tree& tree, const StateSpace& space, const std::vector<int>& path) {
+  std::vector<bool> on_path(static_cast<std::size_t>(tree.size()), false);
+  for (int v : path) on_path[v] = true;
+  std::ostringstream out;
+  out.precision(17);
+  out << "id,parent,input,on_path";
+  for (const auto& n : space.names) out << "," << n;
+  for (const auto& n : space.names) out << ",sample_" << n;
+  out << "\n";
+  for (int v = 0; v < tree.size(); ++v) {
+    out << v << "," << tree.parent[v] << "," << tree.input[v] << "," << (on_path[v] ? 1 : 0);
+    for (int i = 0; i < space.dim; ++i) out << "," << tree.state[v][i];
+    for (int i = 0; i < space.dim; ++i) out << "," << tree.sample[v][i];
+    out << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace rrtbench::cli
