@@ -11,6 +11,7 @@ endif()
 option(RRTBENCH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(RRTBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RRTBENCH_BUILD_BENCH "Build the Google Benchmark suite" ON)
+option(RRTBENCH_OMPL "Build rrtbench-ompl (OMPL's control::RRT on our scenarios) when OMPL is installed" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(RRTBENCH_SANITIZE)
@@ -25,6 +26,30 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(runner)
+
+# OMPL is an optional peer (scripts/install-deps.sh --with-ompl). Debian's omplConfig.cmake
+# lists Boost libraries by absolute path without checking them, so a missing Boost -dev package
+# would only show at link time: check them here.
+if(RRTBENCH_OMPL)
+  find_package(ompl QUIET)
+  set(rrtbench_ompl_missing "")
+  if(NOT OMPL_FOUND)
+    set(rrtbench_ompl_missing "OMPL (libompl-dev)")
+  else()
+    foreach(lib IN LISTS OMPL_LIBRARIES)
+      if(IS_ABSOLUTE "${lib}" AND NOT EXISTS "${lib}")
+        list(APPEND rrtbench_ompl_missing "${lib}")
+      endif()
+    endforeach()
+  endif()
+  if(rrtbench_ompl_missing STREQUAL "")
+    add_subdirectory(ompl_bridge)
+  else()
+    # NOTICE goes to stderr, so `make` shows it although it hides cmake's other output.
+    message(NOTICE "rrtbench-ompl is not built: missing ${rrtbench_ompl_missing}; "
+                   "scripts/install-deps.sh --with-ompl installs it")
+  endif()
+endif()
 
 if(RRTBENCH_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)

@@ -11,6 +11,8 @@ OrderedJson record_to_json(const RunRecord& r, const StateSpace& space) {
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(r.scenario_hash));
   const PlanResult& p = r.result;
   OrderedJson j;
+  if (!r.planner.empty()) j["planner"] = r.planner;
+  if (!r.sampling.empty()) j["sampling"] = r.sampling;
   j["scenario"] = r.scenario;
   j["scenario_hash"] = hash;
   j["sampler"] = r.sampler;
@@ -24,7 +26,7 @@ OrderedJson record_to_json(const RunRecord& r, const StateSpace& space) {
   if (r.trial >= 0) j["trial"] = r.trial;
   j["start"] = state_to_json(space, r.start);
   j["goal"] = state_to_json(space, r.goal);
-  j["success_rule"] = kSuccessRule;
+  j["success_rule"] = r.success_rule;
   j["success"] = p.success;
   j["iterations"] = p.iterations;
   j["tree_vertices"] = p.tree_vertices;

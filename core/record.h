@@ -12,6 +12,9 @@ namespace rrtbench {
 inline constexpr const char* kSuccessRule = "msl_nearest_vertex";
 
 struct RunRecord {
+  std::string planner;   // empty for rrtbench's own; a peer planner names itself (rrtbench-ompl)
+  std::string sampling;  // a peer planner's source of x_rand; empty for rrtbench's own
+  std::string success_rule = kSuccessRule;
   std::string scenario;
   std::uint64_t scenario_hash = 0;
   std::string sampler;

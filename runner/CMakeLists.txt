@@ -4,10 +4,12 @@ add_library(rrtbench_cli STATIC
   batch_command.cpp
   collect_command.cpp
   collection.cpp
+  command_table.cpp
   experiment_plan.cpp
   describe_command.cpp
   plan_command.cpp
   plan_request.cpp
+  provenance.cpp
   reproduce_command.cpp
   runs_csv.cpp
   sampler_choice.cpp

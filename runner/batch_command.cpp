@@ -59,7 +59,10 @@ int batch_command(const std::vector<std::string>& argv) {
     Rrt& rrt = *planners[worker];
     rrt.set_start(starts[query]);
     Rng rng(seed);
-    records[index] = RunRecord{.scenario = scenario.name,
+    records[index] = RunRecord{.planner = {},
+                               .sampling = {},
+                               .success_rule = kSuccessRule,
+                               .scenario = scenario.name,
                                .scenario_hash = scenario.content_hash,
                                .sampler = {},  // set by annotate() below
                                .distribution = {},

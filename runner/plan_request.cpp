@@ -36,7 +36,10 @@ PlanRequest::PlanRequest(const Args& args) : scenario_(load_scenario_or_throw(ar
 }
 
 RunRecord PlanRequest::record(const PlanResult& result) const {
-  RunRecord record{.scenario = scenario_.name,
+  RunRecord record{.planner = {},
+                   .sampling = {},
+                   .success_rule = kSuccessRule,
+                   .scenario = scenario_.name,
                    .scenario_hash = scenario_.content_hash,
                    .sampler = {},  // set by annotate() below, with the distribution options
                    .distribution = {},

@@ -4,7 +4,6 @@
 // is interrupted (Ctrl-C, kill) resumes where it stopped; the outputs (runs.csv and the tables)
 // are written whole at the end, in a fixed order, so they do not depend on threads, shards or
 // interruptions.
-#include <sys/utsname.h>
 #include <unistd.h>
 
 #include <box2d/b2_settings.h>
@@ -27,6 +26,7 @@
 #include "runner/experiment_plan.h"
 #include "runner/parallel.h"
 #include "runner/progress.h"
+#include "runner/provenance.h"
 #include "runner/runs_csv.h"
 #include "runner/tables.h"
 
@@ -41,34 +41,6 @@ struct RunKey {
 
 std::string key_of(const std::string& task, const std::string& sampler, int query, int trial) {
   return task + "/" + sampler + "/" + std::to_string(query) + "/" + std::to_string(trial);
-}
-
-std::string command_output(const std::string& cmd) {
-  std::string out;
-  if (FILE* p = ::popen(cmd.c_str(), "r")) {
-    char buf[256];
-    while (std::fgets(buf, sizeof buf, p)) out += buf;
-    ::pclose(p);
-  }
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  return out;
-}
-
-OrderedJson machine_json() {
-  OrderedJson m;
-  struct utsname u {};
-  if (::uname(&u) == 0) {
-    m["system"] = std::string(u.sysname) + " " + u.release + " " + u.machine;
-    m["host"] = u.nodename;
-  }
-  m["hardware_threads"] = default_jobs();
-  std::ifstream cpu("/proc/cpuinfo");
-  for (std::string line; std::getline(cpu, line);)
-    if (line.rfind("model name", 0) == 0) {
-      m["cpu"] = line.substr(line.find(':') + 2);
-      break;
-    }
-  return m;
 }
 
 std::vector<int> parse_task_list(const std::string& text) {
@@ -301,8 +273,8 @@ int reproduce_command(const std::vector<std::string>& argv) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   OrderedJson manifest;
   manifest["rrtbench"] = "reproduce";
-  manifest["git_commit"] = command_output("git -C '" RRTBENCH_SOURCE_DIR "' rev-parse HEAD 2>/dev/null");
-  manifest["git_dirty"] = !command_output("git -C '" RRTBENCH_SOURCE_DIR "' status --porcelain 2>/dev/null").empty();
+  manifest["git_commit"] = git_commit();
+  manifest["git_dirty"] = git_dirty();
   manifest["config"] = config;
   manifest["machine"] = machine_json();
   manifest["jobs"] = jobs;

@@ -1,0 +1,124 @@
+#include "ompl_bridge/ompl_planner.h"
+
+#include <chrono>
+#include <cmath>
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/control/PathControl.h>
+#include <ompl/control/SpaceInformation.h>
+#include <ompl/control/planners/rrt/RRT.h>
+#include <ompl/control/spaces/DiscreteControlSpace.h>
+
+#include "ompl_bridge/model_propagator.h"
+#include "ompl_bridge/state_samplers.h"
+#include "ompl_bridge/state_space.h"
+#include "ompl_bridge/world_validity_checker.h"
+
+namespace rrtbench::omplbridge {
+
+/// control::RRT with its goal-biasing RNG seeded per run.
+class SeededRrt final : public oc::RRT {
+ public:
+  using RRT::RRT;
+  void seed(std::uint32_t s) { rng_.setLocalSeed(s); }
+};
+
+OmplPlanner::OmplPlanner(const Problem& problem, const OmplOptions& options)
+    : problem_(problem), options_(options) {
+  const int inputs = problem.model->input_count();
+  auto space = std::make_shared<ScenarioStateSpace>(*problem_.space, *problem_.metric);
+  space->setStateSamplerAllocator([this](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+    if (sampler_) return std::make_shared<RrtbenchStateSampler>(s, *sampler_, *rng_);
+    return std::make_shared<SeededUniformSampler>(s, uniform_seed_);
+  });
+  auto controls = std::make_shared<oc::DiscreteControlSpace>(space, 0, inputs - 1);
+  si_ = std::make_shared<oc::SpaceInformation>(space, controls);
+  si_->setStatePropagator(std::make_shared<ModelPropagator>(si_.get(), *problem_.model, options.step_s));
+  si_->setStateValidityChecker(std::make_shared<WorldValidityChecker>(si_.get(), problem_));
+  si_->setPropagationStepSize(options.step_s);
+  si_->setMinMaxControlDuration(1, 1);
+  TreeLog* log = options.record_tree ? &log_ : nullptr;
+  si_->setDirectedControlSamplerAllocator([this, inputs, log](const oc::SpaceInformation* si) {
+    return std::make_shared<MslSelectInput>(si, inputs, &counters_, log);
+  });
+  si_->setup();
+  if (options.record_tree) log_.reserve(problem.max_iterations);
+
+  pdef_ = std::make_shared<ob::ProblemDefinition>(si_);
+  goal_ = std::make_shared<ToleranceGoal>(si_, problem_, options.rule, log);
+  pdef_->setGoal(goal_);
+  planner_ = std::make_shared<SeededRrt>(si_);
+  planner_->setProblemDefinition(pdef_);
+  planner_->setup();
+}
+
+OmplPlanner::~OmplPlanner() = default;
+
+PlanResult OmplPlanner::plan(std::uint64_t seed, double goal_bias) {
+  std::uint64_t x = seed;
+  const auto planner_seed = static_cast<std::uint32_t>(splitmix64(x));
+  uniform_seed_ = static_cast<std::uint32_t>(splitmix64(x));
+  sampler_ = nullptr;
+  rng_ = nullptr;
+  planner_->setGoalBias(goal_bias);
+  planner_->clear();  // drops the last tree and the samplers, which solve() allocates anew
+  planner_->seed(planner_seed);
+  return solve();
+}
+
+PlanResult OmplPlanner::plan(Sampler& sampler, Rng& rng) {
+  sampler_ = &sampler;
+  rng_ = &rng;
+  planner_->setGoalBias(0.0);  // an rrtbench sampler does its own goal biasing
+  planner_->clear();
+  PlanResult r = solve();
+  sampler_ = nullptr;
+  rng_ = nullptr;
+  return r;
+}
+
+PlanResult OmplPlanner::solve() {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int dim = problem_.space->dim;
+  counters_ = {};
+  log_.clear();
+  pdef_->clearStartStates();
+  pdef_->clearSolutionPaths();
+  ob::ScopedState<> start(si_);
+  from_state(problem_.start, start.get(), dim);
+  pdef_->addStartState(start);
+  goal_->reset(problem_.start);
+  // MSL tests the start before the first iteration; control::RRT never asks about the root.
+  if (!goal_->solved()) {
+    const int budget = problem_.max_iterations;
+    planner_->solve(ob::PlannerTerminationCondition([this, budget] { return counters_.iterations >= budget; }));
+  }
+
+  PlanResult r;
+  r.success = goal_->solved();
+  r.iterations = static_cast<int>(counters_.iterations);
+  r.added_vertices = static_cast<int>(counters_.extensions);
+  r.tree_vertices = r.added_vertices + 1;
+  r.connectivity = r.iterations > 0 ? static_cast<double>(r.added_vertices) / r.iterations : 0.0;
+  r.goal_vertex = goal_->goal_vertex();
+  r.goal_distance = goal_->goal_distance();
+  r.collision_checks = counters_.collision_checks;
+  if (r.success && r.iterations > 0) {
+    const auto& states = pdef_->getSolutionPath()->as<oc::PathControl>()->getStates();
+    r.path_vertices = static_cast<int>(states.size());
+    for (std::size_t i = 1; i < states.size(); ++i) {
+      const State a = to_state(states[i - 1], dim), b = to_state(states[i], dim);
+      r.path_length_m += std::hypot(b[0] - a[0], b[1] - a[1]);
+    }
+  } else if (r.success) {
+    r.path_vertices = 1;  // the start is the goal
+  }
+  r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (options_.record_tree) {
+    tree_ = log_.tree(problem_.start, [dim](const ob::State* s) { return to_state(s, dim); });
+    if (r.success) r.path = tree_.path_to(r.goal_vertex);
+  }
+  return r;
+}
+
+}  // namespace rrtbench::omplbridge

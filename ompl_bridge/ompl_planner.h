@@ -1,0 +1,71 @@
+#pragma once
+// rrtbench's problem planned by OMPL's control::RRT (OMPL 1.5): the scenario's state space and
+// metric, a discrete control space of the model's inputs, the model as state propagator, the
+// world as validity checker, MSL's SelectInput as directed control sampler, OMPL's default
+// nearest-neighbour structure (GNAT for a metric space), and the scenario's goal test.
+#include <cstdint>
+#include <memory>
+
+#include "core/random.h"
+#include "core/rrt.h"
+#include "core/samplers/sampler.h"
+#include "core/tree.h"
+#include "ompl_bridge/msl_select_input.h"
+#include "ompl_bridge/tolerance_goal.h"
+
+namespace ompl::base {
+class ProblemDefinition;
+}
+namespace ompl::control {
+class SpaceInformation;
+}
+
+namespace rrtbench::omplbridge {
+
+class SeededRrt;
+
+struct OmplOptions {
+  double step_s = 1.0;         // the scenario's planner step
+  SuccessRule rule = SuccessRule::kMslNearestVertex;
+  bool record_tree = false;    // keep what tree() needs (costs a little time per extension)
+};
+
+class OmplPlanner {
+ public:
+  /// All objects `problem` refers to must outlive the planner.
+  OmplPlanner(const Problem& problem, const OmplOptions& options);
+  ~OmplPlanner();
+  OmplPlanner(const OmplPlanner&) = delete;
+  OmplPlanner& operator=(const OmplPlanner&) = delete;
+
+  void set_start(const State& start) { problem_.start = start; }
+
+  /// OMPL's sampling: its uniform sampler and, with probability goal_bias, the goal (control::RRT's
+  /// goal biasing), on RNGs seeded from `seed`. Deterministic in (problem, goal_bias, seed).
+  PlanResult plan(std::uint64_t seed, double goal_bias);
+  /// rrtbench's sampling: every x_rand drawn by `sampler` from `rng`, as rrtbench's Rrt::plan.
+  PlanResult plan(Sampler& sampler, Rng& rng);
+
+  /// The last run's tree in rrtbench's numbering; only with options.record_tree.
+  const Tree& tree() const { return tree_; }
+
+ private:
+  PlanResult solve();
+
+  Problem problem_;
+  OmplOptions options_;
+  LoopCounters counters_;
+  TreeLog log_;
+  Tree tree_;
+  // What the state sampler allocator hands control::RRT for the next solve.
+  Sampler* sampler_ = nullptr;
+  Rng* rng_ = nullptr;
+  std::uint32_t uniform_seed_ = 0;
+
+  std::shared_ptr<ompl::control::SpaceInformation> si_;
+  std::shared_ptr<ompl::base::ProblemDefinition> pdef_;
+  std::shared_ptr<ToleranceGoal> goal_;
+  std::shared_ptr<SeededRrt> planner_;
+};
+
+}  // namespace rrtbench::omplbridge
