@@ -5,6 +5,7 @@ add_library(rrtbench_ompl STATIC
   msl_select_input.cpp
   ompl_planner.cpp
   plan_command.cpp
+  space_information.cpp
   tolerance_goal.cpp
 )
 # SYSTEM: OMPL's and Boost's headers are not ours to keep warning-free.

@@ -7,12 +7,10 @@
 #include <ompl/control/PathControl.h>
 #include <ompl/control/SpaceInformation.h>
 #include <ompl/control/planners/rrt/RRT.h>
-#include <ompl/control/spaces/DiscreteControlSpace.h>
 
-#include "ompl_bridge/model_propagator.h"
+#include "ompl_bridge/space_information.h"
 #include "ompl_bridge/state_samplers.h"
 #include "ompl_bridge/state_space.h"
-#include "ompl_bridge/world_validity_checker.h"
 
 namespace rrtbench::omplbridge {
 
@@ -26,22 +24,15 @@ class SeededRrt final : public oc::RRT {
 OmplPlanner::OmplPlanner(const Problem& problem, const OmplOptions& options)
     : problem_(problem), options_(options) {
   const int inputs = problem.model->input_count();
-  auto space = std::make_shared<ScenarioStateSpace>(*problem_.space, *problem_.metric);
-  space->setStateSamplerAllocator([this](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+  si_ = make_space_information(problem_, options.step_s);
+  si_->getStateSpace()->setStateSamplerAllocator([this](const ob::StateSpace* s) -> ob::StateSamplerPtr {
     if (sampler_) return std::make_shared<RrtbenchStateSampler>(s, *sampler_, *rng_);
     return std::make_shared<SeededUniformSampler>(s, uniform_seed_);
   });
-  auto controls = std::make_shared<oc::DiscreteControlSpace>(space, 0, inputs - 1);
-  si_ = std::make_shared<oc::SpaceInformation>(space, controls);
-  si_->setStatePropagator(std::make_shared<ModelPropagator>(si_.get(), *problem_.model, options.step_s));
-  si_->setStateValidityChecker(std::make_shared<WorldValidityChecker>(si_.get(), problem_));
-  si_->setPropagationStepSize(options.step_s);
-  si_->setMinMaxControlDuration(1, 1);
   TreeLog* log = options.record_tree ? &log_ : nullptr;
   si_->setDirectedControlSamplerAllocator([this, inputs, log](const oc::SpaceInformation* si) {
     return std::make_shared<MslSelectInput>(si, inputs, &counters_, log);
   });
-  si_->setup();
   if (options.record_tree) log_.reserve(problem.max_iterations);
 
   pdef_ = std::make_shared<ob::ProblemDefinition>(si_);

@@ -25,16 +25,16 @@ int plan_command(const std::vector<std::string>& argv) {
   flags.insert(flags.end(), {"tree-out", "sampling", "success-rule"});
   const cli::Args args(argv, flags);
   cli::no_positional(args);
-  const cli::PlanRequest request(args);
-  const Scenario& scenario = request.scenario();
-
+  // Checked before the request loads anything, so the reason given is the first one.
   const std::string sampling = args.get("sampling").value_or("ompl");
   if (sampling != "ompl" && sampling != "rrtbench")
     throw UsageError("--sampling: \"" + sampling + "\" is not ompl or rrtbench");
-  const std::string& sampler = request.sampler().name();
+  const std::string sampler = args.required("sampler");
   if (sampling == "ompl" && sampler != "uniform" && sampler != "goal-bias")
     throw UsageError("sampler " + sampler +
                      " needs --sampling rrtbench: OMPL's control::RRT draws uniformly or the goal");
+  const cli::PlanRequest request(args);
+  const Scenario& scenario = request.scenario();
   OmplOptions options{.step_s = scenario.model.step.step_s,
                       .rule = SuccessRule::kMslNearestVertex,
                       .record_tree = args.get("tree-out").has_value()};

@@ -259,3 +259,11 @@ else()
   add_test(NAME report_tables COMMAND sh -c "echo 'skipped: no /usr/bin/python3'; exit 77")
 endif()
 set_tests_properties(report_tables PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+
+# rrtbench-ompl against the core, when OMPL was found (the top level says when it was not).
+if(TARGET rrtbench_ompl)
+  rrtbench_test(ompl_bridge_test)
+  target_link_libraries(ompl_bridge_test PRIVATE rrtbench_ompl)
+  target_compile_definitions(ompl_bridge_test PRIVATE RRTBENCH_OMPL_EXE="$<TARGET_FILE:rrtbench-ompl>")
+  add_dependencies(ompl_bridge_test rrtbench-ompl)
+endif()

@@ -1,0 +1,18 @@
+#pragma once
+// The control::SpaceInformation for a problem: the scenario's state space and metric, a discrete
+// control space of the model's inputs, the model as state propagator for one planner step, and
+// the world as validity checker. Set up and ready to propagate and check.
+#include <memory>
+
+#include <ompl/control/SpaceInformation.h>
+
+#include "core/rrt.h"
+
+namespace rrtbench::omplbridge {
+
+/// All objects `problem` refers to must outlive the result; `problem` itself too (the validity
+/// checker reads its world and space through it).
+std::shared_ptr<ompl::control::SpaceInformation> make_space_information(const Problem& problem,
+                                                                        double step_s);
+
+}  // namespace rrtbench::omplbridge

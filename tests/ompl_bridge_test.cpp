@@ -1,0 +1,318 @@
+// rrtbench-ompl's adapters and planner against rrtbench's core (built only with OMPL).
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/control/spaces/DiscreteControlSpace.h>
+#include <ompl/util/Console.h>
+
+#include "core/samplers/goal_bias_sampler.h"
+#include "core/samplers/uniform_sampler.h"
+#include "ompl_bridge/msl_select_input.h"
+#include "ompl_bridge/ompl_planner.h"
+#include "ompl_bridge/space_information.h"
+#include "ompl_bridge/state_space.h"
+#include "tests/shell_run.h"
+#include "tests/test_support.h"
+
+namespace rrtbench {
+namespace {
+
+using omplbridge::from_state;
+using omplbridge::OmplOptions;
+using omplbridge::OmplPlanner;
+using omplbridge::SuccessRule;
+using omplbridge::to_state;
+using testing::load_or_die;
+namespace oc = ompl::control;
+
+struct Task {
+  Scenario scenario;
+  ScenarioSetup setup;
+  Problem problem;
+  explicit Task(const std::string& file) : scenario(load_or_die(file)), setup(build_setup(scenario)) {
+    problem = setup.problem(scenario);
+  }
+  OmplOptions options(bool record_tree = false, SuccessRule rule = SuccessRule::kMslNearestVertex) const {
+    return {.step_s = scenario.model.step.step_s, .rule = rule, .record_tree = record_tree};
+  }
+};
+
+class OmplBridge : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); }
+};
+
+/// A state drawn over the bounds widened by 10% on every side, so some fall outside them.
+State draw_wide(const StateSpace& space, Rng& rng) {
+  State s{};
+  for (int i = 0; i < space.dim; ++i) {
+    const double w = space.upper[i] - space.lower[i];
+    s[i] = space.is_angle[i] ? rng.uniform(-std::numbers::pi, std::numbers::pi)
+                             : rng.uniform(space.lower[i] - 0.1 * w, space.upper[i] + 0.1 * w);
+  }
+  return s;
+}
+
+TEST_F(OmplBridge, PropagatorDistanceAndValidityAgreeWithCoreOnRandomStates) {
+  for (const char* file : {"scenarios/task1.json", "scenarios/task4.json", "scenarios/task5.json"}) {
+    SCOPED_TRACE(file);
+    Task t(file);
+    auto si = omplbridge::make_space_information(t.problem, t.scenario.model.step.step_s);
+    const int dim = t.scenario.space.dim;
+    ompl::base::ScopedState<> a(si), b(si), end(si);
+    oc::Control* c = si->allocControl();
+    Rng rng(11);
+    int valid = 0, invalid = 0;
+    for (int k = 0; k < 400; ++k) {
+      const State x = draw_wide(t.scenario.space, rng), y = draw_wide(t.scenario.space, rng);
+      from_state(x, a.get(), dim);
+      from_state(y, b.get(), dim);
+      EXPECT_EQ(si->distance(a.get(), b.get()), t.setup.metric(x, y));
+      const bool ok = state_valid(t.problem, x);
+      EXPECT_EQ(si->isValid(a.get()), ok) << "state " << k;
+      (ok ? valid : invalid)++;
+      for (int i = 0; i < t.setup.model->input_count(); i += 7) {
+        c->as<oc::DiscreteControlSpace::ControlType>()->value = i;
+        si->propagate(a.get(), c, 1, end.get());
+        EXPECT_EQ(to_state(end.get(), dim), t.setup.model->propagate(x, i)) << "state " << k << " input " << i;
+      }
+    }
+    // Both outcomes occur, so the agreement says something about each.
+    EXPECT_GT(valid, 40);
+    EXPECT_GT(invalid, 40);
+    si->freeControl(c);
+  }
+}
+
+TEST_F(OmplBridge, SelectInputAgreesWithRrtOnRandomPairs) {
+  for (const char* file : {"scenarios/task2.json", "scenarios/task5.json"}) {
+    SCOPED_TRACE(file);
+    Task t(file);
+    auto si = omplbridge::make_space_information(t.problem, t.scenario.model.step.step_s);
+    const int dim = t.scenario.space.dim;
+    omplbridge::LoopCounters counters;
+    omplbridge::MslSelectInput select(si.get(), t.setup.model->input_count(), &counters, nullptr);
+    Rrt rrt(t.problem);
+    UniformSampler uniform(t.scenario.space);
+    ompl::base::ScopedState<> from(si), to(si);
+    oc::Control* c = si->allocControl();
+    Rng rng(5);
+    int extended = 0, refused = 0;
+    std::int64_t checks = 0;
+    for (int k = 0; k < 300; ++k) {
+      State x_near;
+      do x_near = uniform.sample(rng);
+      while (!state_valid(t.problem, x_near));
+      // Every tenth pair asks for x_near itself, which no input can bring strictly closer.
+      const State x_rand = k % 10 == 0 ? x_near : uniform.sample(rng);
+      State x_new{};
+      const int input = rrt.select_input(x_near, x_rand, &x_new, &checks);
+      from_state(x_near, from.get(), dim);
+      from_state(x_rand, to.get(), dim);
+      const unsigned steps = select.sampleTo(c, from.get(), to.get());
+      ASSERT_EQ(steps, input >= 0 ? 1u : 0u) << "pair " << k;
+      if (input >= 0) {
+        EXPECT_EQ(c->as<oc::DiscreteControlSpace::ControlType>()->value, input);
+        EXPECT_EQ(to_state(to.get(), dim), x_new);
+        ++extended;
+      } else {
+        ++refused;
+      }
+      ASSERT_EQ(counters.collision_checks, checks) << "pair " << k;
+    }
+    EXPECT_EQ(counters.iterations, 300);
+    EXPECT_EQ(counters.extensions, extended);
+    EXPECT_GT(extended, 30);
+    EXPECT_GT(refused, 0);
+    si->freeControl(c);
+  }
+}
+
+void expect_same_run(const PlanResult& a, const PlanResult& b) {
+  EXPECT_EQ(a.success, b.success);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(a.tree_vertices, b.tree_vertices);
+  EXPECT_EQ(a.goal_vertex, b.goal_vertex);
+  EXPECT_EQ(a.goal_distance, b.goal_distance);
+  EXPECT_EQ(a.collision_checks, b.collision_checks);
+  EXPECT_EQ(a.path, b.path);
+  EXPECT_EQ(a.path_vertices, b.path_vertices);
+  EXPECT_EQ(a.path_length_m, b.path_length_m);
+}
+
+TEST_F(OmplBridge, RrtbenchDrawsGrowRrtbenchsTreeOnEveryTask) {
+  // control::RRT with the same x_rand, SelectInput, GNAT's exact nearest vertex and MSL's goal
+  // test must grow the very tree rrtbench grows, vertex by vertex.
+  int successes = 0;
+  for (int task = 1; task <= 5; ++task) {
+    Task t("scenarios/task" + std::to_string(task) + ".json");
+    t.problem.max_iterations = 4000;
+    Rrt rrt(t.problem);
+    OmplPlanner ompl(t.problem, t.options(/*record_tree=*/true));
+    GoalBiasSampler sampler(t.scenario.space, t.scenario.goal, t.scenario.planner.goal_bias);
+    for (std::uint64_t seed : {1, 2, 3}) {
+      SCOPED_TRACE("task " + std::to_string(task) + " seed " + std::to_string(seed));
+      Rng a(seed), b(seed);
+      const PlanResult ours = rrt.plan(sampler, a);
+      const PlanResult theirs = ompl.plan(sampler, b);
+      expect_same_run(ours, theirs);
+      ASSERT_EQ(ompl.tree().size(), rrt.tree().size());
+      EXPECT_EQ(testing::tree_hash(ompl.tree()), testing::tree_hash(rrt.tree()));
+      successes += ours.success ? 1 : 0;
+    }
+  }
+  EXPECT_GT(successes, 0);  // the comparison covers the goal test's stop, not only the budget's
+}
+
+TEST_F(OmplBridge, OmplSamplingPlansTask3AndItsTreesAreMadeOfValidSteps) {
+  Task t("scenarios/task3.json");
+  OmplPlanner ompl(t.problem, t.options(/*record_tree=*/true));
+  int successes = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    const PlanResult r = ompl.plan(seed, 0.0);
+    const Tree& tree = ompl.tree();
+    ASSERT_EQ(tree.size(), r.tree_vertices);
+    for (int v = 1; v < tree.size(); ++v) {
+      ASSERT_EQ(tree.state[v], t.setup.model->propagate(tree.state[tree.parent[v]], tree.input[v]));
+      ASSERT_TRUE(state_valid(t.problem, tree.state[v]));
+    }
+    if (!r.success) continue;
+    ++successes;
+    ASSERT_EQ(static_cast<int>(r.path.size()), r.path_vertices);
+    EXPECT_EQ(r.path.back(), r.goal_vertex);
+    EXPECT_TRUE(within_tolerance(t.scenario.space, tree.state[r.goal_vertex], t.scenario.goal,
+                                 t.scenario.planner.goal_tolerance));
+  }
+  // U-PDF solves task 3 about half the time (0.52 over 200 runs): fewer than 2 of 12 has
+  // probability 0.003 at that rate.
+  EXPECT_GE(successes, 2);
+}
+
+TEST_F(OmplBridge, RunsReplayAloneWhateverRanBefore) {
+  Task t("scenarios/task2.json");
+  t.problem.max_iterations = 3000;
+  OmplPlanner busy(t.problem, t.options());
+  (void)busy.plan(7, 0.05);
+  const PlanResult after = busy.plan(8, 0.05);
+  OmplPlanner fresh(t.problem, t.options());
+  expect_same_run(fresh.plan(8, 0.05), after);
+  EXPECT_NE(fresh.plan(9, 0.05).collision_checks, after.collision_checks);  // the seed matters
+}
+
+TEST_F(OmplBridge, AnyVertexRuleStopsNoLaterThanMslsRule) {
+  // With the same draws both rules grow the same tree until the first stops; MSL's stop (the new
+  // nearest vertex is within tolerance) is also a stop for "any vertex within tolerance".
+  // Task 5: a 6-D tolerance box and a weighted metric, where the two rules part most often.
+  Task t("scenarios/task5.json");
+  OmplPlanner msl(t.problem, t.options());
+  OmplPlanner any(t.problem, t.options(false, SuccessRule::kAnyVertexWithinTolerance));
+  UniformSampler sampler(t.scenario.space);
+  int earlier = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    Rng a(seed), b(seed);
+    const PlanResult m = msl.plan(sampler, a), n = any.plan(sampler, b);
+    EXPECT_LE(n.iterations, m.iterations) << "seed " << seed;
+    EXPECT_GE(n.success, m.success) << "seed " << seed;
+    earlier += n.iterations < m.iterations ? 1 : 0;
+  }
+  EXPECT_GT(earlier, 0);  // the rules do differ on this task
+}
+
+// The executable: the same record and tree files as rrtbench's `plan`, and clear usage errors.
+using testing::run_shell;
+const std::string kOmplExe = RRTBENCH_OMPL_EXE;
+const std::string kTask2 = testing::source_path("scenarios/task2.json");
+
+nlohmann::json record_without_time(const std::string& line) {
+  nlohmann::json j = nlohmann::json::parse(line);
+  j.erase("time_s");
+  j.erase("iterations_per_s");
+  return j;
+}
+
+TEST(OmplCli, PlanPrintsRrtbenchsRecordAndTree) {
+  const auto dir = std::filesystem::temp_directory_path() / "rrtbench_ompl_cli";
+  std::filesystem::create_directories(dir);
+  const std::string args = "plan --scenario " + kTask2 + " --sampler goal-bias --seed 4 --tree-out ";
+  const auto ours = testing::run_rrtbench(args + (dir / "a.csv").string());
+  const auto theirs = run_shell(kOmplExe + " " + args + (dir / "b.csv").string() + " --sampling rrtbench");
+  ASSERT_EQ(ours.status, 0) << ours.err;
+  ASSERT_EQ(theirs.status, 0) << theirs.err;
+  nlohmann::json a = record_without_time(ours.out), b = record_without_time(theirs.out);
+  EXPECT_EQ(b["planner"], "ompl::control::RRT (OMPL 1.5.2)");
+  EXPECT_EQ(b["sampling"], "rrtbench");
+  b.erase("planner");
+  b.erase("sampling");
+  EXPECT_EQ(a, b);
+  auto slurp = [](const std::filesystem::path& p) {
+    std::ifstream in(p);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(slurp(dir / "a.csv"), slurp(dir / "b.csv"));
+  EXPECT_GT(slurp(dir / "a.csv").size(), 1000u);
+
+  const auto native = run_shell(kOmplExe + " plan --scenario " + kTask2 + " --sampler uniform --seed 4");
+  ASSERT_EQ(native.status, 0) << native.err;
+  const nlohmann::json n = nlohmann::json::parse(native.out);
+  EXPECT_EQ(n["sampling"], "ompl");
+  EXPECT_EQ(n["success_rule"], "msl_nearest_vertex");
+  for (const auto& [key, value] : a.items()) EXPECT_TRUE(n.contains(key)) << key;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(OmplCli, StartAtTheGoalSucceedsWithoutIterating) {
+  const std::string goal = "--start 1.05,0.3,0";
+  const auto r = run_shell(kOmplExe + " plan --scenario " + testing::source_path("scenarios/task1.json") +
+                           " --sampler uniform " + goal);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["success"], true);
+  EXPECT_EQ(j["iterations"], 0);
+  EXPECT_EQ(j["path_vertices"], 1);
+}
+
+TEST(OmplCli, BadArgumentsExitTwoWithTheReason) {
+  struct Case {
+    std::string args, message;
+  };
+  for (const Case& c : {
+           Case{"plan --scenario " + kTask2 + " --sampler custom --distribution x.json", "needs --sampling rrtbench"},
+           Case{"plan --scenario " + kTask2 + " --sampler uniform --sampling mine", "--sampling: \"mine\""},
+           Case{"plan --scenario " + kTask2 + " --sampler uniform --success-rule first", "--success-rule: \"first\""},
+           Case{"plan --scenario /nonexistent.json --sampler uniform", "/nonexistent.json: /: cannot open file"},
+           Case{"compare --out /tmp/x", "expected one or more scenario files"},
+           Case{"fly", "unknown command \"fly\""},
+       }) {
+    const auto r = run_shell(kOmplExe + " " + c.args);
+    EXPECT_EQ(r.status, 2) << c.args;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+  }
+}
+
+TEST(OmplCli, CompareWritesItsTablesAndFindsTheSameTrees) {
+  const auto dir = std::filesystem::temp_directory_path() / "rrtbench_ompl_compare";
+  std::filesystem::remove_all(dir);
+  const auto r = run_shell(kOmplExe + " compare " + kTask2 + " --trials 3 --max-iterations 800 --out " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* f : {"runs.csv", "summary.csv", "summary.md", "manifest.json"})
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  std::ifstream in(dir / "summary.csv");
+  std::string header, line;
+  std::getline(in, header);
+  int rows = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    if (line.rfind("task2,ompl-same-draws,", 0) == 0) {
+      EXPECT_EQ(line.substr(line.rfind(',') + 1), "3") << line;
+    }
+  }
+  EXPECT_EQ(rows, 3);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace rrtbench
