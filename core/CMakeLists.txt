@@ -17,4 +17,6 @@ add_library(rrtbench_core
   samplers/sampler_registry.cpp
 )
 target_include_directories(rrtbench_core PUBLIC ${PROJECT_SOURCE_DIR})
+# sqrt never sees a negative argument here; without errno to set, loops over it vectorise.
+set_source_files_properties(nearest_kdtree.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 target_link_libraries(rrtbench_core PUBLIC box2d::box2d nlohmann_json::nlohmann_json)

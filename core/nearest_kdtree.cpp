@@ -22,6 +22,7 @@ NearestKdTree::NearestKdTree(const Metric& metric, int capacity) : metric_(metri
   const int max_leaves = capacity / (kBucket / 2) + 2;
   nodes_.reserve(static_cast<std::size_t>(2 * max_leaves));
   slots_.resize(static_cast<std::size_t>(max_leaves) * kBucket);
+  columns_.assign(static_cast<std::size_t>(max_leaves) * kBucket * std::max(metric_.dim, 1), 0.0);
   stack_.reserve(static_cast<std::size_t>(2 * max_leaves));
   clear();
 }
@@ -31,6 +32,49 @@ void NearestKdTree::clear() {
   nodes_.push_back(Node{});
   blocks_ = 1;
   size_ = 0;
+  stored_angles_within_pi_ = true;
+}
+
+bool NearestKdTree::angles_within_pi(const State& s) const {
+  for (int i = 0; i < metric_.dim; ++i)
+    if (metric_.is_angle[i] && !(std::fabs(s[i]) <= std::numbers::pi)) return false;
+  return true;
+}
+
+void NearestKdTree::write_columns(int block, int slot, const State& s) {
+  double* rows = &columns_[static_cast<std::size_t>(block) * metric_.dim * kBucket];
+  for (int i = 0; i < metric_.dim; ++i) rows[i * kBucket + slot] = s[i];
+}
+
+void NearestKdTree::leaf_distances(int block, const State& q, double* out) const {
+  constexpr double two_pi = 2.0 * std::numbers::pi;
+  const double* rows = &columns_[static_cast<std::size_t>(block) * metric_.dim * kBucket];
+  double sq[kBucket] = {};
+  for (int k = 0; k < metric_.position_count; ++k) {
+    const int i = metric_.position_dims[k];
+    const double* c = rows + i * kBucket;
+    const double qi = q[i];
+    for (int j = 0; j < kBucket; ++j) {
+      const double d = c[j] - qi;
+      sq[j] += d * d;
+    }
+  }
+  const double pw = metric_.position_weight, ps = metric_.position_scale;
+  for (int j = 0; j < kBucket; ++j) out[j] = pw * std::sqrt(sq[j]) / ps;
+  for (int i = 0; i < metric_.dim; ++i) {
+    const double w = metric_.term_weight[i];
+    if (w == 0.0) continue;
+    const double* c = rows + i * kBucket;
+    const double qi = q[i];
+    if (metric_.is_angle[i]) {
+      for (int j = 0; j < kBucket; ++j) {
+        const double d = std::fabs(c[j] - qi), other = two_pi - d;
+        out[j] += w * (other < d ? other : d);  // angle_distance without its fmod: |d| <= 2 pi
+      }
+    } else {
+      for (int j = 0; j < kBucket; ++j) out[j] += w * std::fabs(c[j] - qi);
+    }
+  }
 }
 
 void NearestKdTree::grow_box(Node& node, const State& s) const {
@@ -62,7 +106,9 @@ void NearestKdTree::insert(const State& raw) {
     grow_box(nodes_[n], s);
   }
   Node& leaf = nodes_[n];
+  write_columns(leaf.block, leaf.count, raw);
   slots_[static_cast<std::size_t>(leaf.block) * kBucket + leaf.count++] = Slot{raw, size_++};
+  if (!angles_within_pi(raw)) stored_angles_within_pi_ = false;
 }
 
 // Splits a full leaf in two halves along the coordinate of widest weighted extent. Halving by
@@ -88,6 +134,10 @@ void NearestKdTree::split(int leaf) {
   right.block = blocks_++;
   Slot* right_slots = &slots_[static_cast<std::size_t>(right.block) * kBucket];
   for (int k = 0; k < half; ++k) right_slots[k] = slots[half + k];
+  for (int k = 0; k < half; ++k) {
+    write_columns(left.block, k, slots[k].state);
+    write_columns(right.block, k, right_slots[k].state);
+  }
   left.count = right.count = half;
   for (Node* child : {&left, &right}) {
     const Slot* cs = &slots_[static_cast<std::size_t>(child->block) * kBucket];
@@ -140,6 +190,8 @@ int NearestKdTree::nearest(const State& raw) const {
     if (metric_.is_angle[i]) q[i] = wrap_angle(q[i]);
   double best = INFINITY;
   int best_id = -1;
+  const bool columns = stored_angles_within_pi_ && angles_within_pi(raw);
+  double d[kBucket];
   stack_.clear();
   stack_.emplace_back(0, 0.0);
   while (!stack_.empty()) {
@@ -149,10 +201,14 @@ int NearestKdTree::nearest(const State& raw) const {
     const Node& node = nodes_[n];
     if (node.left < 0) {
       const Slot* slots = &slots_[static_cast<std::size_t>(node.block) * kBucket];
+      if (columns) {
+        leaf_distances(node.block, raw, d);
+      } else {
+        for (int k = 0; k < node.count; ++k) d[k] = metric_(slots[k].state, raw);
+      }
       for (int k = 0; k < node.count; ++k) {
-        const double d = metric_(slots[k].state, raw);
-        if (d < best || (d == best && slots[k].id < best_id)) {
-          best = d;
+        if (d[k] < best || (d[k] == best && slots[k].id < best_id)) {
+          best = d[k];
           best_id = slots[k].id;
         }
       }

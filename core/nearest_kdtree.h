@@ -8,6 +8,12 @@
 // a lower bound of the metric over its box exceeds the best distance found. The bound is
 // built from the metric's own terms (the Euclidean block and the weighted absolute terms,
 // angles on the circle), so it holds for every Metric the scenario can express.
+//
+// Leaves also keep their states coordinate by coordinate (structure of arrays), so a leaf's
+// distances are computed for all its slots at once in loops the compiler vectorises; each is
+// computed with the same operations in the same order as Metric::operator(), so it is the same
+// double. That path needs angles within [-pi, pi] (then no fmod is needed); any other query or
+// stored state goes through Metric::operator().
 #include <array>
 #include <vector>
 
@@ -27,7 +33,7 @@ class NearestKdTree {
   int nearest(const State& q) const;
 
  private:
-  static constexpr int kBucket = 32;
+  static constexpr int kBucket = 64;
   struct Node {
     State lo, hi;         // bounding box of the states in the subtree
     int left = -1;        // children, -1 for a leaf
@@ -42,6 +48,10 @@ class NearestKdTree {
     int id;
   };
   double box_bound(const Node& node, const State& q) const;
+  /// metric(slot j, q) for every slot j < kBucket of the leaf's block, into out[j].
+  void leaf_distances(int block, const State& q, double* out) const;
+  void write_columns(int block, int slot, const State& s);
+  bool angles_within_pi(const State& s) const;
   void split(int leaf);
   void grow_box(Node& node, const State& s) const;
 
@@ -50,6 +60,8 @@ class NearestKdTree {
   std::array<bool, kMaxStateDim> in_position_{};
   std::vector<Node> nodes_;
   std::vector<Slot> slots_;
+  std::vector<double> columns_;  // per block: metric_.dim rows of kBucket coordinates
+  bool stored_angles_within_pi_ = true;
   int blocks_ = 0;
   int size_ = 0;
   mutable std::vector<std::pair<int, double>> stack_;  // query scratch, sized once
