@@ -4,12 +4,14 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 EXE   := $(BUILD)/runner/rrtbench
 
-.PHONY: all deps configure build reproduce figures report-sample baseline test bench asan clean
+.PHONY: all deps configure build reproduce figures report-sample baseline test bench asan clean compare-ompl
 
 all: build
 
+# WITH_OMPL=1 also installs OMPL, so the build adds rrtbench-ompl and its tests (CI does this).
+WITH_OMPL ?=
 deps:
-	@bash scripts/install-deps.sh
+	@bash scripts/install-deps.sh $(if $(WITH_OMPL),--with-ompl)
 
 configure: deps
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DRRTBENCH_SANITIZE=OFF -DRRTBENCH_BUILD_TESTS=ON -DRRTBENCH_BUILD_BENCH=ON >/dev/null
@@ -78,6 +80,17 @@ baseline: build
 	@rm -rf $(BUILD)/baseline-run
 	@$(EXE) reproduce --plan scenarios/experiments/quick.json --out $(BUILD)/baseline-run
 	@/usr/bin/python3 scripts/check_baseline.py make results/baseline $(BUILD)/baseline-run
+
+# rrtbench and OMPL's control::RRT side by side on the five tasks (U-PDF, COMPARE_TRIALS seeds
+# each, the planners alternating in one process): results/ompl/ (summary.md, summary.csv,
+# runs.csv, manifest.json). docs/ompl-comparison.md discusses a run of it.
+COMPARE_TRIALS ?= 200
+COMPARE_OUT ?= results/ompl
+compare-ompl: WITH_OMPL := 1
+compare-ompl: build
+	@test -x $(BUILD)/ompl_bridge/rrtbench-ompl || { echo "compare-ompl: rrtbench-ompl was not built (see cmake's message above)" >&2; exit 2; }
+	@$(BUILD)/ompl_bridge/rrtbench-ompl compare scenarios/task1.json scenarios/task2.json \
+	  scenarios/task3.json scenarios/task4.json scenarios/task5.json --trials $(COMPARE_TRIALS) --out $(COMPARE_OUT)
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE long

@@ -1,13 +1,26 @@
 #!/usr/bin/env bash
 # Installs, with apt-get, the Debian packages rrtbench needs that are missing. Idempotent and
 # silent when everything is there; uses sudo only when not root.
+#   --with-ompl  also OMPL 1.5 for rrtbench-ompl (the side-by-side comparison), with the Boost
+#                libraries its CMake config links by path without depending on them.
 set -euo pipefail
+
+with_ompl=0
+for arg in "$@"; do
+  case "$arg" in
+    --with-ompl) with_ompl=1 ;;
+    *) echo "install-deps: unknown option $arg (known: --with-ompl)" >&2; exit 2 ;;
+  esac
+done
 
 packages=(cmake make g++ libbox2d-dev libeigen3-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev)
 # scripts/render_scenario.py (make pictures) runs on Debian's /usr/bin/python3.
 packages+=(python3-matplotlib python3-numpy)
 # `make reproduce` prints the comparison table aligned with column(1).
 packages+=(bsdextrautils)
+if [[ $with_ompl -eq 1 ]]; then
+  packages+=(libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
