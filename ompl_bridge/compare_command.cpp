@@ -6,6 +6,8 @@
 //                    independent stream: the success rates are compared statistically);
 //   ompl-same-draws  control::RRT drawing rrtbench's x_rand from the same Rng (the same work
 //                    as rrtbench's run: its tree must be rrtbench's, and it is checked).
+// --success-rule sets the OMPL runs' goal test (rrtbench's is always msl_nearest_vertex; with
+// any_vertex_within_tolerance, "same tree" counts the runs whose outcome the rule left alone).
 // Writes DIR/runs.csv (one row per run), DIR/summary.csv and DIR/summary.md (per scenario and
 // planner: success with its Wilson 95% interval, tree density with its 95% interval, iterations
 // per second over all runs, and rrtbench's throughput over each), and DIR/manifest.json.
@@ -81,7 +83,7 @@ std::string fixed(double v, int digits) {
 
 int compare_command(const std::vector<std::string>& argv) {
   using cli::UsageError;
-  const cli::Args args(argv, {"out", "trials", "seed", "max-iterations"});
+  const cli::Args args(argv, {"out", "trials", "seed", "max-iterations", "success-rule"});
   if (args.positional().empty()) throw UsageError("expected one or more scenario files");
   const std::string out_dir = args.required("out");
   const int trials = static_cast<int>(cli::parse_integer(args.get("trials").value_or("100"), "--trials", 1, 1'000'000));
@@ -90,6 +92,14 @@ int compare_command(const std::vector<std::string>& argv) {
   std::optional<int> max_iterations;
   if (auto m = args.get("max-iterations"))
     max_iterations = static_cast<int>(cli::parse_integer(*m, "--max-iterations", 0, 100'000'000));
+  SuccessRule rule = SuccessRule::kMslNearestVertex;
+  if (auto r = args.get("success-rule")) {
+    try {
+      rule = parse_success_rule(*r);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--success-rule: ") + e.what());
+    }
+  }
   std::vector<Scenario> scenarios;
   for (const std::string& file : args.positional()) scenarios.push_back(cli::load_scenario_or_throw(file));
   std::filesystem::create_directories(out_dir);
@@ -110,7 +120,7 @@ int compare_command(const std::vector<std::string>& argv) {
     const Problem problem = setup.problem(scenario);
     Rrt rrt(problem);
     OmplPlanner ompl(problem, OmplOptions{.step_s = scenario.model.step.step_s,
-                                          .rule = SuccessRule::kMslNearestVertex,
+                                          .rule = rule,
                                           .record_tree = false});
     UniformSampler sampler(scenario.space);
     std::vector<Run> runs[kPlannerCount];
@@ -159,6 +169,7 @@ int compare_command(const std::vector<std::string>& argv) {
   manifest["command"] = "rrtbench-ompl compare";
   manifest["arguments"] = argv;
   manifest["ompl_planner"] = planner_name();
+  manifest["ompl_success_rule"] = success_rule_name(rule);
   manifest["trials"] = trials;
   manifest["seed"] = base_seed;
   manifest["git_commit"] = cli::git_commit();

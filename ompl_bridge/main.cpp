@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
         plan_command}},
       {"compare",
        {"rrtbench-ompl compare SCENARIO.json... --out DIR [--trials N] [--seed BASE] "
-        "[--max-iterations N]",
+        "[--max-iterations N] [--success-rule msl_nearest_vertex|any_vertex_within_tolerance]",
         compare_command}},
   };
   return rrtbench::cli::dispatch("rrtbench-ompl",
