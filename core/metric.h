@@ -25,7 +25,12 @@ struct Metric {
   State term_weight{};
   std::array<bool, kMaxStateDim> is_angle{};
 
-  double operator()(const State& a, const State& b) const {
+  double operator()(const State& a, const State& b) const { return between(a, b); }
+
+  /// The metric between any two indexable coordinate sequences (State, or a peer library's
+  /// double arrays): the same operations in the same order, so the same double.
+  template <class A, class B>
+  double between(const A& a, const B& b) const {
     double sq = 0.0;
     for (int k = 0; k < position_count; ++k) {
       const double d = a[position_dims[k]] - b[position_dims[k]];

@@ -20,6 +20,10 @@ inline State to_state(const ob::State* s, int dim) {
   return x;
 }
 
+inline const double* values(const ob::State* s) {
+  return s->as<ob::RealVectorStateSpace::StateType>()->values;
+}
+
 inline void from_state(const State& x, ob::State* s, int dim) {
   std::copy_n(x.begin(), dim, s->as<ob::RealVectorStateSpace::StateType>()->values);
 }
@@ -38,11 +42,11 @@ class ScenarioStateSpace final : public ob::RealVectorStateSpace {
     setName("rrtbench");
   }
   double distance(const ob::State* a, const ob::State* b) const override {
-    return metric_(to_state(a, space_.dim), to_state(b, space_.dim));
+    return metric_.between(values(a), values(b));  // no copies: GNAT calls this ~300 times a query
   }
   /// Exact, as rrtbench's x != x_near (OMPL's own test allows 2 epsilon).
   bool equalStates(const ob::State* a, const ob::State* b) const override {
-    return to_state(a, space_.dim) == to_state(b, space_.dim);
+    return std::equal(values(a), values(a) + space_.dim, values(b));
   }
   bool satisfiesBounds(const ob::State* s) const override {
     return space_.contains(to_state(s, space_.dim));
