@@ -27,6 +27,10 @@ struct Metric {
 
   double operator()(const State& a, const State& b) const { return between(a, b); }
 
+  /// position_weight / position_scale: the one factor on the Euclidean block, so code that
+  /// evaluates the metric for many states at once can hoist it and still get the same doubles.
+  double position_factor() const { return position_weight / position_scale; }
+
   /// The metric between any two indexable coordinate sequences (State, or a peer library's
   /// double arrays): the same operations in the same order, so the same double.
   template <class A, class B>
@@ -36,7 +40,7 @@ struct Metric {
       const double d = a[position_dims[k]] - b[position_dims[k]];
       sq += d * d;
     }
-    double rho = position_weight * std::sqrt(sq) / position_scale;
+    double rho = position_factor() * std::sqrt(sq);
     for (int i = 0; i < dim; ++i) {
       if (term_weight[i] == 0.0) continue;
       const double d = is_angle[i] ? angle_distance(a[i], b[i]) : std::fabs(a[i] - b[i]);

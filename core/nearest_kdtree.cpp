@@ -16,7 +16,7 @@ NearestKdTree::NearestKdTree(const Metric& metric, int capacity) : metric_(metri
   for (int k = 0; k < metric_.position_count; ++k) in_position_[metric_.position_dims[k]] = true;
   for (int i = 0; i < metric_.dim; ++i)
     axis_weight_[i] = metric_.term_weight[i] +
-                      (in_position_[i] ? metric_.position_weight / metric_.position_scale : 0.0);
+                      (in_position_[i] ? metric_.position_factor() : 0.0);
   // A split leaves kBucket / 2 states in each half, so there are at most
   // capacity / (kBucket / 2) + 1 leaves and twice as many nodes.
   const int max_leaves = capacity / (kBucket / 2) + 2;
@@ -59,8 +59,8 @@ void NearestKdTree::leaf_distances(int block, const State& q, double* out) const
       sq[j] += d * d;
     }
   }
-  const double pw = metric_.position_weight, ps = metric_.position_scale;
-  for (int j = 0; j < kBucket; ++j) out[j] = pw * std::sqrt(sq[j]) / ps;
+  const double factor = metric_.position_factor();
+  for (int j = 0; j < kBucket; ++j) out[j] = factor * std::sqrt(sq[j]);
   for (int i = 0; i < metric_.dim; ++i) {
     const double w = metric_.term_weight[i];
     if (w == 0.0) continue;
@@ -181,7 +181,7 @@ double NearestKdTree::box_bound(const Node& node, const State& q) const {
     if (in_position_[i]) sq += gap * gap;
     linear += metric_.term_weight[i] * gap;
   }
-  return metric_.position_weight * std::sqrt(sq) / metric_.position_scale + linear;
+  return metric_.position_factor() * std::sqrt(sq) + linear;
 }
 
 int NearestKdTree::nearest(const State& raw) const {
