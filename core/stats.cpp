@@ -30,6 +30,14 @@ Interval wilson_interval(int successes, int n) {
   return {p, std::fmax(0.0, centre - half), std::fmin(1.0, centre + half)};
 }
 
+Interval proportion_difference_interval(int a, int n, int b, int m) {
+  const Interval p = wilson_interval(a, n), q = wilson_interval(b, m);
+  const double d = p.estimate - q.estimate;
+  if (n <= 0 || m <= 0) return {d, -1.0, 1.0};
+  return {d, d - std::hypot(p.estimate - p.lower, q.upper - q.estimate),
+          d + std::hypot(p.upper - p.estimate, q.estimate - q.lower)};
+}
+
 Interval mean_interval(const std::vector<double>& v) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   if (v.empty()) return {nan, nan, nan};

@@ -9,8 +9,9 @@
 // --success-rule sets the OMPL runs' goal test (rrtbench's is always msl_nearest_vertex; with
 // any_vertex_within_tolerance, "same tree" counts the runs whose outcome the rule left alone).
 // Writes DIR/runs.csv (one row per run), DIR/summary.csv and DIR/summary.md (per scenario and
-// planner: success with its Wilson 95% interval, tree density with its 95% interval, iterations
-// per second over all runs, and rrtbench's throughput over each), and DIR/manifest.json.
+// planner: success with its Wilson 95% interval and its difference from rrtbench's with a 95%
+// interval, tree density with its 95% interval, iterations per second over all runs, and
+// rrtbench's throughput over each), and DIR/manifest.json.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -110,9 +111,11 @@ int compare_command(const std::vector<std::string>& argv) {
               "path_vertices,goal_distance,time_s\n";
   summary_csv << "scenario,planner,runs,successes,success_rate,success_lo,success_hi,"
                  "tree_density,tree_density_lo,tree_density_hi,iterations,time_s,iterations_per_s,"
-                 "rrtbench_speed_ratio,same_tree_runs\n";
-  md << "| scenario | planner | success (95% CI) | tree density (95% CI) | iterations/s | "
-        "rrtbench's speed over it | same tree as rrtbench |\n|---|---|---|---|---|---|---|\n";
+                 "rrtbench_speed_ratio,success_minus_rrtbench,success_minus_rrtbench_lo,"
+                 "success_minus_rrtbench_hi,same_tree_runs\n";
+  md << "| scenario | planner | success (95% CI) | success − rrtbench's (95% CI) | "
+        "tree density (95% CI) | iterations/s | rrtbench's speed over it | same tree as rrtbench |\n"
+        "|---|---|---|---|---|---|---|---|\n";
 
   for (Scenario& scenario : scenarios) {
     if (max_iterations) scenario.planner.max_iterations = *max_iterations;
@@ -150,15 +153,30 @@ int compare_command(const std::vector<std::string>& argv) {
       const Summary s = p == kRrtbench ? ours : summarise(runs[p]);
       const double ratio = s.iterations_per_s() > 0.0 ? ours.iterations_per_s() / s.iterations_per_s() : 0.0;
       const std::string same = p == kOmplSameDraws ? std::to_string(same_tree) : "";
+      // OMPL's own draws are independent of ours (Newcombe's interval); with the same draws the
+      // runs pair up by trial (a t interval on the per-trial differences, 0 for equal trees).
+      Interval diff = proportion_difference_interval(s.successes, s.runs, ours.successes, ours.runs);
+      if (p == kOmplSameDraws) {
+        std::vector<double> paired;
+        for (std::size_t k = 0; k < runs[p].size(); ++k)
+          paired.push_back(static_cast<double>(runs[p][k].result.success) - runs[kRrtbench][k].result.success);
+        diff = mean_interval(paired);
+      }
       summary_csv << scenario.name << "," << kPlannerNames[p] << "," << s.runs << "," << s.successes << ","
                   << fixed(s.success.estimate, 4) << "," << fixed(s.success.lower, 4) << ","
                   << fixed(s.success.upper, 4) << "," << fixed(s.tree_density.estimate, 1) << ","
                   << fixed(s.tree_density.lower, 1) << "," << fixed(s.tree_density.upper, 1) << ","
                   << s.iterations << "," << fixed(s.time_s, 4) << "," << fixed(s.iterations_per_s(), 0)
-                  << "," << fixed(ratio, 2) << "," << same << "\n";
+                  << "," << fixed(ratio, 2) << ","
+                  << (p == kRrtbench ? ",," : fixed(diff.estimate, 4) + "," + fixed(diff.lower, 4) + "," +
+                                                  fixed(diff.upper, 4))
+                  << "," << same << "\n";
       md << "| " << scenario.name << " | " << kPlannerNames[p] << " | " << fixed(s.success.estimate, 3)
          << " [" << fixed(s.success.lower, 3) << ", " << fixed(s.success.upper, 3) << "] | "
-         << fixed(s.tree_density.estimate, 0) << " [" << fixed(s.tree_density.lower, 0) << ", "
+         << (p == kRrtbench ? "—"
+                            : fixed(diff.estimate, 3) + " [" + fixed(diff.lower, 3) + ", " +
+                                  fixed(diff.upper, 3) + "]")
+         << " | " << fixed(s.tree_density.estimate, 0) << " [" << fixed(s.tree_density.lower, 0) << ", "
          << fixed(s.tree_density.upper, 0) << "] | " << fixed(s.iterations_per_s() / 1000.0, 1) << "k | "
          << (p == kRrtbench ? "—" : fixed(ratio, 1) + "×") << " | "
          << (p == kOmplSameDraws ? same + " / " + std::to_string(trials) : "—") << " |\n";

@@ -26,6 +26,23 @@ TEST(Stats, WilsonIntervalMatchesPublishedValues) {
   EXPECT_EQ(empty.upper, 1.0);
 }
 
+TEST(Stats, ProportionDifferenceMatchesNewcombesExample) {
+  // Newcombe (1998), Statistics in Medicine 17:873, Table II, example (a): 56/70 vs 48/80,
+  // method 10 gives 0.0524 to 0.3339.
+  const Interval d = proportion_difference_interval(56, 70, 48, 80);
+  EXPECT_NEAR(d.estimate, 0.2, 1e-12);
+  EXPECT_NEAR(d.lower, 0.0524, 5e-5);
+  EXPECT_NEAR(d.upper, 0.3339, 5e-5);
+  // Swapping the samples mirrors the interval.
+  const Interval r = proportion_difference_interval(48, 80, 56, 70);
+  EXPECT_NEAR(r.lower, -d.upper, 1e-12);
+  EXPECT_NEAR(r.upper, -d.lower, 1e-12);
+  // Example (d), a boundary case: 0/10 vs 0/20 gives -0.1611 to 0.2775.
+  const Interval z = proportion_difference_interval(0, 10, 0, 20);
+  EXPECT_NEAR(z.lower, -0.1611, 5e-5);
+  EXPECT_NEAR(z.upper, 0.2775, 5e-5);
+}
+
 TEST(Stats, MeanIntervalUsesStudentT) {
   const Interval i = mean_interval({1.0, 2.0, 3.0});
   EXPECT_DOUBLE_EQ(i.estimate, 2.0);
