@@ -45,7 +45,7 @@ std::string git_commit() {
 }
 
 bool git_dirty() {
-  return !command_output("git -C '" RRTBENCH_SOURCE_DIR "' status --porcelain 2>/dev/null").empty();
+  return !command_output("git -C '" RRTBENCH_SOURCE_DIR "' status --porcelain --untracked-files=no 2>/dev/null").empty();
 }
 
 }  // namespace rrtbench::cli

@@ -11,7 +11,8 @@ namespace rrtbench::cli {
 OrderedJson machine_json();
 /// HEAD of the source tree, or "" when it is not a git checkout.
 std::string git_commit();
-/// Whether the source tree has uncommitted changes.
+/// Whether tracked files of the source tree have uncommitted changes (new untracked files, such
+/// as fresh results, do not count).
 bool git_dirty();
 
 }  // namespace rrtbench::cli
