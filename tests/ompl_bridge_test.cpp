@@ -264,6 +264,23 @@ TEST(OmplCli, PlanPrintsRrtbenchsRecordAndTree) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(OmplCli, LearnedSamplersPlanTheSameWithRrtbenchsDraws) {
+  const std::string dist = testing::source_path("results/distributions/task2.json");
+  for (const char* sampler : {"custom", "custom-joint"}) {
+    const std::string args = "plan --scenario " + kTask2 + " --sampler " + sampler + " --distribution " + dist +
+                             " --draw rejection --seed 3 --max-iterations 3000";
+    const auto ours = testing::run_rrtbench(args);
+    const auto theirs = run_shell(kOmplExe + " " + args + " --sampling rrtbench");
+    ASSERT_EQ(ours.status, 0) << ours.err;
+    ASSERT_EQ(theirs.status, 0) << theirs.err;
+    nlohmann::json b = record_without_time(theirs.out);
+    b.erase("planner");
+    b.erase("sampling");
+    EXPECT_EQ(record_without_time(ours.out), b) << sampler;
+    EXPECT_EQ(b["draw"], "rejection");
+  }
+}
+
 TEST(OmplCli, StartAtTheGoalSucceedsWithoutIterating) {
   const std::string goal = "--start 1.05,0.3,0";
   const auto r = run_shell(kOmplExe + " plan --scenario " + testing::source_path("scenarios/task1.json") +
