@@ -2,6 +2,7 @@
 #include <ompl/util/Console.h>
 
 #include "ompl_bridge/ompl_commands.h"
+#include "ompl_bridge/ompl_planner.h"
 #include "runner/command_table.h"
 
 int main(int argc, char** argv) {

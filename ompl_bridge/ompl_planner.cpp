@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <ompl/base/ProblemDefinition.h>
+#include <ompl/config.h>
 #include <ompl/control/PathControl.h>
 #include <ompl/control/SpaceInformation.h>
 #include <ompl/control/planners/rrt/RRT.h>
@@ -13,6 +14,12 @@
 #include "ompl_bridge/state_space.h"
 
 namespace rrtbench::omplbridge {
+
+// Debian's config.h leaves OMPL_VERSION empty; the numeric parts are set.
+std::string planner_name() {
+  return "ompl::control::RRT (OMPL " + std::to_string(OMPL_MAJOR_VERSION) + "." +
+         std::to_string(OMPL_MINOR_VERSION) + "." + std::to_string(OMPL_PATCH_VERSION) + ")";
+}
 
 /// control::RRT with its goal-biasing RNG seeded per run.
 class SeededRrt final : public oc::RRT {

@@ -5,6 +5,7 @@
 // nearest-neighbour structure (GNAT for a metric space), and the scenario's goal test.
 #include <cstdint>
 #include <memory>
+#include <string>
 
 #include "core/random.h"
 #include "core/rrt.h"
@@ -24,6 +25,9 @@ namespace rrtbench::omplbridge {
 
 class SeededRrt;
 
+/// "ompl::control::RRT (OMPL 1.5.2)", for records and tables.
+std::string planner_name();
+
 struct OmplOptions {
   double step_s = 1.0;         // the scenario's planner step
   SuccessRule rule = SuccessRule::kMslNearestVertex;
@@ -38,15 +42,14 @@ class OmplPlanner {
   OmplPlanner(const OmplPlanner&) = delete;
   OmplPlanner& operator=(const OmplPlanner&) = delete;
 
-  void set_start(const State& start) { problem_.start = start; }
-
   /// OMPL's sampling: its uniform sampler and, with probability goal_bias, the goal (control::RRT's
   /// goal biasing), on RNGs seeded from `seed`. Deterministic in (problem, goal_bias, seed).
   PlanResult plan(std::uint64_t seed, double goal_bias);
   /// rrtbench's sampling: every x_rand drawn by `sampler` from `rng`, as rrtbench's Rrt::plan.
   PlanResult plan(Sampler& sampler, Rng& rng);
 
-  /// The last run's tree in rrtbench's numbering; only with options.record_tree.
+  /// The last run's tree in rrtbench's numbering; only with options.record_tree, which is also
+  /// what fills PlanResult::path (path_vertices and path_length_m are always set).
   const Tree& tree() const { return tree_; }
 
  private:

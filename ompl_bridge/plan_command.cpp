@@ -1,7 +1,4 @@
 #include <iostream>
-#include <string>
-
-#include <ompl/config.h>
 
 #include "core/record.h"
 #include "ompl_bridge/ompl_commands.h"
@@ -12,12 +9,6 @@
 #include "runner/tree_csv.h"
 
 namespace rrtbench::omplbridge {
-
-// Debian's config.h leaves OMPL_VERSION empty; the numeric parts are set.
-std::string planner_name() {
-  return "ompl::control::RRT (OMPL " + std::to_string(OMPL_MAJOR_VERSION) + "." +
-         std::to_string(OMPL_MINOR_VERSION) + "." + std::to_string(OMPL_PATCH_VERSION) + ")";
-}
 
 int plan_command(const std::vector<std::string>& argv) {
   using cli::UsageError;

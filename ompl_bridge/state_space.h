@@ -51,7 +51,6 @@ class ScenarioStateSpace final : public ob::RealVectorStateSpace {
   bool satisfiesBounds(const ob::State* s) const override {
     return space_.contains(to_state(s, space_.dim));
   }
-  const rrtbench::StateSpace& scenario_space() const { return space_; }
 
  private:
   const rrtbench::StateSpace& space_;
