@@ -10,10 +10,10 @@ std::vector<State> construction_starts(const Scenario& s, const ScenarioSetup& s
   return starts;
 }
 
-std::vector<State> path_samples(const Tree& tree, const PlanResult& result) {
+std::vector<State> path_samples(const Tree& tree, const PlanOutcome& outcome) {
   std::vector<State> out;
-  if (!result.success) return out;
-  for (std::size_t i = 1; i < result.path.size(); ++i) out.push_back(tree.sample[result.path[i]]);
+  if (!outcome.success) return out;
+  for (std::size_t i = 1; i < outcome.path.size(); ++i) out.push_back(tree.sample[outcome.path[i]]);
   return out;
 }
 

@@ -36,7 +36,6 @@
 #include <vector>
 
 #include "core/json_reader.h"
-#include "core/scenario.h"
 #include "core/state.h"
 
 namespace rrtbench {
@@ -92,21 +91,5 @@ void decode_joint_cell(std::uint64_t cell, int dim, int joint_bins, int* bins_ou
 Distribution make_distribution(std::string scenario, std::uint64_t hash, const StateSpace& space,
                                std::vector<State> samples, int bins, int joint_bins);
 
-/// The file format above; "collection" is collection_info (an object).
-OrderedJson distribution_to_json(const Distribution& d, const OrderedJson& collection_info);
-/// Same, writing d.collection.
-OrderedJson distribution_to_json(const Distribution& d);
-
-/// Reads and checks a distribution (see the format above) for the scenario `expected`. Throws
-/// std::runtime_error "FILE: what is wrong" (file is only used in messages). The result's
-/// `collection` is the file's "collection" object.
-Distribution distribution_from_json(const Json& j, const std::string& file,
-                                    const Scenario& expected);
-/// Reads `path` and calls distribution_from_json; a missing or unreadable file, or text that
-/// is not JSON, is a std::runtime_error "PATH: ..." too.
-Distribution load_distribution_file(const std::string& path, const Scenario& expected);
-
-/// "%016llx" of a content hash, as records and distribution files write it.
-std::string hash_hex(std::uint64_t hash);
 
 }  // namespace rrtbench

@@ -1,44 +1,39 @@
 #include "core/record.h"
 
-#include <cstdio>
-
+#include "core/hashing.h"
 #include "core/scenario.h"
 
 namespace rrtbench {
 
 OrderedJson record_to_json(const RunRecord& r, const StateSpace& space) {
-  char hash[17];
-  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(r.scenario_hash));
-  const PlanResult& p = r.result;
   OrderedJson j;
-  if (!r.planner.empty()) j["planner"] = r.planner;
+  j["planner"] = r.planner;
+  if (!r.implementation.empty()) j["implementation"] = r.implementation;
   if (!r.sampling.empty()) j["sampling"] = r.sampling;
   j["scenario"] = r.scenario;
-  j["scenario_hash"] = hash;
+  j["scenario_hash"] = hash_hex(r.scenario_hash);
   j["sampler"] = r.sampler;
-  if (!r.distribution.empty()) {
-    j["distribution"] = r.distribution;
-    j["draw"] = r.draw;
-    j["uniform_mix"] = r.uniform_mix;
-  }
+  if (!r.distribution.empty()) j["distribution"] = r.distribution;
+  for (const auto& [key, value] : r.sampler_params.items()) j[key] = value;
   j["seed"] = r.seed;
   if (r.query >= 0) j["query"] = r.query;
   if (r.trial >= 0) j["trial"] = r.trial;
   j["start"] = state_to_json(space, r.start);
   j["goal"] = state_to_json(space, r.goal);
   j["success_rule"] = r.success_rule;
-  j["success"] = p.success;
-  j["iterations"] = p.iterations;
-  j["tree_vertices"] = p.tree_vertices;
-  j["added_vertices"] = p.added_vertices;
-  j["connectivity"] = p.connectivity;
-  j["path_vertices"] = p.path_vertices;
-  j["path_length_m"] = p.path_length_m;
-  j["goal_vertex"] = p.goal_vertex;
-  j["goal_distance"] = p.goal_distance;
-  j["collision_checks"] = p.collision_checks;
-  j["time_s"] = p.time_s;
-  j["iterations_per_s"] = p.time_s > 0.0 ? p.iterations / p.time_s : 0.0;
+  const auto& metrics = run_metrics();
+  for (std::size_t i = 0; i < metrics.size() && i < r.metrics.size(); ++i) {
+    const double v = r.metrics[i];
+    switch (metrics[i].kind) {
+      case MetricKind::kBoolean: j[metrics[i].column] = v != 0.0; break;
+      case MetricKind::kInteger: j[metrics[i].column] = static_cast<long long>(v); break;
+      case MetricKind::kReal: j[metrics[i].column] = v; break;
+    }
+  }
+  j["goal_vertex"] = r.outcome.goal_vertex;
+  j["goal_distance"] = r.outcome.goal_distance;
+  const double t = r.outcome.time_s;
+  j["iterations_per_s"] = t > 0.0 ? r.outcome.iterations / t : 0.0;
   return j;
 }
 

@@ -8,20 +8,15 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/hashing.h"
+#include "core/planning/planner_registry.h"
+
 namespace rrtbench {
 namespace {
 
 constexpr int kMaxInputs = 1024;
 constexpr long long kMaxIterations = 100'000'000;
 
-std::uint64_t fnv1a(const std::string& bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
 
 std::string num(double v) { return Json(v).dump(); }
 
@@ -398,6 +393,17 @@ class Loader {
       }
     }
     if (auto v = r.number_in("goal_bias", 0.0, 1.0)) s.planner.goal_bias = *v;
+    for (const auto& [name, spec] : builtin_planners()) {
+      const Json* section = r.get(name, false);
+      if (!section) continue;
+      if (!spec.check_section) {
+        ctx_.error(r.child(name), "planner " + name + " takes no parameters");
+        continue;
+      }
+      const std::size_t errors = ctx_.error_count();
+      spec.check_section(ctx_, *section, r.child(name), s.space);
+      if (ctx_.error_count() == errors) s.planner.sections[name] = *section;
+    }
     r.finish();
   }
 
@@ -510,7 +516,7 @@ ScenarioLoad load_scenario_text(const std::string& text, const std::string& file
   Loader loader(file, out.diagnostics);
   auto s = loader.load(*root);
   if (s && out.diagnostics.empty()) {
-    s->content_hash = fnv1a(text);
+    s->content_hash = fnv1a64(text);
     out.scenario = std::move(s);
   }
   return out;

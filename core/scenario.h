@@ -3,6 +3,7 @@
 // validates all of it and reports every problem with its file and JSON pointer; a Scenario
 // that loaded is safe to build (no Box2D assert can fire on it).
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -12,7 +13,7 @@
 #include "core/json_reader.h"
 #include "core/metric.h"
 #include "core/models/model.h"
-#include "core/rrt.h"
+#include "core/planning/problem.h"
 #include "core/world.h"
 
 namespace rrtbench {
@@ -21,6 +22,8 @@ struct PlannerConfig {
   int max_iterations = 10000;
   State goal_tolerance{};      // per coordinate, > 0
   double goal_bias = 0.05;     // MSL's GoalProb
+  /// The planners' own sections, /planner/NAME, validated by the planner's spec when loaded.
+  std::map<std::string, Json> sections;
 };
 
 enum class StartDistribution { kUniform, kGaussian };

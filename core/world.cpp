@@ -1,9 +1,25 @@
 #include "core/world.h"
 
+#include <box2d/box2d.h>
+
 #include <cmath>
 #include <stdexcept>
 
 namespace rrtbench {
+
+struct World::Shapes {
+  struct Body {
+    b2PolygonShape shape;
+    b2Vec2 centre;
+    double radius;  // bounding circle around `centre`
+  };
+  std::vector<Body> bodies;
+  b2PolygonShape footprint;  // in the body frame, reference point at the origin
+};
+
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
 
 World::World(Rect bounds, std::vector<Obstacle> obstacles, FootprintDef footprint)
     : bounds_(bounds), obstacles_(std::move(obstacles)), footprint_(footprint) {
@@ -15,13 +31,15 @@ World::World(Rect bounds, std::vector<Obstacle> obstacles, FootprintDef footprin
   half_width_ = footprint_.width_m / 2.0;
   centre_offset_ = half_length_ - footprint_.rear_overhang_m;
   footprint_radius_ = std::hypot(half_length_, half_width_);
-  footprint_shape_.SetAsBox(static_cast<float>(half_length_), static_cast<float>(half_width_),
+  auto shapes = std::make_unique<Shapes>();
+  b2PolygonShape& footprint_shape = shapes->footprint;
+  footprint_shape.SetAsBox(static_cast<float>(half_length_), static_cast<float>(half_width_),
                             b2Vec2(static_cast<float>(centre_offset_), 0.0f), 0.0f);
-  footprint_shape_.m_radius = 0.0f;  // the default 1 cm skin would make every 2 cm gap a hit
+  footprint_shape.m_radius = 0.0f;  // the default 1 cm skin would make every 2 cm gap a hit
 
   for (const Obstacle& o : obstacles_) {
     if (auto defect = polygon_defect(o.polygon)) throw std::invalid_argument(*defect);
-    Body body;
+    Shapes::Body body;
     std::vector<b2Vec2> pts;
     double cx = 0.0, cy = 0.0;
     for (const Vec2& p : o.polygon) {
@@ -37,8 +55,9 @@ World::World(Rect bounds, std::vector<Obstacle> obstacles, FootprintDef footprin
     double r = 0.0;
     for (const Vec2& p : o.polygon) r = std::fmax(r, std::hypot(p.x - cx, p.y - cy));
     body.radius = r;
-    bodies_.push_back(body);
+    shapes->bodies.push_back(body);
   }
+  shapes_ = std::move(shapes);
 }
 
 bool World::footprint_free(double x, double y, double theta) const {
@@ -52,14 +71,14 @@ bool World::footprint_free(double x, double y, double theta) const {
     return false;
   b2Transform xf;
   bool have_xf = false;
-  for (const Body& b : bodies_) {
+  for (const Shapes::Body& b : shapes_->bodies) {
     const double dx = cx - b.centre.x, dy = cy - b.centre.y, reach = footprint_radius_ + b.radius;
     if (dx * dx + dy * dy > reach * reach) continue;  // bounding circles apart: cheap reject
     if (!have_xf) {
       xf.Set(b2Vec2(static_cast<float>(x), static_cast<float>(y)), static_cast<float>(theta));
       have_xf = true;
     }
-    if (b2TestOverlap(&footprint_shape_, 0, &b.shape, 0, xf, b2Transform(b2Vec2_zero, b2Rot(0.0f))))
+    if (b2TestOverlap(&shapes_->footprint, 0, &b.shape, 0, xf, b2Transform(b2Vec2_zero, b2Rot(0.0f))))
       return false;
   }
   return true;

@@ -1,8 +1,7 @@
 #pragma once
 // The workspace: a rectangle whose edges are walls, convex obstacles, and the robot's
 // rectangular footprint. Collision is tested at a single pose (MSL checks end states only).
-#include <box2d/box2d.h>
-
+#include <memory>
 #include <vector>
 
 #include "core/polygon.h"
@@ -30,6 +29,9 @@ class World {
   /// Preconditions: bounds non-empty, every obstacle polygon passes polygon_defect,
   /// footprint length/width > 0. Violations throw std::invalid_argument.
   World(Rect bounds, std::vector<Obstacle> obstacles, FootprintDef footprint);
+  ~World();
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
 
   /// True when the footprint at pose (x, y, theta) lies inside the closed bounds rectangle
   /// and overlaps no obstacle. Touching an obstacle counts as overlap.
@@ -42,16 +44,11 @@ class World {
   std::vector<Vec2> footprint_corners(double x, double y, double theta) const;
 
  private:
-  struct Body {
-    b2PolygonShape shape;
-    b2Vec2 centre;
-    double radius;  // bounding circle around `centre`
-  };
+  struct Shapes;  // the Box2D shapes, behind world.cpp so no other file sees Box2D
   Rect bounds_;
   std::vector<Obstacle> obstacles_;
   FootprintDef footprint_;
-  std::vector<Body> bodies_;
-  b2PolygonShape footprint_shape_;  // in the body frame, reference point at the origin
+  std::unique_ptr<const Shapes> shapes_;
   double half_length_, half_width_, centre_offset_, footprint_radius_;
 };
 

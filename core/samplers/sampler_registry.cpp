@@ -1,5 +1,7 @@
+#include <algorithm>
 #include <stdexcept>
 
+#include "core/distribution.h"
 #include "core/samplers/custom_joint_sampler.h"
 #include "core/samplers/custom_sampler.h"
 #include "core/samplers/goal_bias_sampler.h"
@@ -7,39 +9,117 @@
 #include "core/samplers/uniform_sampler.h"
 
 namespace rrtbench {
+namespace {
 
-std::map<std::string, SamplerSpec> builtin_samplers() {
-  std::map<std::string, SamplerSpec> samplers;
-  samplers["uniform"] = {"uniform", "U-PDF: uniform over the state bounds",
-                         [](const SamplerContext& c) -> std::unique_ptr<Sampler> {
-                           return std::make_unique<UniformSampler>(*c.space);
+// The learned samplers' parameters.
+SamplerParam draw_param() {
+  return {.name = "draw",
+          .description = "how a bin is drawn: alias (an exact O(1) alias table, the default) or "
+                         "rejection (the paper's discrete rejection sampling)",
+          .type = SamplerParam::Type::kText,
+          .default_value = "alias",
+          .check = [](const Json& v) -> std::optional<std::string> {
+            if (parse_draw_method(v.get<std::string>())) return std::nullopt;
+            return "\"" + v.get<std::string>() + "\" is not alias or rejection";
+          }};
+}
+
+SamplerParam uniform_mix_param() {
+  return {.name = "uniform_mix",
+          .description = "probability of a U-PDF draw instead (beyond the paper; default 0, "
+                         "which draws no extra random number)",
+          .type = SamplerParam::Type::kNumber,
+          .default_value = 0.0,
+          .check = [](const Json& v) -> std::optional<std::string> {
+            const double x = v.get<double>();
+            if (x >= 0.0 && x <= 1.0) return std::nullopt;
+            return std::to_string(x) + " is outside [0, 1]";
+          }};
+}
+
+DrawMethod draw_of(const SamplerInputs& in) {
+  return *parse_draw_method(in.params.at("draw").get<std::string>());
+}
+
+}  // namespace
+
+Json SamplerSpec::resolve_params(const Json& given) const {
+  if (!given.is_object()) throw std::invalid_argument("sampler " + name + ": parameters must be an object");
+  Json out = Json::object();
+  for (const auto& [key, value] : given.items()) {
+    const auto p = std::find_if(params.begin(), params.end(), [&](const SamplerParam& q) { return q.name == key; });
+    if (p == params.end())
+      throw std::invalid_argument("sampler " + name + " takes no parameter " + key);
+    const bool type_ok = p->type == SamplerParam::Type::kNumber ? value.is_number() : value.is_string();
+    if (!type_ok)
+      throw std::invalid_argument("sampler " + name + ": " + key + " must be " +
+                                  (p->type == SamplerParam::Type::kNumber ? "a number" : "a string") +
+                                  ", found " + json_type_name(value));
+    if (auto why = p->check(value)) throw std::invalid_argument("sampler " + name + ": " + key + ": " + *why);
+    out[key] = value;
+  }
+  for (const SamplerParam& p : params)
+    if (!out.contains(p.name)) out[p.name] = p.default_value;
+  return out;
+}
+
+std::unique_ptr<Sampler> SamplerSpec::make(SamplerInputs inputs) const {
+  if (!inputs.space) throw std::invalid_argument("sampler " + name + ": no state space");
+  if (needs_distribution && !inputs.distribution)
+    throw std::invalid_argument("sampler " + name + " needs a distribution (--distribution FILE)");
+  if (!needs_distribution && inputs.distribution)
+    throw std::invalid_argument("sampler " + name + " takes no distribution");
+  inputs.params = resolve_params(inputs.params);
+  return build(inputs);
+}
+
+const std::map<std::string, SamplerSpec>& builtin_samplers() {
+  static const std::map<std::string, SamplerSpec> samplers = [] {
+    std::map<std::string, SamplerSpec> s;
+    s["uniform"] = {.name = "uniform",
+                    .description = "U-PDF: uniform over the state bounds",
+                    .needs_distribution = false,
+                    .params = {},
+                    .build = [](const SamplerInputs& in) -> std::unique_ptr<Sampler> {
+                      return std::make_unique<UniformSampler>(*in.space);
+                    }};
+    s["goal-bias"] = {.name = "goal-bias",
+                      .description = "GB-PDF: the goal with probability planner.goal_bias, else uniform",
+                      .needs_distribution = false,
+                      .params = {},
+                      .build = [](const SamplerInputs& in) -> std::unique_ptr<Sampler> {
+                        return std::make_unique<GoalBiasSampler>(*in.space, in.goal, in.goal_bias);
+                      }};
+    s["custom"] = {.name = "custom",
+                   .description = "C-PDF: each coordinate independently from its histogram of the "
+                                  "collected samples S",
+                   .needs_distribution = true,
+                   .params = {draw_param(), uniform_mix_param()},
+                   .build = [](const SamplerInputs& in) -> std::unique_ptr<Sampler> {
+                     return std::make_unique<CustomSampler>(*in.space, *in.distribution, draw_of(in),
+                                                            in.params.at("uniform_mix").get<double>());
+                   }};
+    s["custom-joint"] = {.name = "custom-joint",
+                         .description = "C*-PDF: a cell of the joint histogram of the collected samples S",
+                         .needs_distribution = true,
+                         .params = {draw_param(), uniform_mix_param()},
+                         .build = [](const SamplerInputs& in) -> std::unique_ptr<Sampler> {
+                           return std::make_unique<CustomJointSampler>(
+                               *in.space, *in.distribution, draw_of(in),
+                               in.params.at("uniform_mix").get<double>());
                          }};
-  samplers["goal-bias"] = {"goal-bias",
-                           "GB-PDF: the goal with probability planner.goal_bias, else uniform",
-                           [](const SamplerContext& c) -> std::unique_ptr<Sampler> {
-                             return std::make_unique<GoalBiasSampler>(*c.space, c.goal,
-                                                                      c.goal_bias);
-                           }};
-  samplers["custom"] = {
-      "custom",
-      "C-PDF: each coordinate independently from its histogram of the collected samples S "
-      "(needs --distribution)",
-      [](const SamplerContext& c) -> std::unique_ptr<Sampler> {
-        if (c.distribution == nullptr)
-          throw std::invalid_argument("sampler custom needs a distribution (--distribution FILE)");
-        return std::make_unique<CustomSampler>(*c.space, *c.distribution, c.draw, c.uniform_mix);
-      }};
-  samplers["custom-joint"] = {
-      "custom-joint",
-      "C*-PDF: a cell of the joint histogram of the collected samples S (needs --distribution)",
-      [](const SamplerContext& c) -> std::unique_ptr<Sampler> {
-        if (c.distribution == nullptr)
-          throw std::invalid_argument(
-              "sampler custom-joint needs a distribution (--distribution FILE)");
-        return std::make_unique<CustomJointSampler>(*c.space, *c.distribution, c.draw,
-                                                    c.uniform_mix);
-      }};
+    return s;
+  }();
   return samplers;
+}
+
+const SamplerSpec& sampler_spec(const std::string& name) {
+  const auto& samplers = builtin_samplers();
+  const auto it = samplers.find(name);
+  if (it != samplers.end()) return it->second;
+  std::string known;
+  for (const auto& [n, spec] : samplers) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown sampler \"" + name + "\" (known: " + known + ")");
 }
 
 }  // namespace rrtbench

@@ -1,0 +1,26 @@
+#pragma once
+// The distribution file ("rrtbench-distribution/1", format in core/distribution.h): writing it,
+// and reading it back for the scenario it was collected for.
+#include <string>
+
+#include "core/distribution.h"
+#include "core/json_reader.h"
+#include "core/scenario.h"
+
+namespace rrtbench {
+
+/// The file format above; "collection" is collection_info (an object).
+OrderedJson distribution_to_json(const Distribution& d, const OrderedJson& collection_info);
+/// Same, writing d.collection.
+OrderedJson distribution_to_json(const Distribution& d);
+
+/// Reads and checks a distribution (see the format above) for the scenario `expected`. Throws
+/// std::runtime_error "FILE: what is wrong" (file is only used in messages). The result's
+/// `collection` is the file's "collection" object.
+Distribution distribution_from_json(const Json& j, const std::string& file,
+                                    const Scenario& expected);
+/// Reads `path` and calls distribution_from_json; a missing or unreadable file, or text that
+/// is not JSON, is a std::runtime_error "PATH: ..." too.
+Distribution load_distribution_file(const std::string& path, const Scenario& expected);
+
+}  // namespace rrtbench

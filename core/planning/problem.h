@@ -1,0 +1,32 @@
+#pragma once
+// What every planner plans against, and the two tests all of them share: validity of a state
+// and MSL's per-coordinate goal tolerance. No planner, loader or Box2D header is needed here.
+#include "core/metric.h"
+#include "core/models/model.h"
+#include "core/state.h"
+
+namespace rrtbench {
+
+class World;  // core/world.h
+
+/// Everything a run plans against; all referenced objects outlive the planner.
+/// Invariants: every pointer set; goal_tolerance > 0 per coordinate; 0 <= max_iterations < INT_MAX.
+struct Problem {
+  const Model* model = nullptr;
+  const World* world = nullptr;
+  const StateSpace* space = nullptr;
+  const Metric* metric = nullptr;
+  State start{};
+  State goal{};
+  State goal_tolerance{};  // per coordinate, > 0; angles compared wrapped
+  int max_iterations = 10000;  // the budget counts iterations, failed extensions included
+};
+
+/// Per-coordinate tolerance test, MSL's GapSatisfied.
+bool within_tolerance(const StateSpace& space, const State& a, const State& b,
+                      const State& tolerance);
+
+/// True when s satisfies the state bounds and its footprint is free.
+bool state_valid(const Problem& p, const State& s);
+
+}  // namespace rrtbench

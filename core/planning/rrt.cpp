@@ -1,0 +1,76 @@
+#include "core/planning/rrt.h"
+
+namespace rrtbench {
+
+Rrt::Rrt(const Problem& problem)
+    : Planner(problem),
+      nearest_(*problem.metric, vertex_capacity(problem)),
+      candidates_(static_cast<std::size_t>(problem.model->input_count())) {}
+
+int Rrt::select_input(const State& x_near, const State& x_rand, State* x_new,
+                      std::int64_t* checks) {
+  const Problem& p = problem();
+  const Metric& metric = *p.metric;
+  p.model->propagate_all(x_near, candidates_);
+  double d_min = metric(x_near, x_rand);
+  int best = -1;
+  const int n = p.model->input_count();
+  for (int i = 0; i < n; ++i) {
+    const State& x = candidates_[i];
+    const double d = metric(x, x_rand);
+    // MSL tests validity before x != x_near; the order cannot change the outcome or the
+    // number of checks, since x == x_near gives d == d_min, which never passes d < d_min.
+    if (d < d_min && x != x_near) {
+      ++*checks;
+      if (state_valid(p, x)) {
+        d_min = d;
+        best = i;
+      }
+    }
+  }
+  if (best >= 0) *x_new = candidates_[best];
+  return best;
+}
+
+PlanOutcome Rrt::do_plan(const State& start, Sampler& sampler, Rng& rng) {
+  const Problem& p = problem();
+  const Metric& metric = *p.metric;
+  Tree& tree = mutable_tree();
+  nearest_.clear();
+  tree.add(start, -1, -1, start);
+  nearest_.insert(start);
+
+  PlanOutcome r;
+  int goal_vertex = 0;
+  double goal_distance = metric(start, p.goal);
+  int iterations = 0;
+  while (iterations < p.max_iterations &&
+         !within_tolerance(*p.space, tree.state[goal_vertex], p.goal, p.goal_tolerance)) {
+    ++iterations;
+    const State x_rand = sampler.sample(rng);
+    const int near = nearest_.nearest(x_rand);
+    State x_new;
+    const int input = select_input(tree.state[near], x_rand, &x_new, &r.collision_checks);
+    if (input < 0) continue;
+    const int v = tree.add(x_new, near, input, x_rand);
+    nearest_.insert(x_new);
+    const double d = metric(x_new, p.goal);
+    if (d < goal_distance) {
+      goal_distance = d;
+      goal_vertex = v;
+    }
+  }
+
+  r.success = within_tolerance(*p.space, tree.state[goal_vertex], p.goal, p.goal_tolerance);
+  r.iterations = iterations;
+  r.goal_vertex = goal_vertex;
+  r.goal_distance = goal_distance;
+  if (r.success) {
+    r.path = tree.path_to(goal_vertex);
+    r.first_path = r.path;
+    r.first_solution_iteration = iterations;
+  }
+  return r;
+}
+
+}  // namespace rrtbench
