@@ -22,6 +22,7 @@ add_library(rrtbench_core
   run_metrics/outcome_metrics.cpp
   run_metrics/path_metrics.cpp
   run_metrics/run_metric_registry.cpp
+  run_metrics/summary.cpp
   run_metrics/tree_metrics.cpp
   samplers/discrete_draw.cpp
   samplers/sampler_registry.cpp

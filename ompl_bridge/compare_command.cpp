@@ -1,77 +1,65 @@
-// rrtbench-ompl compare: per scenario and trial, with the U-PDF sampler, three runs in one
-// process, their order rotating from trial to trial so neither planner always runs on a warmer
-// cache:
-//   rrtbench         rrtbench's Rrt, x_rand from the run's rrtbench Rng;
-//   ompl             control::RRT with OMPL's own uniform sampler, seeded from the same seed (an
-//                    independent stream: the success rates are compared statistically);
-//   ompl-same-draws  control::RRT drawing rrtbench's x_rand from the same Rng (the same work
-//                    as rrtbench's run: its tree must be rrtbench's, and it is checked).
-// --success-rule sets the OMPL runs' goal test (rrtbench's is always msl_nearest_vertex; with
+// rrtbench-ompl compare: per scenario, planner and trial, with the U-PDF sampler, rrtbench's
+// planner and its OMPL counterparts in one process, their order rotating from trial to trial so
+// none always runs on a warmer cache. For --planners rrt (the default):
+//   rrt                  rrtbench's RRT, x_rand from the run's rrtbench Rng;
+//   ompl-rrt             control::RRT with OMPL's own uniform sampler, seeded from the same seed
+//                        (an independent stream: the success rates are compared statistically);
+//   ompl-rrt-same-draws  control::RRT drawing rrtbench's x_rand from the same Rng (the same work
+//                        as rrtbench's run: its tree must be rrtbench's, and it is checked).
+// --success-rule sets the OMPL RRT runs' goal test (rrtbench's is always msl_nearest_vertex; with
 // any_vertex_within_tolerance, "same tree" counts the runs whose outcome the rule left alone).
-// Writes DIR/runs.csv (one row per run), DIR/summary.csv and DIR/summary.md (per scenario and
-// planner: success with its Wilson 95% interval and its difference from rrtbench's with a 95%
-// interval, tree density with its 95% interval, iterations per second over all runs, and
-// rrtbench's throughput over each), and DIR/manifest.json.
+// Writes DIR/runs.csv (rrtbench's runs.csv schema, the contender in the planner column),
+// DIR/summary.csv and DIR/summary.md (per scenario and contender: success with its Wilson 95%
+// interval and its difference from its rrtbench planner's with a 95% interval, tree density with
+// its 95% interval, iterations per second over all runs, and rrtbench's throughput over each),
+// DIR/metrics.json and DIR/manifest.json.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <sstream>
 
-#include "core/rrt.h"
+#include "core/planning/planner_registry.h"
+#include "core/run_metrics/summary.h"
 #include "core/samplers/uniform_sampler.h"
-#include "core/seeding.h"
-#include "core/stats.h"
 #include "ompl_bridge/ompl_commands.h"
 #include "ompl_bridge/ompl_planner.h"
 #include "runner/args.h"
 #include "runner/atomic_file.h"
+#include "runner/csv.h"
+#include "runner/manifest.h"
+#include "runner/plan_request.h"
 #include "runner/provenance.h"
+#include "runner/runs_csv.h"
 #include "runner/scenario_arg.h"
 
 namespace rrtbench::omplbridge {
 namespace {
 
-enum Planner { kRrtbench, kOmpl, kOmplSameDraws, kPlannerCount };
-constexpr const char* kPlannerNames[kPlannerCount] = {"rrtbench", "ompl", "ompl-same-draws"};
+/// One planner of the comparison: rrtbench's own (reference empty) or an OMPL counterpart of
+/// `reference`, run on the same seeds.
+struct Contender {
+  std::string name;
+  std::string reference;    // the rrtbench planner it is compared with; empty for that planner
+  bool same_draws = false;  // draws rrtbench's x_rand: must grow the reference's tree
+  std::function<PlanOutcome(std::uint64_t seed)> run;
+  std::function<const Tree&()> tree;
+};
 
 struct Run {
-  int trial = 0;
-  std::uint64_t seed = 0;
-  PlanResult result;
+  cli::RunRow row;
+  PlanOutcome outcome;
 };
 
 /// The outcome fields two runs growing the same tree share (time excluded).
-bool same_outcome(const PlanResult& a, const PlanResult& b) {
-  return a.success == b.success && a.iterations == b.iterations &&
-         a.tree_vertices == b.tree_vertices && a.goal_vertex == b.goal_vertex &&
-         a.goal_distance == b.goal_distance && a.collision_checks == b.collision_checks &&
-         a.path_vertices == b.path_vertices && a.path_length_m == b.path_length_m;
-}
-
-struct Summary {
-  int runs = 0;
-  Interval success;
-  int successes = 0;
-  Interval tree_density;
-  std::int64_t iterations = 0;
-  double time_s = 0.0;
-  double iterations_per_s() const { return time_s > 0.0 ? iterations / time_s : 0.0; }
-};
-
-Summary summarise(const std::vector<Run>& runs) {
-  Summary s;
-  s.runs = static_cast<int>(runs.size());
-  std::vector<double> density;
-  for (const Run& r : runs) {
-    s.successes += r.result.success ? 1 : 0;
-    density.push_back(r.result.tree_vertices);
-    s.iterations += r.result.iterations;
-    s.time_s += r.result.time_s;
-  }
-  s.success = wilson_interval(s.successes, s.runs);
-  s.tree_density = mean_interval(density);
-  return s;
+bool same_outcome(const Run& a, const Run& b) {
+  if (a.outcome.goal_vertex != b.outcome.goal_vertex || a.outcome.goal_distance != b.outcome.goal_distance)
+    return false;
+  const auto& metrics = run_metrics();
+  for (std::size_t m = 0; m < metrics.size(); ++m)
+    if (!metrics[m].timing && a.row.metrics[m] != b.row.metrics[m]) return false;
+  return true;
 }
 
 std::string fixed(double v, int digits) {
@@ -84,7 +72,7 @@ std::string fixed(double v, int digits) {
 
 int compare_command(const std::vector<std::string>& argv) {
   using cli::UsageError;
-  const cli::Args args(argv, {"out", "trials", "seed", "max-iterations", "success-rule"});
+  const cli::Args args(argv, {"out", "trials", "seed", "max-iterations", "success-rule", "planners"});
   if (args.positional().empty()) throw UsageError("expected one or more scenario files");
   const std::string out_dir = args.required("out");
   const int trials = static_cast<int>(cli::parse_integer(args.get("trials").value_or("100"), "--trials", 1, 1'000'000));
@@ -101,14 +89,23 @@ int compare_command(const std::vector<std::string>& argv) {
       throw UsageError(std::string("--success-rule: ") + e.what());
     }
   }
+  std::vector<std::string> planners;
+  {
+    std::string list = args.get("planners").value_or("rrt");
+    for (std::size_t b = 0, e; b <= list.size(); b = e + 1) {
+      e = list.find(',', b);
+      if (e == std::string::npos) e = list.size();
+      const std::string name = list.substr(b, e - b);
+      if (name != "rrt") throw UsageError("--planners: \"" + name + "\" has no OMPL counterpart here (known: rrt)");
+      planners.push_back(name);
+    }
+  }
   std::vector<Scenario> scenarios;
   for (const std::string& file : args.positional()) scenarios.push_back(cli::load_scenario_or_throw(file));
   std::filesystem::create_directories(out_dir);
 
-  std::ostringstream runs_csv, summary_csv, md;
-  runs_csv.precision(17);
-  runs_csv << "scenario,trial,seed,planner,success,iterations,tree_vertices,collision_checks,"
-              "path_vertices,goal_distance,time_s\n";
+  std::string runs_csv = cli::runs_csv_header();
+  std::ostringstream summary_csv, md;
   summary_csv << "scenario,planner,runs,successes,success_rate,success_lo,success_hi,"
                  "tree_density,tree_density_lo,tree_density_hi,iterations,time_s,iterations_per_s,"
                  "rrtbench_speed_ratio,success_minus_rrtbench,success_minus_rrtbench_lo,"
@@ -121,65 +118,101 @@ int compare_command(const std::vector<std::string>& argv) {
     if (max_iterations) scenario.planner.max_iterations = *max_iterations;
     const ScenarioSetup setup = build_setup(scenario);
     const Problem problem = setup.problem(scenario);
-    Rrt rrt(problem);
-    OmplPlanner ompl(problem, OmplOptions{.step_s = scenario.model.step.step_s,
-                                          .rule = rule,
-                                          .record_tree = false});
     UniformSampler sampler(scenario.space);
-    std::vector<Run> runs[kPlannerCount];
-    int same_tree = 0;
-    for (int t = 0; t < trials; ++t) {
-      const std::uint64_t seed = run_seed(base_seed, scenario.name, "uniform", 0, static_cast<std::uint64_t>(t));
-      for (int k = 0; k < kPlannerCount; ++k) {
-        const int planner = (t + k) % kPlannerCount;
-        Rng rng(seed);
-        PlanResult r = planner == kRrtbench ? rrt.plan(sampler, rng)
-                       : planner == kOmpl   ? ompl.plan(seed, 0.0)
-                                            : ompl.plan(sampler, rng);
-        runs[planner].push_back({t, seed, std::move(r)});
+    for (const std::string& planner_name : planners) {
+      const PlannerSpec& spec = cli::planner_for(planner_name, scenario);
+      const auto section = scenario.planner.sections.find(planner_name);
+      std::unique_ptr<Planner> native =
+          spec.build(problem, section == scenario.planner.sections.end() ? nullptr : &section->second);
+      OmplPlanner ompl(problem, OmplOptions{.step_s = scenario.model.step.step_s, .rule = rule});
+      std::vector<Contender> contenders = {
+          {"rrt", "", false,
+           [&](std::uint64_t seed) {
+             Rng rng(seed);
+             return native->plan(problem.start, sampler, rng);
+           },
+           [&]() -> const Tree& { return native->tree(); }},
+          {"ompl-rrt", "rrt", false, [&](std::uint64_t seed) { return ompl.plan(seed, 0.0); },
+           [&]() -> const Tree& { return ompl.tree(); }},
+          {"ompl-rrt-same-draws", "rrt", true,
+           [&](std::uint64_t seed) {
+             Rng rng(seed);
+             return ompl.plan(sampler, rng);
+           },
+           [&]() -> const Tree& { return ompl.tree(); }},
+      };
+      const int n = static_cast<int>(contenders.size());
+      std::vector<std::vector<Run>> runs(static_cast<std::size_t>(n));
+      for (int t = 0; t < trials; ++t) {
+        const cli::RunKey reference_key{scenario.name, "base", planner_name, "uniform", 0, t};
+        const std::uint64_t seed = run_seed(base_seed, reference_key.identity());
+        for (int k = 0; k < n; ++k) {
+          const int c = (t + k) % n;
+          Run run;
+          run.outcome = contenders[c].run(seed);
+          cli::RunKey key = reference_key;
+          key.planner = contenders[c].name;
+          run.row = cli::RunRow{key, seed, scenario.space.dim, problem.start,
+                                compute_run_metrics(problem, contenders[c].tree(), run.outcome)};
+          runs[c].push_back(std::move(run));
+        }
+        std::cerr << "\r" << scenario.name << " " << planner_name << ": trial " << t + 1 << "/" << trials << std::flush;
       }
-      if (same_outcome(runs[kRrtbench].back().result, runs[kOmplSameDraws].back().result)) ++same_tree;
-      std::cerr << "\r" << scenario.name << ": trial " << t + 1 << "/" << trials << std::flush;
-    }
-    std::cerr << "\n";
-    for (int p = 0; p < kPlannerCount; ++p)
-      for (const Run& r : runs[p])
-        runs_csv << scenario.name << "," << r.trial << "," << r.seed << "," << kPlannerNames[p] << ","
-                 << (r.result.success ? 1 : 0) << "," << r.result.iterations << ","
-                 << r.result.tree_vertices << "," << r.result.collision_checks << ","
-                 << r.result.path_vertices << "," << r.result.goal_distance << "," << r.result.time_s << "\n";
-    const Summary ours = summarise(runs[kRrtbench]);
-    for (int p = 0; p < kPlannerCount; ++p) {
-      const Summary s = p == kRrtbench ? ours : summarise(runs[p]);
-      const double ratio = s.iterations_per_s() > 0.0 ? ours.iterations_per_s() / s.iterations_per_s() : 0.0;
-      const std::string same = p == kOmplSameDraws ? std::to_string(same_tree) : "";
-      // OMPL's own draws are independent of ours (Newcombe's interval); with the same draws the
-      // runs pair up by trial (a t interval on the per-trial differences, 0 for equal trees).
-      Interval diff = proportion_difference_interval(s.successes, s.runs, ours.successes, ours.runs);
-      if (p == kOmplSameDraws) {
-        std::vector<double> paired;
-        for (std::size_t k = 0; k < runs[p].size(); ++k)
-          paired.push_back(static_cast<double>(runs[p][k].result.success) - runs[kRrtbench][k].result.success);
-        diff = mean_interval(paired);
+      std::cerr << "\n";
+      for (const auto& list : runs)
+        for (const Run& r : list) runs_csv += cli::to_csv_line(r.row);
+
+      auto summarise = [](const std::vector<Run>& list) {
+        std::vector<const MetricValues*> v;
+        for (const Run& r : list) v.push_back(&r.row.metrics);
+        return summarise_runs(v);
+      };
+      auto throughput = [](const std::vector<Run>& list) {
+        double iterations = 0.0, time = 0.0;
+        for (const Run& r : list) {
+          iterations += r.outcome.iterations;
+          time += r.outcome.time_s;
+        }
+        return std::pair{iterations, time};
+      };
+      const RunsSummary ours = summarise(runs[0]);
+      const auto [our_iterations, our_time] = throughput(runs[0]);
+      const double our_rate = our_time > 0.0 ? our_iterations / our_time : 0.0;
+      for (int c = 0; c < n; ++c) {
+        const Contender& who = contenders[c];
+        const RunsSummary s = c == 0 ? ours : summarise(runs[c]);
+        const auto [iterations, time] = throughput(runs[c]);
+        const double rate = time > 0.0 ? iterations / time : 0.0;
+        const double ratio = rate > 0.0 ? our_rate / rate : 0.0;
+        int same_tree = 0;
+        for (int t = 0; t < trials; ++t) same_tree += same_outcome(runs[0][t], runs[c][t]);
+        // Independent draws: Newcombe's interval; the same draws pair up by trial (a t interval on
+        // the per-trial differences, 0 for equal trees).
+        Interval diff = proportion_difference_interval(s.successes, s.runs, ours.successes, ours.runs);
+        if (who.same_draws) {
+          std::vector<double> paired;
+          for (int t = 0; t < trials; ++t)
+            paired.push_back(static_cast<double>(runs[c][t].outcome.success) - runs[0][t].outcome.success);
+          diff = mean_interval(paired);
+        }
+        const bool reference = who.reference.empty();
+        const Interval& success = s.of("success");
+        const Interval& density = s.of("tree_vertices");
+        const std::string same = who.same_draws ? std::to_string(same_tree) : "";
+        summary_csv << scenario.name << "," << who.name << "," << s.runs << "," << s.successes << ","
+                    << fixed(success.estimate, 4) << "," << fixed(success.lower, 4) << "," << fixed(success.upper, 4)
+                    << "," << fixed(density.estimate, 1) << "," << fixed(density.lower, 1) << ","
+                    << fixed(density.upper, 1) << "," << static_cast<long long>(iterations) << "," << fixed(time, 4)
+                    << "," << fixed(rate, 0) << "," << fixed(ratio, 2) << ","
+                    << (reference ? ",," : fixed(diff.estimate, 4) + "," + fixed(diff.lower, 4) + "," + fixed(diff.upper, 4))
+                    << "," << same << "\n";
+        md << "| " << scenario.name << " | " << who.name << " | " << fixed(success.estimate, 3) << " ["
+           << fixed(success.lower, 3) << ", " << fixed(success.upper, 3) << "] | "
+           << (reference ? "—" : fixed(diff.estimate, 3) + " [" + fixed(diff.lower, 3) + ", " + fixed(diff.upper, 3) + "]")
+           << " | " << fixed(density.estimate, 0) << " [" << fixed(density.lower, 0) << ", " << fixed(density.upper, 0)
+           << "] | " << fixed(rate / 1000.0, 1) << "k | " << (reference ? "—" : fixed(ratio, 1) + "×") << " | "
+           << (who.same_draws ? same + " / " + std::to_string(trials) : "—") << " |\n";
       }
-      summary_csv << scenario.name << "," << kPlannerNames[p] << "," << s.runs << "," << s.successes << ","
-                  << fixed(s.success.estimate, 4) << "," << fixed(s.success.lower, 4) << ","
-                  << fixed(s.success.upper, 4) << "," << fixed(s.tree_density.estimate, 1) << ","
-                  << fixed(s.tree_density.lower, 1) << "," << fixed(s.tree_density.upper, 1) << ","
-                  << s.iterations << "," << fixed(s.time_s, 4) << "," << fixed(s.iterations_per_s(), 0)
-                  << "," << fixed(ratio, 2) << ","
-                  << (p == kRrtbench ? ",," : fixed(diff.estimate, 4) + "," + fixed(diff.lower, 4) + "," +
-                                                  fixed(diff.upper, 4))
-                  << "," << same << "\n";
-      md << "| " << scenario.name << " | " << kPlannerNames[p] << " | " << fixed(s.success.estimate, 3)
-         << " [" << fixed(s.success.lower, 3) << ", " << fixed(s.success.upper, 3) << "] | "
-         << (p == kRrtbench ? "—"
-                            : fixed(diff.estimate, 3) + " [" + fixed(diff.lower, 3) + ", " +
-                                  fixed(diff.upper, 3) + "]")
-         << " | " << fixed(s.tree_density.estimate, 0) << " [" << fixed(s.tree_density.lower, 0) << ", "
-         << fixed(s.tree_density.upper, 0) << "] | " << fixed(s.iterations_per_s() / 1000.0, 1) << "k | "
-         << (p == kRrtbench ? "—" : fixed(ratio, 1) + "×") << " | "
-         << (p == kOmplSameDraws ? same + " / " + std::to_string(trials) : "—") << " |\n";
     }
   }
 
@@ -194,9 +227,10 @@ int compare_command(const std::vector<std::string>& argv) {
   manifest["git_dirty"] = cli::git_dirty();
   manifest["machine"] = cli::machine_json();
   const std::filesystem::path dir(out_dir);
-  cli::write_file_atomically((dir / "runs.csv").string(), runs_csv.str());
+  cli::write_file_atomically((dir / "runs.csv").string(), runs_csv);
   cli::write_file_atomically((dir / "summary.csv").string(), summary_csv.str());
   cli::write_file_atomically((dir / "summary.md").string(), md.str());
+  cli::write_metrics_description(out_dir);
   cli::write_file_atomically((dir / "manifest.json").string(), manifest.dump(2) + "\n");
   std::cout << md.str();
   return 0;

@@ -1,11 +1,9 @@
 #include "ompl_bridge/ompl_planner.h"
 
 #include <chrono>
-#include <cmath>
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/config.h>
-#include <ompl/control/PathControl.h>
 #include <ompl/control/SpaceInformation.h>
 #include <ompl/control/planners/rrt/RRT.h>
 
@@ -36,11 +34,11 @@ OmplPlanner::OmplPlanner(const Problem& problem, const OmplOptions& options)
     if (sampler_) return std::make_shared<RrtbenchStateSampler>(s, *sampler_, *rng_);
     return std::make_shared<SeededUniformSampler>(s, uniform_seed_);
   });
-  TreeLog* log = options.record_tree ? &log_ : nullptr;
+  TreeLog* log = &log_;
   si_->setDirectedControlSamplerAllocator([this, inputs, log](const oc::SpaceInformation* si) {
     return std::make_shared<MslSelectInput>(si, inputs, &counters_, log);
   });
-  if (options.record_tree) log_.reserve(problem.max_iterations);
+  log_.reserve(problem.max_iterations);
 
   pdef_ = std::make_shared<ob::ProblemDefinition>(si_);
   goal_ = std::make_shared<ToleranceGoal>(si_, problem_, options.rule, log);
@@ -52,7 +50,7 @@ OmplPlanner::OmplPlanner(const Problem& problem, const OmplOptions& options)
 
 OmplPlanner::~OmplPlanner() = default;
 
-PlanResult OmplPlanner::plan(std::uint64_t seed, double goal_bias) {
+PlanOutcome OmplPlanner::plan(std::uint64_t seed, double goal_bias) {
   std::uint64_t x = seed;
   const auto planner_seed = static_cast<std::uint32_t>(splitmix64(x));
   uniform_seed_ = static_cast<std::uint32_t>(splitmix64(x));
@@ -64,18 +62,27 @@ PlanResult OmplPlanner::plan(std::uint64_t seed, double goal_bias) {
   return solve();
 }
 
-PlanResult OmplPlanner::plan(Sampler& sampler, Rng& rng) {
+PlanOutcome OmplPlanner::plan(Sampler& sampler, Rng& rng) {
   sampler_ = &sampler;
   rng_ = &rng;
   planner_->setGoalBias(0.0);  // an rrtbench sampler does its own goal biasing
   planner_->clear();
-  PlanResult r = solve();
+  PlanOutcome r = solve();
   sampler_ = nullptr;
   rng_ = nullptr;
   return r;
 }
 
-PlanResult OmplPlanner::solve() {
+const Tree& OmplPlanner::tree() const {
+  if (!tree_built_) {
+    const int dim = problem_.space->dim;
+    tree_ = log_.tree(problem_.start, [dim](const ob::State* s) { return to_state(s, dim); });
+    tree_built_ = true;
+  }
+  return tree_;
+}
+
+PlanOutcome OmplPlanner::solve() {
   const auto t0 = std::chrono::steady_clock::now();
   const int dim = problem_.space->dim;
   counters_ = {};
@@ -92,29 +99,18 @@ PlanResult OmplPlanner::solve() {
     planner_->solve(ob::PlannerTerminationCondition([this, budget] { return counters_.iterations >= budget; }));
   }
 
-  PlanResult r;
+  PlanOutcome r;
   r.success = goal_->solved();
   r.iterations = static_cast<int>(counters_.iterations);
-  r.added_vertices = static_cast<int>(counters_.extensions);
-  r.tree_vertices = r.added_vertices + 1;
-  r.connectivity = r.iterations > 0 ? static_cast<double>(r.added_vertices) / r.iterations : 0.0;
   r.goal_vertex = goal_->goal_vertex();
   r.goal_distance = goal_->goal_distance();
   r.collision_checks = counters_.collision_checks;
-  if (r.success && r.iterations > 0) {
-    const auto& states = pdef_->getSolutionPath()->as<oc::PathControl>()->getStates();
-    r.path_vertices = static_cast<int>(states.size());
-    for (std::size_t i = 1; i < states.size(); ++i) {
-      const State a = to_state(states[i - 1], dim), b = to_state(states[i], dim);
-      r.path_length_m += std::hypot(b[0] - a[0], b[1] - a[1]);
-    }
-  } else if (r.success) {
-    r.path_vertices = 1;  // the start is the goal
-  }
   r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (options_.record_tree) {
-    tree_ = log_.tree(problem_.start, [dim](const ob::State* s) { return to_state(s, dim); });
-    if (r.success) r.path = tree_.path_to(r.goal_vertex);
+  tree_built_ = false;
+  if (r.success) {
+    r.path = tree().path_to(r.goal_vertex);
+    r.first_path = r.path;
+    r.first_solution_iteration = r.iterations;
   }
   return r;
 }

@@ -8,9 +8,8 @@
 #include <string>
 
 #include "core/random.h"
-#include "core/rrt.h"
+#include "core/planning/planner.h"
 #include "core/samplers/sampler.h"
-#include "core/tree.h"
 #include "ompl_bridge/msl_select_input.h"
 #include "ompl_bridge/tolerance_goal.h"
 
@@ -31,7 +30,6 @@ std::string planner_name();
 struct OmplOptions {
   double step_s = 1.0;         // the scenario's planner step
   SuccessRule rule = SuccessRule::kMslNearestVertex;
-  bool record_tree = false;    // keep what tree() needs (costs a little time per extension)
 };
 
 class OmplPlanner {
@@ -44,22 +42,24 @@ class OmplPlanner {
 
   /// OMPL's sampling: its uniform sampler and, with probability goal_bias, the goal (control::RRT's
   /// goal biasing), on RNGs seeded from `seed`. Deterministic in (problem, goal_bias, seed).
-  PlanResult plan(std::uint64_t seed, double goal_bias);
+  PlanOutcome plan(std::uint64_t seed, double goal_bias);
   /// rrtbench's sampling: every x_rand drawn by `sampler` from `rng`, as rrtbench's Rrt::plan.
-  PlanResult plan(Sampler& sampler, Rng& rng);
+  PlanOutcome plan(Sampler& sampler, Rng& rng);
 
-  /// The last run's tree in rrtbench's numbering; only with options.record_tree, which is also
-  /// what fills PlanResult::path (path_vertices and path_length_m are always set).
-  const Tree& tree() const { return tree_; }
+  /// The last run's tree in rrtbench's numbering, rebuilt from the extension log when first
+  /// asked for (outside the run's time); valid until the next plan().
+  const Tree& tree() const;
+  const Problem& problem() const { return problem_; }
 
  private:
-  PlanResult solve();
+  PlanOutcome solve();
 
   Problem problem_;
   OmplOptions options_;
   LoopCounters counters_;
   TreeLog log_;
-  Tree tree_;
+  mutable Tree tree_;
+  mutable bool tree_built_ = false;
   // What the state sampler allocator hands control::RRT for the next solve.
   Sampler* sampler_ = nullptr;
   Rng* rng_ = nullptr;

@@ -25,10 +25,10 @@ int plan_command(const std::vector<std::string>& argv) {
     throw UsageError("sampler " + sampler +
                      " needs --sampling rrtbench: OMPL's control::RRT draws uniformly or the goal");
   const cli::PlanRequest request(args);
+  if (request.planner().name != "rrt")
+    throw UsageError("planner " + request.planner().name + " has no OMPL counterpart here (known: rrt)");
   const Scenario& scenario = request.scenario();
-  OmplOptions options{.step_s = scenario.model.step.step_s,
-                      .rule = SuccessRule::kMslNearestVertex,
-                      .record_tree = args.get("tree-out").has_value()};
+  OmplOptions options{.step_s = scenario.model.step.step_s, .rule = SuccessRule::kMslNearestVertex};
   if (auto rule = args.get("success-rule")) {
     try {
       options.rule = parse_success_rule(*rule);
@@ -38,7 +38,7 @@ int plan_command(const std::vector<std::string>& argv) {
   }
 
   OmplPlanner planner(request.problem(), options);
-  PlanResult result;
+  PlanOutcome result;
   if (sampling == "ompl") {
     result = planner.plan(request.seed(), sampler == "goal-bias" ? scenario.planner.goal_bias : 0.0);
   } else {
@@ -46,8 +46,8 @@ int plan_command(const std::vector<std::string>& argv) {
     Rng rng(request.seed());
     result = planner.plan(*s, rng);
   }
-  RunRecord record = request.record(result);
-  record.planner = planner_name();
+  RunRecord record = request.record(result, planner.tree());
+  record.implementation = planner_name();
   record.sampling = sampling;
   record.success_rule = success_rule_name(options.rule);
   if (auto tree_out = args.get("tree-out"))

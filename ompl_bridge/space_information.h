@@ -6,7 +6,7 @@
 
 #include <ompl/control/SpaceInformation.h>
 
-#include "core/rrt.h"
+#include "core/planning/problem.h"
 
 namespace rrtbench::omplbridge {
 

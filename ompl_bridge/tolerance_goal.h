@@ -11,7 +11,7 @@
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
 
-#include "core/rrt.h"
+#include "core/planning/problem.h"
 #include "ompl_bridge/tree_log.h"
 
 namespace rrtbench::omplbridge {
@@ -20,7 +20,7 @@ namespace ob = ompl::base;
 
 enum class SuccessRule { kMslNearestVertex, kAnyVertexWithinTolerance };
 
-/// The name a record carries; "msl_nearest_vertex" is core's kSuccessRule.
+/// The name a record carries (core/planning/planner.h: kMslNearestVertexRule, kAnyVertexRule).
 std::string success_rule_name(SuccessRule rule);
 /// Throws std::invalid_argument for an unknown name.
 SuccessRule parse_success_rule(const std::string& name);

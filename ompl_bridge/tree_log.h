@@ -9,7 +9,7 @@
 #include <ompl/base/State.h>
 
 #include "core/state.h"
-#include "core/tree.h"
+#include "core/planning/tree.h"
 
 namespace rrtbench::omplbridge {
 

@@ -2,7 +2,7 @@
 // OMPL's validity check through rrtbench's: the state bounds and the footprint in the world.
 #include <ompl/base/StateValidityChecker.h>
 
-#include "core/rrt.h"
+#include "core/planning/problem.h"
 #include "ompl_bridge/state_space.h"
 
 namespace rrtbench::omplbridge {

@@ -2,10 +2,18 @@ add_library(rrtbench_cli STATIC
   args.cpp
   atomic_file.cpp
   batch_command.cpp
+  claims.cpp
+  collection_table.cpp
+  csv.cpp
   collect_command.cpp
   collection.cpp
   command_table.cpp
+  experiment.cpp
   experiment_plan.cpp
+  journal.cpp
+  list_command.cpp
+  manifest.cpp
+  paper_files.cpp
   describe_command.cpp
   plan_command.cpp
   plan_request.cpp
@@ -14,11 +22,12 @@ add_library(rrtbench_cli STATIC
   runs_csv.cpp
   sampler_choice.cpp
   table_command.cpp
+  table_csv.cpp
   tables.cpp
   tree_csv.cpp
   validate_command.cpp
 )
-target_link_libraries(rrtbench_cli PUBLIC rrtbench_core Threads::Threads)
+target_link_libraries(rrtbench_cli PUBLIC rrtbench_core Threads::Threads PRIVATE box2d::box2d)
 # The manifest records the commit of the source tree the binary was built from.
 target_compile_definitions(rrtbench_cli PRIVATE RRTBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -1,16 +1,17 @@
-// rrtbench batch: every random query of a scenario x trials with one sampler, in parallel,
-// summarised with 95% intervals. The calibration tool; `reproduce` runs whole plans.
+// rrtbench batch: every random query of a scenario x trials with one planner and sampler, in
+// parallel, summarised with 95% intervals. The calibration tool; `reproduce` runs whole plans.
 #include <iostream>
 #include <sstream>
 
 #include "core/record.h"
+#include "core/run_metrics/summary.h"
 #include "core/scenario.h"
 #include "core/seeding.h"
-#include "core/stats.h"
 #include "runner/args.h"
 #include "runner/atomic_file.h"
 #include "runner/commands.h"
 #include "runner/parallel.h"
+#include "runner/plan_request.h"
 #include "runner/sampler_choice.h"
 #include "runner/scenario_arg.h"
 
@@ -27,11 +28,13 @@ OrderedJson interval_json(const Interval& i) {
 }  // namespace
 
 int batch_command(const std::vector<std::string>& argv) {
-  std::vector<std::string> flags = {"scenario", "trials", "seed", "jobs", "out", "queries", "max-iterations"};
-  flags.insert(flags.end(), kSamplerFlags.begin(), kSamplerFlags.end());
+  std::vector<std::string> flags = {"scenario", "planner", "trials", "seed", "jobs", "out", "queries", "max-iterations"};
+  const std::vector<std::string> sampler = sampler_flags();
+  flags.insert(flags.end(), sampler.begin(), sampler.end());
   const Args args(argv, flags);
   no_positional(args);
   Scenario scenario = load_scenario_or_throw(args.required("scenario"));
+  const PlannerSpec& planner = planner_for(args.get("planner").value_or(std::string(kDefaultPlanner)), scenario);
   const SamplerChoice sampler_choice(args, scenario);
   const int trials = static_cast<int>(parse_integer(args.get("trials").value_or("10"), "--trials", 1, 1'000'000));
   const std::uint64_t base = static_cast<std::uint64_t>(
@@ -42,82 +45,79 @@ int batch_command(const std::vector<std::string>& argv) {
   if (auto q = args.get("queries"))
     scenario.random_queries.count = static_cast<int>(parse_integer(*q, "--queries", 1, 1'000'000));
   const ScenarioSetup setup = build_setup(scenario);
+  const Problem problem = setup.problem(scenario);
   const std::vector<State> starts = random_query_starts(scenario, setup);
   const int queries = static_cast<int>(starts.size());
   const int runs = queries * trials;
+  const auto section = scenario.planner.sections.find(planner.name);
+  const Json* planner_section = section == scenario.planner.sections.end() ? nullptr : &section->second;
 
   std::vector<RunRecord> records(static_cast<std::size_t>(runs));
-  std::vector<std::unique_ptr<Rrt>> planners(static_cast<std::size_t>(jobs));
+  std::vector<std::unique_ptr<Planner>> planners(static_cast<std::size_t>(jobs));
   std::vector<std::unique_ptr<Sampler>> worker_samplers(static_cast<std::size_t>(jobs));
   parallel_for(runs, jobs, [&](int index, int worker) {
     if (!planners[worker]) {
-      planners[worker] = std::make_unique<Rrt>(setup.problem(scenario));
+      planners[worker] = planner.build(problem, planner_section);
       worker_samplers[worker] = sampler_choice.build();
     }
     const int query = index / trials, trial = index % trials;
-    const std::uint64_t seed = run_seed(base, scenario.name, sampler_choice.name(), query, trial);
-    Rrt& rrt = *planners[worker];
-    rrt.set_start(starts[query]);
+    const std::uint64_t seed =
+        run_seed(base, RunIdentity{.task = scenario.name,
+                                   .variant = kBaseVariant,
+                                   .planner = planner.name,
+                                   .sampler = sampler_choice.name(),
+                                   .query = static_cast<std::uint64_t>(query),
+                                   .trial = static_cast<std::uint64_t>(trial)});
+    Planner& p = *planners[worker];
     Rng rng(seed);
-    records[index] = RunRecord{.planner = {},
-                               .sampling = {},
-                               .success_rule = kSuccessRule,
-                               .scenario = scenario.name,
-                               .scenario_hash = scenario.content_hash,
-                               .sampler = {},  // set by annotate() below
-                               .distribution = {},
-                               .draw = {},
-                               .uniform_mix = 0.0,
-                               .seed = seed,
-                               .query = query,
-                               .trial = trial,
-                               .start = starts[query],
-                               .goal = scenario.goal,
-                               .result = rrt.plan(*worker_samplers[worker], rng)};
-    sampler_choice.annotate(records[index]);
+    RunRecord& r = records[index];
+    r.outcome = p.plan(starts[query], *worker_samplers[worker], rng);
+    r.metrics = compute_run_metrics(problem, p.tree(), r.outcome);
+    r.planner = planner.name;
+    r.success_rule = planner.success_rule;
+    r.scenario = scenario.name;
+    r.scenario_hash = scenario.content_hash;
+    r.seed = seed;
+    r.query = query;
+    r.trial = trial;
+    r.start = starts[query];
+    r.goal = scenario.goal;
+    sampler_choice.annotate(r);
   });
 
-  int successes = 0;
-  std::vector<double> density, connectivity, path_vertices, path_m, iterations;
-  for (const RunRecord& r : records) {
-    successes += r.result.success;
-    density.push_back(r.result.tree_vertices);
-    connectivity.push_back(r.result.connectivity);
-    iterations.push_back(r.result.iterations);
-    if (r.result.success) {
-      path_vertices.push_back(r.result.path_vertices);
-      path_m.push_back(r.result.path_length_m);
-    }
-  }
   if (auto out = args.get("out")) {
     std::string lines;
     for (const RunRecord& r : records) lines += record_to_json(r, scenario.space).dump() + "\n";
     write_file_atomically(*out, lines);
   }
-  const Interval success = wilson_interval(successes, runs);
+  std::vector<const MetricValues*> values;
+  for (const RunRecord& r : records) values.push_back(&r.metrics);
+  const RunsSummary s = summarise_runs(values);
   OrderedJson summary;
   summary["scenario"] = scenario.name;
+  summary["planner"] = planner.name;
   summary["sampler"] = sampler_choice.name();
   RunRecord options;
   sampler_choice.annotate(options);
-  if (!options.distribution.empty()) {
-    summary["distribution"] = options.distribution;
-    summary["draw"] = options.draw;
-    summary["uniform_mix"] = options.uniform_mix;
-  }
+  if (!options.distribution.empty()) summary["distribution"] = options.distribution;
+  for (const auto& [key, value] : options.sampler_params.items()) summary[key] = value;
   summary["queries"] = queries;
   summary["trials"] = trials;
   summary["runs"] = runs;
   summary["base_seed"] = base;
-  summary["success_rule"] = kSuccessRule;
+  summary["success_rule"] = planner.success_rule;
+  const Interval& success = s.of("success");
   summary["success_rate"] = {{"estimate", success.estimate}, {"wilson95", {success.lower, success.upper}}};
-  summary["tree_vertices"] = interval_json(mean_interval(density));
-  summary["connectivity"] = interval_json(mean_interval(connectivity));
-  summary["iterations"] = interval_json(mean_interval(iterations));
-  summary["path_vertices_successful"] = interval_json(mean_interval(path_vertices));
-  summary["path_length_m_successful"] = interval_json(mean_interval(path_m));
+  // Every other metric but time, as its spec summarises it (path metrics over successful runs).
+  const auto& metrics = run_metrics();
+  for (std::size_t m = 0; m < metrics.size(); ++m) {
+    if (metrics[m].timing || metrics[m].column == "success") continue;
+    const std::string key = metrics[m].column +
+                            (metrics[m].summary == MetricSummary::kMeanOverSuccesses ? "_successful" : "");
+    summary[key] = interval_json(s.metric[m]);
+  }
   std::vector<int> per_query(static_cast<std::size_t>(queries), 0);
-  for (const RunRecord& r : records) per_query[r.query] += r.result.success;
+  for (const RunRecord& r : records) per_query[r.query] += r.outcome.success;
   summary["successes_per_query"] = per_query;
   std::cout << summary.dump() << "\n";
   return 0;

@@ -3,7 +3,7 @@
 // X_path of every successful run, and writes S with its histograms as a distribution file.
 #include <iostream>
 
-#include "core/distribution.h"
+#include "core/distribution_file.h"
 #include "core/record.h"
 #include "core/stats.h"
 #include "runner/args.h"

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "core/collect.h"
+#include "core/planning/rrt.h"
 #include "core/record.h"
 #include "core/samplers/uniform_sampler.h"
 #include "core/seeding.h"
@@ -19,21 +20,27 @@ CollectionOutcome run_collection(const Scenario& scenario, std::uint64_t base, i
 
   struct Outcome {
     std::uint64_t seed = 0;
-    PlanResult result;
+    PlanOutcome result;
+    int tree_vertices = 0;
     std::vector<State> x_path;
   };
   std::vector<Outcome> outcomes(static_cast<std::size_t>(runs));
+  // Algorithm 1 as the paper runs it: MSL's RRT with U-PDF, whichever planners the learned
+  // distribution is later used with.
   std::vector<std::unique_ptr<Rrt>> planners(static_cast<std::size_t>(jobs));
   parallel_for(runs, jobs, [&](int index, int worker) {
     if (!planners[worker]) planners[worker] = std::make_unique<Rrt>(setup.problem(scenario));
     const int query = index / tests, test = index % tests;
     Outcome& o = outcomes[index];
-    o.seed = run_seed(base, scenario.name, "collect", query, test);
+    o.seed = run_seed(base, RunIdentity{.task = scenario.name,
+                                        .sampler = "collect",
+                                        .query = static_cast<std::uint64_t>(query),
+                                        .trial = static_cast<std::uint64_t>(test)});
     Rrt& rrt = *planners[worker];
-    rrt.set_start(starts[query]);
-    UniformSampler uniform(scenario.space);  // Algorithm 1 collects from U-PDF runs
+    UniformSampler uniform(scenario.space);
     Rng rng(o.seed);
-    o.result = rrt.plan(uniform, rng);
+    o.result = rrt.plan(starts[query], uniform, rng);
+    o.tree_vertices = rrt.tree().live_vertices();
     o.x_path = path_samples(rrt.tree(), o.result);
   });
 
@@ -51,8 +58,8 @@ CollectionOutcome run_collection(const Scenario& scenario, std::uint64_t base, i
     r["start"] = state_to_json(scenario.space, starts[index / tests]);
     r["success"] = o.result.success;
     r["iterations"] = o.result.iterations;
-    r["tree_vertices"] = o.result.tree_vertices;
-    r["path_vertices"] = o.result.path_vertices;
+    r["tree_vertices"] = o.tree_vertices;
+    r["path_vertices"] = o.result.path.size();
     r["samples_collected"] = o.x_path.size();
     run_list.push_back(r);
   }
@@ -71,7 +78,7 @@ CollectionOutcome run_collection(const Scenario& scenario, std::uint64_t base, i
   info["successes"] = successes;
   info["success_rate"] = rate.estimate;
   info["success_wilson95"] = {rate.lower, rate.upper};
-  info["success_rule"] = kSuccessRule;
+  info["success_rule"] = kMslNearestVertexRule;
   info["run_list"] = run_list;
   Distribution dist = make_distribution(scenario.name, scenario.content_hash, scenario.space,
                                               samples, scenario.collection.bins,

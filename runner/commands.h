@@ -12,5 +12,6 @@ int batch_command(const std::vector<std::string>& args);
 int collect_command(const std::vector<std::string>& args);
 int reproduce_command(const std::vector<std::string>& args);
 int table_command(const std::vector<std::string>& args);
+int list_command(const std::vector<std::string>& args);
 
 }  // namespace rrtbench::cli

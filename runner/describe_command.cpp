@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "core/hashing.h"
 #include "core/scenario.h"
 #include "runner/args.h"
 #include "runner/scenario_arg.h"
@@ -44,8 +45,7 @@ int describe_command(const std::vector<std::string>& argv) {
   const World& world = *setup.world;
   const std::vector<State> starts = random_query_starts(s, setup);  // throws: exit 2
 
-  char hash[17];
-  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(s.content_hash));
+  const std::string hash = hash_hex(s.content_hash);
   OrderedJson j;
   j["name"] = s.name;
   j["description"] = s.description;

@@ -1,5 +1,6 @@
 #include "runner/experiment_plan.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -7,6 +8,8 @@
 #include <stdexcept>
 
 #include "core/json_reader.h"
+#include "core/planning/planner_registry.h"
+#include "core/samplers/sampler.h"
 #include "core/seeding.h"
 
 namespace rrtbench::cli {
@@ -48,7 +51,28 @@ ExperimentPlan load_experiment_plan(const std::string& path) {
     else
       ctx.error(top.child("draw"), "unknown draw method \"" + *v + "\" (known: alias, rejection)");
   }
-  const auto samplers = builtin_samplers();
+  if (const Json* list = top.get("planners", false)) {
+    plan.planners.clear();
+    if (!list->is_array() || list->empty()) ctx.error(top.child("planners"), "expected a non-empty array of planner names");
+    for (std::size_t k = 0; list->is_array() && k < list->size(); ++k) {
+      const std::string pp = json_pointer_child(top.child("planners"), k);
+      if (!(*list)[k].is_string()) {
+        ctx.error(pp, "expected a planner name");
+        continue;
+      }
+      const std::string name = (*list)[k].get<std::string>();
+      try {
+        (void)planner_spec(name);
+      } catch (const std::invalid_argument& e) {
+        ctx.error(pp, e.what());
+        continue;
+      }
+      if (std::find(plan.planners.begin(), plan.planners.end(), name) != plan.planners.end())
+        ctx.error(pp, "planner " + name + " appears twice");
+      plan.planners.push_back(name);
+    }
+  }
+  const auto& samplers = builtin_samplers();
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
   std::set<int> seen;
   if (const Json* tasks = top.get("tasks")) {
@@ -91,6 +115,13 @@ ExperimentPlan load_experiment_plan(const std::string& path) {
               pt.samplers.push_back(name);
             }
           }
+        }
+        for (const std::string& name : plan.planners) {
+          const auto specs = builtin_planners().find(name);
+          if (specs != builtin_planners().end() && specs->second.needs_section && !pt.scenario_file.empty() &&
+              pt.scenario.name.size() && !pt.scenario.planner.sections.count(name))
+            ctx.error(t.child("scenario"), "planner " + name + " needs its parameters at /planner/" + name +
+                                               " in " + pt.scenario_file);
         }
         t.finish();
         plan.tasks.push_back(std::move(pt));

@@ -1,6 +1,7 @@
 #pragma once
-// An experiment plan (scenarios/experiments/*.json): which tasks, which samplers on each, how
-// many random queries and trials, the base seed. Validated whole before any run starts.
+// An experiment plan (scenarios/experiments/*.json): which tasks, which planners (default
+// ["rrt"]) and which samplers on each, how many random queries and trials, the base seed, and
+// the learned samplers' draw method. Validated whole before any run starts.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@ struct PlanTask {
 };
 
 struct ExperimentPlan {
+  std::vector<std::string> planners = {"rrt"};  // planner registry names, run on every task
   std::string name;
   std::string file;
   std::uint64_t content_hash = 0;
@@ -29,7 +31,8 @@ struct ExperimentPlan {
 };
 
 /// Throws std::runtime_error listing every problem ("FILE: /pointer: what"): unknown keys,
-/// unknown samplers, scenarios that do not load, trials or queries <= 0, repeated tasks.
+/// unknown planners or samplers, a planner whose parameters a task's scenario lacks, scenarios
+/// that do not load, trials or queries <= 0, repeated tasks.
 ExperimentPlan load_experiment_plan(const std::string& path);
 
 }  // namespace rrtbench::cli

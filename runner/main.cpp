@@ -7,8 +7,9 @@ int main(int argc, char** argv) {
   const CommandTable commands = {
       {"validate", {"rrtbench validate FILE...", validate_command}},
       {"describe", {"rrtbench describe --scenario F", describe_command}},
+      {"list", {"rrtbench list", list_command}},
       {"plan",
-       {"rrtbench plan --scenario F --sampler NAME [--distribution DIST.json] "
+       {"rrtbench plan --scenario F [--planner rrt|sst] --sampler NAME [--distribution DIST.json] "
         "[--draw alias|rejection] [--uniform-mix L] [--start x,y,theta] [--seed N] "
         "[--max-iterations N] [--tree-out F.csv]",
         plan_command}},
@@ -19,7 +20,7 @@ int main(int argc, char** argv) {
         "[--out DIR] [--shard K/N] [--max-runs N] [--paper DIR]",
         reproduce_command}},
       {"batch",
-       {"rrtbench batch --scenario F --sampler NAME [--distribution DIST.json] "
+       {"rrtbench batch --scenario F [--planner rrt|sst] --sampler NAME [--distribution DIST.json] "
         "[--draw alias|rejection] [--uniform-mix L] [--trials N] [--queries N] [--seed BASE] "
         "[--max-iterations N] [--jobs N] [--out RUNS.jsonl]",
         batch_command}},

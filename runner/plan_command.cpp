@@ -16,11 +16,12 @@ int plan_command(const std::vector<std::string>& argv) {
   no_positional(args);
   const PlanRequest request(args);
   auto sampler = request.sampler().build();
+  auto planner = request.build_planner();
   Rng rng(request.seed());
-  Rrt rrt(request.problem());
-  const RunRecord record = request.record(rrt.plan(*sampler, rng));
+  const PlanOutcome outcome = planner->plan(request.problem().start, *sampler, rng);
+  const RunRecord record = request.record(outcome, planner->tree());
   if (auto tree_out = args.get("tree-out"))
-    write_file_atomically(*tree_out, tree_csv(rrt.tree(), request.scenario().space, record.result.path));
+    write_file_atomically(*tree_out, tree_csv(planner->tree(), request.scenario().space, outcome.path));
   std::cout << record_to_json(record, request.scenario().space).dump() << "\n";
   return 0;
 }

@@ -7,12 +7,26 @@
 namespace rrtbench::cli {
 
 std::vector<std::string> plan_request_flags() {
-  std::vector<std::string> flags = {"scenario", "start", "seed", "max-iterations"};
-  flags.insert(flags.end(), kSamplerFlags.begin(), kSamplerFlags.end());
+  std::vector<std::string> flags = {"scenario", "planner", "start", "seed", "max-iterations"};
+  const std::vector<std::string> sampler = sampler_flags();
+  flags.insert(flags.end(), sampler.begin(), sampler.end());
   return flags;
 }
 
+const PlannerSpec& planner_for(const std::string& name, const Scenario& scenario) {
+  const PlannerSpec* spec = nullptr;
+  try {
+    spec = &planner_spec(name);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  if (spec->needs_section && !scenario.planner.sections.count(name))
+    throw UsageError("planner " + name + " needs its parameters in " + scenario.file + " at /planner/" + name);
+  return *spec;
+}
+
 PlanRequest::PlanRequest(const Args& args) : scenario_(load_scenario_or_throw(args.required("scenario"))) {
+  planner_ = &planner_for(args.get("planner").value_or(std::string(kDefaultPlanner)), scenario_);
   sampler_ = std::make_unique<SamplerChoice>(args, scenario_);
   seed_ = static_cast<std::uint64_t>(parse_integer(args.get("seed").value_or("1"), "--seed", 0,
                                                    std::numeric_limits<long long>::max()));
@@ -35,22 +49,22 @@ PlanRequest::PlanRequest(const Args& args) : scenario_(load_scenario_or_throw(ar
   }
 }
 
-RunRecord PlanRequest::record(const PlanResult& result) const {
-  RunRecord record{.planner = {},
-                   .sampling = {},
-                   .success_rule = kSuccessRule,
-                   .scenario = scenario_.name,
-                   .scenario_hash = scenario_.content_hash,
-                   .sampler = {},  // set by annotate() below, with the distribution options
-                   .distribution = {},
-                   .draw = {},
-                   .uniform_mix = 0.0,
-                   .seed = seed_,
-                   .query = -1,
-                   .trial = -1,
-                   .start = problem_.start,
-                   .goal = problem_.goal,
-                   .result = result};
+std::unique_ptr<Planner> PlanRequest::build_planner() const {
+  const auto it = scenario_.planner.sections.find(planner_->name);
+  return planner_->build(problem_, it == scenario_.planner.sections.end() ? nullptr : &it->second);
+}
+
+RunRecord PlanRequest::record(const PlanOutcome& outcome, const Tree& tree) const {
+  RunRecord record;
+  record.planner = planner_->name;
+  record.success_rule = planner_->success_rule;
+  record.scenario = scenario_.name;
+  record.scenario_hash = scenario_.content_hash;
+  record.seed = seed_;
+  record.start = problem_.start;
+  record.goal = problem_.goal;
+  record.outcome = outcome;
+  record.metrics = compute_run_metrics(problem_, tree, outcome);
   sampler_->annotate(record);
   return record;
 }

@@ -1,60 +1,73 @@
 #include "runner/sampler_choice.h"
 
+#include <algorithm>
+#include <set>
 #include <stdexcept>
 
-namespace rrtbench::cli {
+#include "core/distribution_file.h"
 
-SamplerChoice::SamplerChoice(const Args& args, const Scenario& scenario)
-    : registry_(builtin_samplers()), name_(args.required("sampler")) {
-  const auto it = registry_.find(name_);
-  if (it == registry_.end()) {
-    std::string known;
-    for (const auto& [name, s] : registry_) known += (known.empty() ? "" : ", ") + name;
-    throw UsageError("unknown sampler \"" + name_ + "\" (known: " + known + ")");
+namespace rrtbench::cli {
+namespace {
+
+std::string flag_of(const std::string& param) {
+  std::string f = param;
+  std::replace(f.begin(), f.end(), '_', '-');
+  return f;
+}
+
+}  // namespace
+
+std::vector<std::string> sampler_flags() {
+  std::set<std::string> params;
+  for (const auto& [name, spec] : builtin_samplers())
+    for (const SamplerParam& p : spec.params) params.insert(flag_of(p.name));
+  std::vector<std::string> flags = {"sampler", "distribution"};
+  flags.insert(flags.end(), params.begin(), params.end());
+  return flags;
+}
+
+SamplerChoice::SamplerChoice(const Args& args, const Scenario& scenario) {
+  try {
+    spec_ = &sampler_spec(args.required("sampler"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
   }
-  spec_ = &it->second;
-  context_ = SamplerContext{&scenario.space, scenario.goal, scenario.planner.goal_bias};
+  inputs_.space = &scenario.space;
+  inputs_.goal = scenario.goal;
+  inputs_.goal_bias = scenario.planner.goal_bias;
+  // Every parameter flag given must be one of this sampler's.
+  for (const std::string& flag : sampler_flags()) {
+    if (flag == "sampler" || flag == "distribution" || !args.get(flag)) continue;
+    const auto p = std::find_if(spec_->params.begin(), spec_->params.end(),
+                                [&](const SamplerParam& q) { return flag_of(q.name) == flag; });
+    if (p == spec_->params.end()) throw UsageError("sampler " + spec_->name + " takes no --" + flag);
+    const std::string text = *args.get(flag);
+    inputs_.params[p->name] = p->type == SamplerParam::Type::kNumber ? Json(parse_double(text, "--" + flag)) : Json(text);
+  }
   if (auto file = args.get("distribution")) {
+    if (!spec_->needs_distribution) throw UsageError("sampler " + spec_->name + " takes no --distribution");
     try {
       distribution_ = load_distribution_file(*file, scenario);
     } catch (const std::exception& e) {
       throw UsageError(std::string("--distribution: ") + e.what());
     }
     distribution_file_ = *file;
-    context_.distribution = &*distribution_;
+    inputs_.distribution = &*distribution_;
   }
-  if (auto draw = args.get("draw")) {
-    if (*draw == "alias")
-      context_.draw = DrawMethod::kAlias;
-    else if (*draw == "rejection")
-      context_.draw = DrawMethod::kRejection;
-    else
-      throw UsageError("--draw: \"" + *draw + "\" is not alias or rejection");
-  }
-  if (auto mix = args.get("uniform-mix")) {
-    context_.uniform_mix = parse_double(*mix, "--uniform-mix");
-    if (!(context_.uniform_mix >= 0.0 && context_.uniform_mix <= 1.0))
-      throw UsageError("--uniform-mix: " + *mix + " is outside [0, 1]");
-  }
-  // Build one now so a missing or unexpected distribution is reported before any run.
   try {
-    (void)spec_->build(context_);
+    inputs_.params = spec_->resolve_params(inputs_.params);
+    (void)spec_->make(inputs_);  // reports a missing or unfitting distribution before any run
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
-  const bool uses_distribution = name_.rfind("custom", 0) == 0;
-  if (!uses_distribution && (distribution_ || args.get("draw") || args.get("uniform-mix")))
-    throw UsageError("sampler " + name_ + " takes no --distribution, --draw or --uniform-mix");
 }
 
-std::unique_ptr<Sampler> SamplerChoice::build() const { return spec_->build(context_); }
+std::unique_ptr<Sampler> SamplerChoice::build() const { return spec_->make(inputs_); }
 
 void SamplerChoice::annotate(RunRecord& record) const {
-  record.sampler = name_;
-  if (!distribution_) return;
+  record.sampler = spec_->name;
   record.distribution = distribution_file_;
-  record.draw = context_.draw == DrawMethod::kAlias ? "alias" : "rejection";
-  record.uniform_mix = context_.uniform_mix;
+  record.sampler_params = inputs_.params;
 }
 
 }  // namespace rrtbench::cli

@@ -1,7 +1,7 @@
 #pragma once
-// The sampler a command runs, from --sampler NAME [--distribution FILE] [--draw alias|rejection]
-// [--uniform-mix LAMBDA]; shared by plan and batch so both take the same flags.
-#include <map>
+// The sampler a command runs, from --sampler NAME [--distribution FILE] and the sampler's own
+// parameters as flags (--NAME with '_' spelt '-', e.g. --draw, --uniform-mix: whatever its spec
+// declares); shared by plan and batch so both take the same flags.
 #include <memory>
 #include <optional>
 #include <string>
@@ -15,31 +15,29 @@
 
 namespace rrtbench::cli {
 
-inline const std::vector<std::string> kSamplerFlags = {"sampler", "distribution", "draw",
-                                                       "uniform-mix"};
+/// --sampler, --distribution and every registered sampler parameter's flag.
+std::vector<std::string> sampler_flags();
 
 class SamplerChoice {
  public:
-  /// Throws UsageError for an unknown sampler, a bad --draw or --uniform-mix, a distribution
-  /// given to a sampler that takes none or missing for one that needs it, and a distribution
-  /// file that cannot be read or was written for another scenario.
+  /// Throws UsageError for an unknown sampler, a parameter flag the sampler does not declare or
+  /// an invalid value, a distribution given to a sampler that takes none or missing for one that
+  /// needs it, and a distribution file that cannot be read or was written for another scenario.
   SamplerChoice(const Args& args, const Scenario& scenario);
   SamplerChoice(const SamplerChoice&) = delete;
   SamplerChoice& operator=(const SamplerChoice&) = delete;
 
-  const std::string& name() const { return name_; }
+  const std::string& name() const { return spec_->name; }
   /// A new sampler for one worker; the choice must outlive it.
   std::unique_ptr<Sampler> build() const;
   /// What a record must carry so `plan` can replay it.
   void annotate(RunRecord& record) const;
 
  private:
-  std::map<std::string, SamplerSpec> registry_;
-  std::string name_;
   const SamplerSpec* spec_ = nullptr;
   std::optional<Distribution> distribution_;
   std::string distribution_file_;
-  SamplerContext context_;
+  SamplerInputs inputs_;
 };
 
 }  // namespace rrtbench::cli

@@ -13,11 +13,12 @@
 #include <stdexcept>
 #include <tuple>
 
-#include "core/distribution.h"
+#include "core/distribution_file.h"
 #include "core/json_reader.h"
 #include "runner/args.h"
 #include "runner/atomic_file.h"
 #include "runner/commands.h"
+#include "runner/manifest.h"
 #include "runner/runs_csv.h"
 #include "runner/tables.h"
 
@@ -58,10 +59,6 @@ DistributionFile read_distribution(const fs::path& path) {
   return d;
 }
 
-std::string key_text(const RunRow& r) {
-  return r.task + " " + r.sampler + " query " + std::to_string(r.query) + " trial " + std::to_string(r.trial);
-}
-
 }  // namespace
 
 int table_command(const std::vector<std::string>& argv) {
@@ -71,19 +68,18 @@ int table_command(const std::vector<std::string>& argv) {
   const std::string paper = args.get("paper").value_or("results/paper");
   const std::vector<std::string>& dirs = args.positional();
 
-  // Runs: every (task, sampler, query, trial) exactly once over all directories.
-  using Key = std::tuple<std::string, std::string, int, int>;
-  std::map<Key, std::pair<RunRow, std::string>> runs;  // key -> (row, the file it came from)
+  // Runs: every run key exactly once over all directories.
+  std::map<RunKey, std::pair<RunRow, std::string>> runs;  // key -> (row, the file it came from)
   for (const std::string& dir : dirs) {
     if (!fs::is_directory(dir)) throw std::runtime_error(dir + ": not a directory");
     const std::string file = (fs::path(dir) / "runs.csv").string();
     for (RunRow& row : read_runs_csv(file)) {
-      Key key{row.task, row.sampler, row.query, row.trial};
+      const RunKey key = row.key;
       const auto [it, inserted] = runs.emplace(key, std::pair{row, file});
       if (inserted) continue;
       const bool identical = to_csv_line(it->second.first) == to_csv_line(row);
       throw std::runtime_error(
-          key_text(row) + " appears twice: in " + it->second.second + " and in " + file +
+          row.key.text() + " appears twice: in " + it->second.second + " and in " + file +
           (identical ? " (identical rows: do the shards overlap?)" : " (with different results)"));
     }
   }
@@ -137,6 +133,7 @@ int table_command(const std::vector<std::string>& argv) {
   std::vector<std::string> sources;
   for (const DistributionFile& d : kept) sources.push_back(d.path);
   write_tables(rows, paper, sources, out);
+  write_metrics_description(out);
   std::string csv = runs_csv_header();
   for (const RunRow& r : rows) csv += to_csv_line(r);
   write_file_atomically((fs::path(out) / "runs.csv").string(), csv);

@@ -9,12 +9,12 @@ std::string tree_csv(const Tree& tree, const StateSpace& space, const std::vecto
   for (int v : path) on_path[v] = true;
   std::ostringstream out;
   out.precision(17);
-  out << "id,parent,input,on_path";
+  out << "id,parent,input,on_path,removed";
   for (const auto& n : space.names) out << "," << n;
   for (const auto& n : space.names) out << ",sample_" << n;
   out << "\n";
   for (int v = 0; v < tree.size(); ++v) {
-    out << v << "," << tree.parent[v] << "," << tree.input[v] << "," << (on_path[v] ? 1 : 0);
+    out << v << "," << tree.parent[v] << "," << tree.input[v] << "," << (on_path[v] ? 1 : 0) << "," << static_cast<int>(tree.removed[v]);
     for (int i = 0; i < space.dim; ++i) out << "," << tree.state[v][i];
     for (int i = 0; i < space.dim; ++i) out << "," << tree.sample[v][i];
     out << "\n";

@@ -1,11 +1,11 @@
 #pragma once
 // A tree as CSV (`plan --tree-out`): one row per vertex with its parent, input, whether it is on
-// the path, its state and the sample x_rand that produced it.
+// the path, whether it was pruned, its state and the sample x_rand that produced it.
 #include <string>
 #include <vector>
 
 #include "core/state.h"
-#include "core/tree.h"
+#include "core/planning/tree.h"
 
 namespace rrtbench::cli {
 

@@ -3,9 +3,11 @@
 
     make_report.py RUN_DIR [--figures-dir DIR] [--repo-root DIR]
 
-Reads manifest.json, table.csv, comparison.csv, claims.csv and (when present) collection.csv;
-embeds the figures found in the figures directory (default RUN_DIR/figures). Every table cell is
-copied verbatim from its CSV. Standard library only; the report is written atomically. Errors
+Reads manifest.json, table.csv, comparison.csv, claims.csv and (when present) collection.csv,
+transfer_claims.csv and metrics.json (the run metrics' labels); embeds the figures found in the
+figures directory (default RUN_DIR/figures). Every table cell is copied verbatim from its CSV.
+With transfer_claims.csv (a run of several planners) a section says, task by task, whether the
+paper's method transfers to each planner other than rrt. Standard library only; the report is written atomically. Errors
 (missing or malformed input) exit 2 with a message.
 """
 from atomic_write import write_atomically
@@ -24,7 +26,7 @@ PHRASES = {"success_rate": ("a higher success rate", "a lower success rate"),
            "connectivity": ("a higher connectivity", "a lower connectivity"),
            "path_vertices": ("more path vertices", "fewer path vertices"),
            "path_m": ("a longer path (m)", "a shorter path (m)")}
-CLAIM_COLUMNS = ["id", "metric", "sampler_a", "direction", "sampler_b", "paper_a", "paper_b", "paper_agrees",
+CLAIM_COLUMNS = ["id", "planner", "metric", "sampler_a", "direction", "sampler_b", "paper_a", "paper_b", "paper_agrees",
                  "n_queries", "estimate", "ci_low", "ci_high", "verdict"]
 
 
@@ -73,11 +75,26 @@ def fmt(x, signed=False):
     return f"{x:+.2f}" if signed else f"{x:.2f}"
 
 
+def read_labels(run_dir):
+    """Table name -> label of the run metrics (metrics.json), for phrasing claims on metrics
+    beyond the paper's."""
+    try:
+        with open(os.path.join(run_dir, "metrics.json")) as f:
+            return {m["table_name"]: m["label"] for m in json.load(f) if m.get("table_name")}
+    except (OSError, ValueError, KeyError, TypeError):
+        return {}
+
+
+LABELS = {}
+
+
 def claim_sentence(c):
     """E.g. "C-PDF has a higher success rate than U-PDF: holds (+0.35 [0.18, 0.52])"."""
-    phrases = PHRASES.get(c["metric"], (f"a higher {c['metric']}", f"a lower {c['metric']}"))
+    label = LABELS.get(c["metric"], c["metric"])
+    phrases = PHRASES.get(c["metric"], (f"a higher {label}", f"a lower {label}"))
     relation = {">": phrases[0], "<": phrases[1]}.get(c["direction"], f"{c['metric']} {c['direction']}")
-    text = f"{sampler_name(c['sampler_a'])} has {relation} than {sampler_name(c['sampler_b'])}"
+    who = "" if c.get("planner", "rrt") == "rrt" else f" with {c['planner']}"
+    text = f"{sampler_name(c['sampler_a'])}{who} has {relation} than {sampler_name(c['sampler_b'])}"
     text += f" (`{c['id']}`): {c['verdict']}"
     try:
         text += f" ({fmt(float(c['estimate']), True)} [{fmt(float(c['ci_low']))}, {fmt(float(c['ci_high']))}])"
@@ -220,6 +237,8 @@ def build(run_dir, figures_dir, repo_root):
         else:
             out += ["No text claims for this task.", ""]
 
+    out += transfer_section(run_dir, tasks)
+
     collection = os.path.join(run_dir, "collection.csv")
     out += ["## Collection (collection.csv)", ""]
     if os.path.exists(collection):
@@ -228,6 +247,57 @@ def build(run_dir, figures_dir, repo_root):
     else:
         out += ["No collection.csv in this run directory.", ""]
     return "\n".join(out)
+
+
+def verdict_counts(claims):
+    """E.g. "4 claims: 2 hold, 2 inconclusive"."""
+    parts = [f"{sum(c['verdict'] == v for c in claims)} {VERDICT_LABELS[v]}" for v in VERDICTS
+             if any(c["verdict"] == v for c in claims)]
+    return f"{len(claims)} claims: " + ", ".join(parts)
+
+
+def transfer_verdict(claims):
+    """One phrase for a task's claims of one planner."""
+    holds = sum(c["verdict"] == "holds" for c in claims)
+    fails = sum(c["verdict"] == "does not hold" for c in claims)
+    if holds and not fails:
+        return "transfers"
+    if fails and not holds:
+        return "does not transfer"
+    if holds and fails:
+        return "transfers in part"
+    return "undecided"
+
+
+def transfer_section(run_dir, tasks):
+    path = os.path.join(run_dir, "transfer_claims.csv")
+    if not os.path.exists(path):
+        return []
+    header, rows = read_csv(path, CLAIM_COLUMNS + ["task", "description"])
+    claims = [dict(zip(header, r)) for r in rows]
+    planners = list(dict.fromkeys(c["planner"] for c in claims if c["planner"] != "rrt"))
+    out = ["## Does the paper's method transfer to other planners? (transfer_claims.csv)", "",
+           "The learned samplers (C-PDF; C*-PDF on tasks 4-5), collected once per task by Algorithm 1 "
+           "with MSL's RRT, are used unchanged by every planner. Each claim is the paired per-query "
+           "comparison of the paper's claims; the same claims for rrt say whether the method works "
+           "for the paper's planner in this run. A task's phrase: *transfers* when at least one claim "
+           "holds and none fails, *does not transfer* when at least one fails and none holds, "
+           "*transfers in part* with both, *undecided* when all are inconclusive.", ""]
+    for planner in planners:
+        for task in tasks:
+            mine = [c for c in claims if c["task"] == task and c["planner"] == planner]
+            if not mine:
+                continue
+            rrt = [c for c in claims if c["task"] == task and c["planner"] == "rrt"]
+            n = "".join(ch for ch in task if ch.isdigit()) or task
+            line = f"- **Task {n}, {planner}: {transfer_verdict(mine)}** ({verdict_counts(mine)})"
+            if rrt:
+                line += f"; with rrt: {transfer_verdict(rrt)} ({verdict_counts(rrt)})"
+            out += [line + "."]
+            out += [f"  - {claim_sentence(c)}" for c in mine]
+        out += [""]
+    out += [md_table(CLAIM_COLUMNS, [[c[k] for k in CLAIM_COLUMNS] for c in claims]), ""]
+    return out
 
 
 def main():
@@ -242,6 +312,7 @@ def main():
         print(f"make_report.py: {a.run_dir}: not a directory", file=sys.stderr)
         return 2
     figures_dir = os.path.abspath(a.figures_dir) if a.figures_dir else os.path.join(run_dir, "figures")
+    LABELS.update(read_labels(run_dir))
     try:
         text = build(run_dir, figures_dir, os.path.abspath(a.repo_root))
     except ReportError as e:

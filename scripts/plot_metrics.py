@@ -1,19 +1,22 @@
 #!/usr/bin/python3
-"""Plots a run's per-cell metrics against the paper: one PNG per task, five panels (tree density,
-connectivity, path vertices, path metres, success rate), each sampler a point with its 95%
-interval, the paper's value a red x beside it.
+"""Plots a run's per-cell metrics against the paper: one PNG per task, one panel per tabulated run
+metric (their names and labels from metrics.json beside table.csv, which rrtbench writes from its
+metric registry), each (planner, sampler) cell a point with its 95% interval, the paper's value a
+red x beside it where the paper has one.
 
     plot_metrics.py --table DIR/table.csv --paper results/paper --out-dir DIR/figures
 
 Writes OUT-DIR/metrics_taskN.png for every task in table.csv (atomically). The paper's values
-come from results/paper/table2.csv (tasks 1-3), table3.csv (task 4) and table4.csv (task 5);
-empty values (e.g. task 5 path metres) are skipped. Needs matplotlib (Debian python3-matplotlib).
+come from results/paper/table2.csv (tasks 1-3), table3.csv (task 4) and table4.csv (task 5), for
+the rrt planner on the base variant only; empty values (e.g. task 5 path metres) are skipped.
+Needs matplotlib (Debian python3-matplotlib).
 """
 
 from atomic_write import save_png
 import argparse
 import csv
 import glob
+import json
 import os
 import sys
 
@@ -26,11 +29,6 @@ from matplotlib.lines import Line2D  # noqa: E402
 DPI = 150
 RUN = "#2c7bb6"
 PAPER = "#d7191c"
-METRICS = (("tree_density", "tree density (vertices)", "tree_density"),
-           ("connectivity", "connectivity", "connectivity"),
-           ("path_vertices", "path vertices", "path_vertices"),
-           ("path_m", "path length (m)", "path_m"),
-           ("success", "success rate", "success_rate"))
 
 
 def fail(msg):
@@ -45,12 +43,23 @@ def number(s):
         return None
 
 
-def read_table(path):
+def read_metrics(table_path):
+    """The tabulated metrics (table name, label, summary) of metrics.json beside table.csv."""
+    path = os.path.join(os.path.dirname(table_path) or ".", "metrics.json")
+    try:
+        with open(path) as f:
+            metrics = json.load(f)
+        return [(m["table_name"], m["label"], m["summary"]) for m in metrics if m["table_name"]]
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        fail(f"{path}: not rrtbench's metrics.json ({e})")
+
+
+def read_table(path, metrics):
     if not os.path.isfile(path):
         fail(f"{path}: no such file")
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
-    need = {"task", "sampler", "success_rate", "success_ci_low", "success_ci_high"}
+    need = {"task", "variant", "planner", "sampler"} | {m + s for m, _, _ in metrics for s in ("", "_ci_low", "_ci_high")}
     if not rows or not need <= set(rows[0]):
         fail(f"{path}: not a rrtbench table.csv (needs columns {', '.join(sorted(need))})")
     return rows
@@ -71,21 +80,27 @@ def read_paper(paper_dir):
 
 
 def value_and_ci(row, key):
-    if key == "success":
-        v, lo, hi = (number(row.get(k)) for k in ("success_rate", "success_ci_low", "success_ci_high"))
-    else:
-        v, lo, hi = (number(row.get(k)) for k in (key, key + "_ci_low", key + "_ci_high"))
-    return v, lo, hi
+    return tuple(number(row.get(k)) for k in (key, key + "_ci_low", key + "_ci_high"))
+
+
+def cell_label(row, planners, variants):
+    parts = [row["variant"]] if len(variants) > 1 else []
+    parts += [row["planner"]] if len(planners) > 1 else []
+    return " ".join(parts + [row["sampler"]])
 
 
 def save(fig, out):
     save_png(fig, out, DPI)
 
 
-def plot_task(task, rows, paper, out):
-    samplers = [r["sampler"] for r in rows]
-    fig, axes = plt.subplots(1, len(METRICS), figsize=(3.0 * len(METRICS), 3.4), dpi=DPI)
-    for ax, (key, label, paper_key) in zip(axes, METRICS):
+def plot_task(task, rows, paper, metrics, out):
+    planners = {r["planner"] for r in rows}
+    variants = {r["variant"] for r in rows}
+    samplers = [cell_label(r, planners, variants) for r in rows]
+    fig, axes = plt.subplots(1, len(metrics), figsize=(3.0 * len(metrics), 3.4 + 0.25 * (len(planners) > 1)),
+                             dpi=DPI, squeeze=False)
+    for ax, (key, label, summary) in zip(axes[0], metrics):
+        paper_key = key
         xs = range(len(samplers))
         any_paper = False
         for i, r in enumerate(rows):
@@ -93,7 +108,8 @@ def plot_task(task, rows, paper, out):
             if v is not None:
                 err = [[v - lo], [hi - v]] if lo is not None and hi is not None else None
                 ax.errorbar([i - 0.1], [v], yerr=err, fmt="o", color=RUN, ms=5, capsize=3, lw=1.2)
-            pv = number(paper.get((task, r["sampler"]), {}).get(paper_key))
+            papers = r["planner"] == "rrt" and r["variant"] == "base"
+            pv = number(paper.get((task, r["sampler"]), {}).get(paper_key)) if papers else None
             if pv is not None:
                 any_paper = True
                 ax.plot([i + 0.12], [pv], "x", color=PAPER, ms=7, mew=2)
@@ -104,13 +120,13 @@ def plot_task(task, rows, paper, out):
         ax.tick_params(axis="y", labelsize=7)
         ax.grid(axis="y", color="#dddddd", lw=0.6)
         ax.set_axisbelow(True)
-        if key == "success":
+        if summary == "proportion":
             ax.set_ylim(0.0, 1.02)
         if not any_paper:
             ax.text(0.5, 0.97, "no paper value", transform=ax.transAxes, ha="center", va="top",
                     fontsize=7, color=PAPER)
     runs = rows[0].get("runs", "?")
-    fig.suptitle(f"Task {task}: this run ({runs} runs per sampler, 95% intervals) vs. the paper", fontsize=11)
+    fig.suptitle(f"Task {task}: this run ({runs} runs per cell, 95% intervals) vs. the paper", fontsize=11)
     fig.legend(handles=[Line2D([], [], marker="o", color=RUN, label="this run (95% interval)"),
                         Line2D([], [], marker="x", color=PAPER, ls="none", mew=2, label="paper")],
                loc="upper right", fontsize=8, frameon=False)
@@ -125,14 +141,15 @@ def main():
     p.add_argument("--paper", required=True, help="directory of the paper's tables (results/paper)")
     p.add_argument("--out-dir", required=True, help="directory for metrics_taskN.png (created)")
     a = p.parse_args()
-    rows = read_table(a.table)
+    metrics = read_metrics(a.table)
+    rows = read_table(a.table, metrics)
     paper = read_paper(a.paper)
     os.makedirs(a.out_dir, exist_ok=True)
     tasks = list(dict.fromkeys(r["task"] for r in rows))
     for t in tasks:
         n = t.removeprefix("task")
         out = os.path.join(a.out_dir, f"metrics_task{n}.png")
-        plot_task(n, [r for r in rows if r["task"] == t], paper, out)
+        plot_task(n, [r for r in rows if r["task"] == t], paper, metrics, out)
         print(f"wrote {out}")
 
 

@@ -3,10 +3,12 @@
 or with --growth one row per sampler after 100, 1,000 and all vertices (Fig. 11).
 
     plot_trees.py --rrtbench EXE --run-dir DIR --task N --out OUT.png [--query Q] [--growth]
+                  [--planner NAME]
 
 DIR is a `rrtbench reproduce` output directory (runs.csv, run_config.json, distributions/).
 Query Q defaults to the first query for which every sampler of the task has a successful trial
-(else query 0). For each sampler the first successful trial of that query (else its first
+(else query 0). Only the runs of --planner (default rrt) on the base variant are drawn. For each
+sampler the first successful trial of that query (else its first
 trial) is replayed with `EXE plan --tree-out` into a temporary directory; the scenario comes
 from `EXE describe`. Tree edges are drawn as straight segments between a vertex and its parent,
 vertices are coloured by their distance from the start along the tree (x-y metres), the
@@ -57,15 +59,22 @@ def run(cmd):
     return proc.stdout
 
 
-def read_runs(run_dir, task):
+def read_runs(run_dir, task, planner):
     path = os.path.join(run_dir, "runs.csv")
     if not os.path.isfile(path):
         fail(f"{path}: no such file (is --run-dir a `rrtbench reproduce` output directory?)")
     with open(path, newline="") as f:
-        rows = [r for r in csv.DictReader(f) if r.get("task") == f"task{task}"]
+        rows = [r for r in csv.DictReader(f)
+                if r.get("task") == f"task{task}" and r.get("planner") == planner and r.get("variant") == "base"]
     if not rows:
-        fail(f"{path}: no runs of task{task}")
+        fail(f"{path}: no runs of task{task} with planner {planner}")
     return rows
+
+
+def learned_samplers(exe):
+    """The samplers that need a distribution, as rrtbench's registry declares them."""
+    listing = json.loads(run([exe, "list"]))
+    return {s["name"] for s in listing["samplers"] if s["needs_distribution"]}
 
 
 def pick_query(rows, samplers, query):
@@ -89,12 +98,12 @@ def pick_trial(rows, sampler, q):
     return next((r for r in mine if r["success"] == "1"), mine[0])
 
 
-def replay(exe, scenario, row, names, run_dir, task, draw, tmp):
+def replay(exe, scenario, row, names, run_dir, task, draw, learned, tmp):
     start = ",".join(row["start_" + n] for n in names)
     out = os.path.join(tmp, f"{row['sampler']}.csv")
-    cmd = [exe, "plan", "--scenario", scenario, "--sampler", row["sampler"], "--seed", row["seed"],
-           "--start", start, "--tree-out", out]
-    if row["sampler"].startswith("custom"):
+    cmd = [exe, "plan", "--scenario", scenario, "--planner", row["planner"], "--sampler", row["sampler"],
+           "--seed", row["seed"], "--start", start, "--tree-out", out]
+    if row["sampler"] in learned:
         if draw:
             cmd += ["--draw", draw]
         dist = os.path.join(run_dir, "distributions", f"task{task}.json")
@@ -113,8 +122,9 @@ def replay(exe, scenario, row, names, run_dir, task, draw, tmp):
         "theta": np.array([float(r[names[2]]) for r in tr]),
         "success": bool(summary.get("success")),
     }
-    if str(len(tr)) != row["tree_vertices"]:
-        sys.stderr.write(f"plot_trees.py: warning: {row['sampler']} replay has {len(tr)} vertices, "
+    live = sum(r["removed"] == "0" for r in tr)
+    if str(live) != row["tree_vertices"]:
+        sys.stderr.write(f"plot_trees.py: warning: {row['sampler']} replay has {live} vertices, "
                          f"runs.csv says {row['tree_vertices']}\n")
     # Distance from the start along the tree; parents come before children (insertion order).
     dist = np.zeros(len(tr))
@@ -211,11 +221,13 @@ def main():
     p.add_argument("--out", required=True, help="PNG to write")
     p.add_argument("--query", type=int, help="query index (default: first query every sampler solved)")
     p.add_argument("--growth", action="store_true", help="rows per sampler after 100, 1,000, all vertices")
+    p.add_argument("--planner", default="rrt", help="the planner whose runs are drawn (default rrt)")
     a = p.parse_args()
     if not (os.path.isfile(a.rrtbench) and os.access(a.rrtbench, os.X_OK)):
         fail(f"{a.rrtbench}: not an executable")
 
-    rows = read_runs(a.run_dir, a.task)
+    rows = read_runs(a.run_dir, a.task, a.planner)
+    learned = learned_samplers(a.rrtbench)
     cfg_path = os.path.join(a.run_dir, "run_config.json")
     cfg = {}
     if os.path.isfile(cfg_path):
@@ -237,7 +249,7 @@ def main():
     with tempfile.TemporaryDirectory(prefix="plot_trees.") as tmp:
         for s in samplers:
             row = pick_trial(rows, s, q)
-            trees.append((s, row, replay(a.rrtbench, scenario, row, names, a.run_dir, a.task, cfg.get("draw"), tmp)))
+            trees.append((s, row, replay(a.rrtbench, scenario, row, names, a.run_dir, a.task, cfg.get("draw"), learned, tmp)))
 
     lo_x, hi_x, lo_y, hi_y = plot_limits(d)
     ext_w, ext_h = hi_x - lo_x, hi_y - lo_y
@@ -275,7 +287,8 @@ def main():
     cb.set_label("distance from start along the tree (m)", fontsize=8)
     cb.ax.tick_params(labelsize=7)
     kind = "tree growth" if a.growth else "trees"
-    fig.text(0.5, 1 - 0.12 / fig_h, f"Task {a.task}, query {q}: {kind} of each sampler's first successful trial",
+    who = "" if a.planner == "rrt" else f" ({a.planner})"
+    fig.text(0.5, 1 - 0.12 / fig_h, f"Task {a.task}, query {q}{who}: {kind} of each sampler's first successful trial",
              ha="center", va="top", fontsize=11)
     handles = [Line2D([], [], color=EDGE, lw=0.8, label="tree edge"),
                Line2D([], [], color=PATH, lw=2.2, label="solution path"),

@@ -75,7 +75,7 @@ TEST(Cli, TreeOutWritesEveryVertexAndMarksThePath) {
   std::ifstream in(csv);
   std::string header, line;
   std::getline(in, header);
-  EXPECT_EQ(header, "id,parent,input,on_path,x_m,y_m,theta_rad,sample_x_m,sample_y_m,sample_theta_rad");
+  EXPECT_EQ(header, "id,parent,input,on_path,removed,x_m,y_m,theta_rad,sample_x_m,sample_y_m,sample_theta_rad");
   int rows = 0, on_path = 0;
   while (std::getline(in, line)) {
     ++rows;
@@ -228,7 +228,11 @@ TEST(Cli, CustomSamplersNeedADistributionAndOthersTakeNone) {
   EXPECT_NE(a.err.find("needs a distribution"), std::string::npos) << a.err;
   const CliRun b = run("plan --scenario " + kTask1 + " --sampler uniform --draw rejection");
   EXPECT_EQ(b.status, 2);
-  EXPECT_NE(b.err.find("takes no --distribution"), std::string::npos) << b.err;
+  EXPECT_NE(b.err.find("sampler uniform takes no --draw"), std::string::npos) << b.err;
+  const CliRun d = run("plan --scenario " + kTask1 + " --sampler goal-bias --distribution " +
+                       std::string(RRTBENCH_SOURCE_DIR) + "/results/distributions/task1.json");
+  EXPECT_EQ(d.status, 2);
+  EXPECT_NE(d.err.find("sampler goal-bias takes no --distribution"), std::string::npos) << d.err;
   const CliRun c = run("plan --scenario " + kTask1 + " --sampler custom --distribution /nonexistent/d.json");
   EXPECT_EQ(c.status, 2);
   EXPECT_NE(c.err.find("/nonexistent/d.json"), std::string::npos) << c.err;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "core/collect.h"
+#include "core/planning/rrt.h"
 #include "core/samplers/uniform_sampler.h"
 #include "test_support.h"
 
@@ -17,7 +18,7 @@ TEST(Collect, PathSamplesAreExactlyTheSamplesBehindThePathVertices) {
   t.add(st(3), 1, 5, st(30));
   t.add(st(4), 3, 6, st(40));
   t.add(st(5), 4, 7, st(50));
-  PlanResult r;
+  PlanOutcome r;
   r.success = true;
   r.path = t.path_to(4);
   ASSERT_EQ(r.path, (std::vector<int>{0, 1, 3, 4}));
@@ -35,14 +36,14 @@ TEST(Collect, OnARealRunEveryPathVertexContributesItsOwnSample) {
   int solved = 0;
   for (int seed = 1; seed <= 10 && solved < 2; ++seed) {
     Rng rng(seed);
-    const PlanResult r = rrt.plan(uniform, rng);
+    const PlanOutcome r = rrt.plan(s.start, uniform, rng);
     const std::vector<State> x_path = path_samples(rrt.tree(), r);
     if (!r.success) {
       EXPECT_TRUE(x_path.empty());
       continue;
     }
     ++solved;
-    ASSERT_EQ(static_cast<int>(x_path.size()), r.path_vertices - 1);
+    ASSERT_EQ(x_path.size(), r.path.size() - 1);
     for (std::size_t i = 0; i < x_path.size(); ++i) {
       const int v = r.path[i + 1];
       EXPECT_EQ(x_path[i], rrt.tree().sample[v]);

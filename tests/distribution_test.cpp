@@ -25,6 +25,7 @@
 
 #include "test_support.h"
 #include "core/distribution.h"
+#include "core/distribution_file.h"
 #include "core/samplers/custom_joint_sampler.h"
 #include "core/samplers/custom_sampler.h"
 #include "core/samplers/discrete_draw.h"
@@ -626,11 +627,8 @@ struct SamplerFixture {
   // Marginals of 10 bins, joint of 5 (different on purpose, to catch a mix-up).
   Distribution d = make_distribution("t", 1, space, path_like_samples(space, 6, 90, 17), 10, 5);
   std::unique_ptr<Sampler> build(const std::string& name, DrawMethod m, double mix = 0.0) const {
-    SamplerContext c{&space, State{}, 0.05};
-    c.distribution = &d;
-    c.draw = m;
-    c.uniform_mix = mix;
-    return builtin_samplers().at(name).build(c);
+    return sampler_spec(name).make(
+        {&space, State{}, 0.05, &d, Json{{"draw", draw_method_name(m)}, {"uniform_mix", mix}}});
   }
 };
 
@@ -804,15 +802,15 @@ TEST(CustomSamplers, UniformMixZeroIsThePapersStream) {
 
 TEST(CustomSamplers, FactoriesCheckTheirInputs) {
   SamplerFixture f;
-  const SamplerContext none{&f.space, State{}, 0.05};
+  const SamplerInputs none{&f.space, State{}, 0.05, nullptr, Json::object()};
   try {
-    builtin_samplers().at("custom").build(none);
+    sampler_spec("custom").make(none);
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "sampler custom needs a distribution (--distribution FILE)");
   }
   try {
-    builtin_samplers().at("custom-joint").build(none);
+    sampler_spec("custom-joint").make(none);
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "sampler custom-joint needs a distribution (--distribution FILE)");
@@ -822,13 +820,28 @@ TEST(CustomSamplers, FactoriesCheckTheirInputs) {
       EXPECT_THROW(f.build(name, DrawMethod::kAlias, mix), std::invalid_argument) << name << " mix " << mix;
     StateSpace other = f.space;
     other.upper[1] = 2.0;
-    SamplerContext c{&other, State{}, 0.05};
-    c.distribution = &f.d;
-    EXPECT_THROW(builtin_samplers().at(name).build(c), std::invalid_argument) << name << ": other bounds";
+    SamplerInputs c{&other, State{}, 0.05, &f.d, Json::object()};
+    EXPECT_THROW(sampler_spec(name).make(c), std::invalid_argument) << name << ": other bounds";
     const StateSpace six = bicycle_space();
     c.space = &six;
-    EXPECT_THROW(builtin_samplers().at(name).build(c), std::invalid_argument) << name << ": other dimension";
+    EXPECT_THROW(sampler_spec(name).make(c), std::invalid_argument) << name << ": other dimension";
+    // Parameters are the spec's own: an undeclared one, a wrong type or an unknown draw method.
+    c.space = &f.space;
+    for (const Json& bad : {Json{{"bins", 3}}, Json{{"draw", 1}}, Json{{"draw", "Alias"}}, Json{{"uniform_mix", "0.5"}}}) {
+      c.params = bad;
+      EXPECT_THROW(sampler_spec(name).make(c), std::invalid_argument) << name << ": " << bad.dump();
+    }
   }
+  // The samplers that need no distribution refuse one, and take no parameters.
+  for (const char* name : {"uniform", "goal-bias"}) {
+    EXPECT_FALSE(sampler_spec(name).needs_distribution);
+    EXPECT_THROW(sampler_spec(name).make({&f.space, State{}, 0.05, &f.d, Json::object()}), std::invalid_argument) << name;
+    EXPECT_THROW(sampler_spec(name).make({&f.space, State{}, 0.05, nullptr, Json{{"draw", "alias"}}}), std::invalid_argument)
+        << name;
+  }
+  EXPECT_TRUE(sampler_spec("custom").needs_distribution);
+  EXPECT_TRUE(sampler_spec("custom-joint").needs_distribution);
+  EXPECT_EQ(sampler_spec("custom").resolve_params(Json::object()), (Json{{"draw", "alias"}, {"uniform_mix", 0.0}}));
 }
 
 TEST(CustomSamplers, DrawingDoesNotAllocate) {

@@ -15,6 +15,8 @@
 #include "core/nearest.h"
 #include "core/nearest_kdtree.h"
 #include "core/samplers/sampler.h"
+#include "core/planning/rrt.h"
+#include "core/samplers/sampler.h"
 #include "test_support.h"
 
 #include "allocation_counter.h"
@@ -366,13 +368,13 @@ TEST(Task5, ExactIntegratorIsRejected) {
 TEST(Task5Statistics, UniformSolvesTheConstructionQueryAtTheMeasuredRate) {
   const Scenario s = testing::load_or_die("scenarios/task5.json");
   const ScenarioSetup setup = build_setup(s);
-  auto sampler = builtin_samplers().at("uniform").build({&s.space, s.goal, s.planner.goal_bias});
+  auto sampler = sampler_spec("uniform").make({&s.space, s.goal, s.planner.goal_bias, nullptr, Json::object()});
   Rrt rrt(setup.problem(s));
   constexpr int kSeeds = 30;
   int solved = 0;
   for (int seed = 1; seed <= kSeeds; ++seed) {
     Rng rng(seed);
-    const PlanResult r = rrt.plan(*sampler, rng);
+    const PlanOutcome r = rrt.plan(s.start, *sampler, rng);
     solved += r.success;
     if (r.success) {
       EXPECT_TRUE(within_tolerance(s.space, rrt.tree().state[r.goal_vertex], s.goal, s.planner.goal_tolerance));

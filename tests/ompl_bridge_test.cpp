@@ -9,12 +9,15 @@
 #include <ompl/control/spaces/DiscreteControlSpace.h>
 #include <ompl/util/Console.h>
 
+#include "core/planning/rrt.h"
+#include "core/run_metrics/run_metric.h"
 #include "core/samplers/goal_bias_sampler.h"
 #include "core/samplers/uniform_sampler.h"
 #include "ompl_bridge/msl_select_input.h"
 #include "ompl_bridge/ompl_planner.h"
 #include "ompl_bridge/space_information.h"
 #include "ompl_bridge/state_space.h"
+#include "runner/runs_csv.h"
 #include "tests/shell_run.h"
 #include "tests/test_support.h"
 
@@ -36,8 +39,8 @@ struct Task {
   explicit Task(const std::string& file) : scenario(load_or_die(file)), setup(build_setup(scenario)) {
     problem = setup.problem(scenario);
   }
-  OmplOptions options(bool record_tree = false, SuccessRule rule = SuccessRule::kMslNearestVertex) const {
-    return {.step_s = scenario.model.step.step_s, .rule = rule, .record_tree = record_tree};
+  OmplOptions options(SuccessRule rule = SuccessRule::kMslNearestVertex) const {
+    return {.step_s = scenario.model.step.step_s, .rule = rule};
   }
 };
 
@@ -132,16 +135,15 @@ TEST_F(OmplBridge, SelectInputAgreesWithRrtOnRandomPairs) {
   }
 }
 
-void expect_same_run(const PlanResult& a, const PlanResult& b) {
+void expect_same_run(const PlanOutcome& a, const PlanOutcome& b) {
   EXPECT_EQ(a.success, b.success);
   EXPECT_EQ(a.iterations, b.iterations);
-  EXPECT_EQ(a.tree_vertices, b.tree_vertices);
   EXPECT_EQ(a.goal_vertex, b.goal_vertex);
   EXPECT_EQ(a.goal_distance, b.goal_distance);
   EXPECT_EQ(a.collision_checks, b.collision_checks);
   EXPECT_EQ(a.path, b.path);
-  EXPECT_EQ(a.path_vertices, b.path_vertices);
-  EXPECT_EQ(a.path_length_m, b.path_length_m);
+  EXPECT_EQ(a.first_path, b.first_path);
+  EXPECT_EQ(a.first_solution_iteration, b.first_solution_iteration);
 }
 
 TEST_F(OmplBridge, RrtbenchDrawsGrowRrtbenchsTreeOnEveryTask) {
@@ -152,14 +154,19 @@ TEST_F(OmplBridge, RrtbenchDrawsGrowRrtbenchsTreeOnEveryTask) {
     Task t("scenarios/task" + std::to_string(task) + ".json");
     t.problem.max_iterations = 4000;
     Rrt rrt(t.problem);
-    OmplPlanner ompl(t.problem, t.options(/*record_tree=*/true));
+    OmplPlanner ompl(t.problem, t.options());
     GoalBiasSampler sampler(t.scenario.space, t.scenario.goal, t.scenario.planner.goal_bias);
     for (std::uint64_t seed : {1, 2, 3}) {
       SCOPED_TRACE("task " + std::to_string(task) + " seed " + std::to_string(seed));
       Rng a(seed), b(seed);
-      const PlanResult ours = rrt.plan(sampler, a);
-      const PlanResult theirs = ompl.plan(sampler, b);
+      const PlanOutcome ours = rrt.plan(t.problem.start, sampler, a);
+      const PlanOutcome theirs = ompl.plan(sampler, b);
       expect_same_run(ours, theirs);
+      MetricValues m_ours = compute_run_metrics(t.problem, rrt.tree(), ours);
+      MetricValues m_theirs = compute_run_metrics(t.problem, ompl.tree(), theirs);
+      m_ours[static_cast<std::size_t>(run_metric_index("time_s"))] = 0.0;
+      m_theirs[static_cast<std::size_t>(run_metric_index("time_s"))] = 0.0;
+      EXPECT_EQ(m_ours, m_theirs);
       ASSERT_EQ(ompl.tree().size(), rrt.tree().size());
       EXPECT_EQ(testing::tree_hash(ompl.tree()), testing::tree_hash(rrt.tree()));
       successes += ours.success ? 1 : 0;
@@ -170,20 +177,20 @@ TEST_F(OmplBridge, RrtbenchDrawsGrowRrtbenchsTreeOnEveryTask) {
 
 TEST_F(OmplBridge, OmplSamplingPlansTask3AndItsTreesAreMadeOfValidSteps) {
   Task t("scenarios/task3.json");
-  OmplPlanner ompl(t.problem, t.options(/*record_tree=*/true));
+  OmplPlanner ompl(t.problem, t.options());
   int successes = 0;
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
-    const PlanResult r = ompl.plan(seed, 0.0);
+    const PlanOutcome r = ompl.plan(seed, 0.0);
     const Tree& tree = ompl.tree();
-    ASSERT_EQ(tree.size(), r.tree_vertices);
+    ASSERT_EQ(tree.size(), metric_value(compute_run_metrics(t.problem, tree, r), "tree_vertices"));
     for (int v = 1; v < tree.size(); ++v) {
       ASSERT_EQ(tree.state[v], t.setup.model->propagate(tree.state[tree.parent[v]], tree.input[v]));
       ASSERT_TRUE(state_valid(t.problem, tree.state[v]));
     }
     if (!r.success) continue;
     ++successes;
-    ASSERT_EQ(static_cast<int>(r.path.size()), r.path_vertices);
     EXPECT_EQ(r.path.back(), r.goal_vertex);
+    for (std::size_t i = 1; i < r.path.size(); ++i) EXPECT_EQ(tree.parent[r.path[i]], r.path[i - 1]);
     EXPECT_TRUE(within_tolerance(t.scenario.space, tree.state[r.goal_vertex], t.scenario.goal,
                                  t.scenario.planner.goal_tolerance));
   }
@@ -197,7 +204,7 @@ TEST_F(OmplBridge, RunsReplayAloneWhateverRanBefore) {
   t.problem.max_iterations = 3000;
   OmplPlanner busy(t.problem, t.options());
   (void)busy.plan(7, 0.05);
-  const PlanResult after = busy.plan(8, 0.05);
+  const PlanOutcome after = busy.plan(8, 0.05);
   OmplPlanner fresh(t.problem, t.options());
   expect_same_run(fresh.plan(8, 0.05), after);
   EXPECT_NE(fresh.plan(9, 0.05).collision_checks, after.collision_checks);  // the seed matters
@@ -209,12 +216,12 @@ TEST_F(OmplBridge, AnyVertexRuleStopsNoLaterThanMslsRule) {
   // Task 5: a 6-D tolerance box and a weighted metric, where the two rules part most often.
   Task t("scenarios/task5.json");
   OmplPlanner msl(t.problem, t.options());
-  OmplPlanner any(t.problem, t.options(false, SuccessRule::kAnyVertexWithinTolerance));
+  OmplPlanner any(t.problem, t.options(SuccessRule::kAnyVertexWithinTolerance));
   UniformSampler sampler(t.scenario.space);
   int earlier = 0;
   for (std::uint64_t seed = 1; seed <= 8; ++seed) {
     Rng a(seed), b(seed);
-    const PlanResult m = msl.plan(sampler, a), n = any.plan(sampler, b);
+    const PlanOutcome m = msl.plan(sampler, a), n = any.plan(sampler, b);
     EXPECT_LE(n.iterations, m.iterations) << "seed " << seed;
     EXPECT_GE(n.success, m.success) << "seed " << seed;
     earlier += n.iterations < m.iterations ? 1 : 0;
@@ -243,9 +250,10 @@ TEST(OmplCli, PlanPrintsRrtbenchsRecordAndTree) {
   ASSERT_EQ(ours.status, 0) << ours.err;
   ASSERT_EQ(theirs.status, 0) << theirs.err;
   nlohmann::json a = record_without_time(ours.out), b = record_without_time(theirs.out);
-  EXPECT_EQ(b["planner"], "ompl::control::RRT (OMPL 1.5.2)");
+  EXPECT_EQ(b["planner"], "rrt");
+  EXPECT_EQ(b["implementation"], "ompl::control::RRT (OMPL 1.5.2)");
   EXPECT_EQ(b["sampling"], "rrtbench");
-  b.erase("planner");
+  b.erase("implementation");
   b.erase("sampling");
   EXPECT_EQ(a, b);
   auto slurp = [](const std::filesystem::path& p) {
@@ -274,7 +282,7 @@ TEST(OmplCli, LearnedSamplersPlanTheSameWithRrtbenchsDraws) {
     ASSERT_EQ(ours.status, 0) << ours.err;
     ASSERT_EQ(theirs.status, 0) << theirs.err;
     nlohmann::json b = record_without_time(theirs.out);
-    b.erase("planner");
+    b.erase("implementation");
     b.erase("sampling");
     EXPECT_EQ(record_without_time(ours.out), b) << sampler;
     EXPECT_EQ(b["draw"], "rejection");
@@ -315,15 +323,22 @@ TEST(OmplCli, CompareWritesItsTablesAndFindsTheSameTrees) {
   std::filesystem::remove_all(dir);
   const auto r = run_shell(kOmplExe + " compare " + kTask2 + " --trials 3 --max-iterations 800 --out " + dir.string());
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* f : {"runs.csv", "summary.csv", "summary.md", "manifest.json"})
+  for (const char* f : {"runs.csv", "summary.csv", "summary.md", "metrics.json", "manifest.json"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  // runs.csv is rrtbench's schema: `rrtbench table` and the scripts read it as they read ours.
+  const std::vector<cli::RunRow> runs = cli::read_runs_csv((dir / "runs.csv").string());
+  ASSERT_EQ(runs.size(), 9u);
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(runs[3 * c].seed, runs[0].seed);
+  EXPECT_EQ(runs[0].key.planner, "rrt");
+  EXPECT_EQ(runs[3].key.planner, "ompl-rrt");
+  EXPECT_EQ(runs[6].key.planner, "ompl-rrt-same-draws");
   std::ifstream in(dir / "summary.csv");
   std::string header, line;
   std::getline(in, header);
   int rows = 0;
   while (std::getline(in, line)) {
     ++rows;
-    if (line.rfind("task2,ompl-same-draws,", 0) == 0) {
+    if (line.rfind("task2,ompl-rrt-same-draws,", 0) == 0) {
       EXPECT_EQ(line.substr(line.rfind(',') + 1), "3") << line;
     }
   }

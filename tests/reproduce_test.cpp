@@ -8,6 +8,10 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "core/run_metrics/run_metric.h"
+#include "core/samplers/sampler.h"
+#include "runner/csv.h"
+#include "runner/runs_csv.h"
 #include "shell_run.h"
 
 namespace {
@@ -18,6 +22,8 @@ const std::string kExe = RRTBENCH_EXE;
 const std::string kSource = RRTBENCH_SOURCE_DIR;
 
 using Result = rrtbench::testing::ShellRun;
+using namespace rrtbench;
+using namespace rrtbench::cli;
 
 Result sh(const std::string& cmd) { return rrtbench::testing::run_shell(cmd); }
 
@@ -99,21 +105,21 @@ TEST_F(Reproduce, EveryRowReplaysWithPlan) {
   int checked = 0;
   for (int n = 0; std::getline(in, line); ++n) {
     if (n % 7 != 0) continue;  // a sample of the rows, every sampler among them
-    std::vector<std::string> f;
-    std::size_t b = 0;
-    for (std::size_t c; (c = line.find(',', b)) != std::string::npos; b = c + 1) f.push_back(line.substr(b, c - b));
-    f.push_back(line.substr(b));
-    const std::string sampler = f[1], seed = f[4], start = f[5] + "," + f[6] + "," + f[7];
-    std::string cmd = kExe + " plan --scenario " + kSource + "/scenarios/task2.json --sampler " + sampler + " --seed " + seed +
-                      " --start " + start;
-    if (sampler.rfind("custom", 0) == 0) cmd += " --distribution " + (root_ / "r" / "distributions" / "task2.json").string();
+    const RunRow row = parse_csv_line(line, "runs.csv");
+    std::string cmd = kExe + " plan --scenario " + kSource + "/scenarios/task2.json --planner " + row.key.planner +
+                      " --sampler " + row.key.sampler + " --seed " + std::to_string(row.seed) + " --start " +
+                      exact_number(row.start[0]) + "," + exact_number(row.start[1]) + "," + exact_number(row.start[2]);
+    if (sampler_spec(row.key.sampler).needs_distribution)
+      cmd += " --distribution " + (root_ / "r" / "distributions" / "task2.json").string();
     const Result p = sh(cmd);
     ASSERT_EQ(p.status, 0) << p.err;
     const auto j = nlohmann::json::parse(p.out);
-    EXPECT_EQ(j["success"].get<bool>() ? "1" : "0", f[11]) << line;
-    EXPECT_EQ(std::to_string(j["iterations"].get<int>()), f[12]) << line;
-    EXPECT_EQ(std::to_string(j["tree_vertices"].get<int>()), f[13]) << line;
-    EXPECT_EQ(std::to_string(j["collision_checks"].get<long long>()), f[18]) << line;
+    // Every metric of the row but time, by the registry's column names.
+    for (const RunMetricSpec& m : run_metrics()) {
+      if (m.timing) continue;
+      const nlohmann::json& v = j.at(m.column);
+      EXPECT_EQ(v.is_boolean() ? double(v.get<bool>()) : v.get<double>(), row.metric(m.column)) << m.column << ": " << line;
+    }
     ++checked;
   }
   EXPECT_GE(checked, 4);

@@ -7,8 +7,10 @@
 #include <numbers>
 
 #include "core/models/kinematic_car.h"
-#include "core/rrt.h"
+#include "core/planning/rrt.h"
+#include "core/run_metrics/run_metric.h"
 #include "core/samplers/goal_bias_sampler.h"
+#include "core/samplers/sampler.h"
 #include "test_support.h"
 
 #include "allocation_counter.h"
@@ -119,14 +121,15 @@ TEST(Rrt, TreeInvariantsHoldOnTask1) {
   const Scenario s = load_or_die("scenarios/task1.json");
   const ScenarioSetup setup = build_setup(s);
   const Problem p = setup.problem(s);
-  auto sampler = builtin_samplers().at("uniform").build({&s.space, s.goal, s.planner.goal_bias});
+  auto sampler = sampler_spec("uniform").make({&s.space, s.goal, s.planner.goal_bias, nullptr, Json::object()});
   Rrt rrt(p);
   Rng rng(5);
-  const PlanResult r = rrt.plan(*sampler, rng);
+  const PlanOutcome r = rrt.plan(p.start, *sampler, rng);
   const Tree& t = rrt.tree();
-  ASSERT_EQ(t.size(), r.tree_vertices);
-  EXPECT_EQ(r.added_vertices, r.tree_vertices - 1);
-  EXPECT_DOUBLE_EQ(r.connectivity, static_cast<double>(r.added_vertices) / r.iterations);
+  const MetricValues m = compute_run_metrics(p, t, r);
+  ASSERT_EQ(t.size(), metric_value(m, "tree_vertices"));
+  EXPECT_EQ(metric_value(m, "added_vertices"), t.size() - 1);
+  EXPECT_DOUBLE_EQ(metric_value(m, "connectivity"), (t.size() - 1.0) / r.iterations);
   EXPECT_EQ(t.state[0], p.start);
   for (int v = 1; v < t.size(); ++v) {
     const int parent = t.parent[v];
@@ -143,14 +146,19 @@ TEST(Rrt, TreeInvariantsHoldOnTask1) {
     EXPECT_TRUE(within_tolerance(s.space, t.state[r.goal_vertex], p.goal, p.goal_tolerance));
     ASSERT_EQ(r.path.front(), 0);
     ASSERT_EQ(r.path.back(), r.goal_vertex);
-    EXPECT_EQ(r.path_vertices, static_cast<int>(r.path.size()));
+    EXPECT_EQ(metric_value(m, "path_vertices"), static_cast<double>(r.path.size()));
+    EXPECT_EQ(r.first_path, r.path);
+    EXPECT_EQ(r.first_solution_iteration, r.iterations);
     double length = 0;
     for (std::size_t i = 1; i < r.path.size(); ++i) {
       EXPECT_EQ(t.parent[r.path[i]], r.path[i - 1]);
       length += std::hypot(t.state[r.path[i]][0] - t.state[r.path[i - 1]][0],
                            t.state[r.path[i]][1] - t.state[r.path[i - 1]][1]);
     }
-    EXPECT_NEAR(r.path_length_m, length, 1e-12);
+    EXPECT_NEAR(metric_value(m, "path_length_m"), length, 1e-12);
+    double cost = 0;
+    for (std::size_t i = 1; i < r.path.size(); ++i) cost += setup.metric(t.state[r.path[i - 1]], t.state[r.path[i]]);
+    EXPECT_NEAR(metric_value(m, "best_cost"), cost, 1e-12);
   }
   // Each parent is what a linear scan (MSL's SelectNode) picks among the vertices before it.
   for (int v = 1; v < t.size(); ++v) {
@@ -170,10 +178,10 @@ TEST(Rrt, SameSeedSameTreeOtherSeedOtherTree) {
   const Scenario s = load_or_die("scenarios/task1.json");
   const ScenarioSetup setup = build_setup(s);
   auto run = [&](std::uint64_t seed) {
-    auto sampler = builtin_samplers().at("goal-bias").build({&s.space, s.goal, s.planner.goal_bias});
+    auto sampler = sampler_spec("goal-bias").make({&s.space, s.goal, s.planner.goal_bias, nullptr, Json::object()});
     Rrt rrt(setup.problem(s));
     Rng rng(seed);
-    const PlanResult r = rrt.plan(*sampler, rng);
+    const PlanOutcome r = rrt.plan(s.start, *sampler, rng);
     return std::pair{tree_hash(rrt.tree()), r.iterations};
   };
   const auto a = run(42);
@@ -186,53 +194,58 @@ TEST(Rrt, StopsAtTheIterationBudget) {
   const ScenarioSetup setup = build_setup(s);
   Problem p = setup.problem(s);
   p.max_iterations = 1500;
-  auto sampler = builtin_samplers().at("uniform").build({&s.space, s.goal, s.planner.goal_bias});
+  auto sampler = sampler_spec("uniform").make({&s.space, s.goal, s.planner.goal_bias, nullptr, Json::object()});
   Rrt rrt(p);
   Rng rng(1);
-  const PlanResult r = rrt.plan(*sampler, rng);
+  const PlanOutcome r = rrt.plan(p.start, *sampler, rng);
+  const MetricValues m = compute_run_metrics(p, rrt.tree(), r);
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.iterations, 1500);
   EXPECT_TRUE(r.path.empty());
-  EXPECT_EQ(r.path_vertices, 0);
-  EXPECT_GT(r.added_vertices, 0);
-  EXPECT_LT(r.added_vertices, 1500);  // some iterations fail to extend
+  EXPECT_EQ(r.first_solution_iteration, -1);
+  EXPECT_EQ(metric_value(m, "path_vertices"), 0);
+  EXPECT_EQ(metric_value(m, "first_solution_iteration"), 0);
+  EXPECT_GT(metric_value(m, "added_vertices"), 0);
+  EXPECT_LT(metric_value(m, "added_vertices"), 1500);  // some iterations fail to extend
   p.max_iterations = 0;
   Rrt none(p);
-  const PlanResult z = none.plan(*sampler, rng);
+  const PlanOutcome z = none.plan(p.start, *sampler, rng);
+  const MetricValues mz = compute_run_metrics(p, none.tree(), z);
   EXPECT_EQ(z.iterations, 0);
-  EXPECT_EQ(z.tree_vertices, 1);
-  EXPECT_EQ(z.connectivity, 0.0);
+  EXPECT_EQ(metric_value(mz, "tree_vertices"), 1);
+  EXPECT_EQ(metric_value(mz, "connectivity"), 0.0);
 }
 
 TEST(Rrt, StartInsideTheGoalToleranceSucceedsWithoutIterating) {
   Scenario s = load_or_die("scenarios/task1.json");
   const ScenarioSetup setup = build_setup(s);
   const Problem p = setup.problem(s, s.goal);
-  auto sampler = builtin_samplers().at("uniform").build({&s.space, s.goal, s.planner.goal_bias});
+  auto sampler = sampler_spec("uniform").make({&s.space, s.goal, s.planner.goal_bias, nullptr, Json::object()});
   Rrt rrt(p);
   Rng rng(1);
-  const PlanResult r = rrt.plan(*sampler, rng);
+  const PlanOutcome r = rrt.plan(p.start, *sampler, rng);
+  const MetricValues m = compute_run_metrics(p, rrt.tree(), r);
   EXPECT_TRUE(r.success);
   EXPECT_EQ(r.iterations, 0);
-  EXPECT_EQ(r.path_vertices, 1);
-  EXPECT_EQ(r.path_length_m, 0.0);
+  EXPECT_EQ(metric_value(m, "path_vertices"), 1);
+  EXPECT_EQ(metric_value(m, "path_length_m"), 0.0);
 }
 
 TEST(Rrt, HotLoopAllocatesNothing) {
   const Scenario s = unreachable(load_or_die("scenarios/task1.json"));
   const ScenarioSetup setup = build_setup(s);
-  auto sampler = builtin_samplers().at("uniform").build({&s.space, s.goal, s.planner.goal_bias});
+  auto sampler = sampler_spec("uniform").make({&s.space, s.goal, s.planner.goal_bias, nullptr, Json::object()});
   Rrt rrt(setup.problem(s));
   Rng rng(3);
   const long before = testing::allocation_count();
-  const PlanResult r = rrt.plan(*sampler, rng);
+  const PlanOutcome r = rrt.plan(s.start, *sampler, rng);
   EXPECT_EQ(testing::allocation_count() - before, 0) << "allocations during a " << r.iterations << "-iteration run";
   EXPECT_EQ(r.iterations, s.planner.max_iterations);
 }
 
 TEST(Samplers, UniformStaysInBoundsAndCoversThem) {
   const Scenario s = load_or_die("scenarios/task1.json");
-  auto sampler = builtin_samplers().at("uniform").build({&s.space, s.goal, 0.05});
+  auto sampler = sampler_spec("uniform").make({&s.space, s.goal, 0.05, nullptr, Json::object()});
   Rng rng(9);
   constexpr int kN = 100000, kBins = 10;
   std::vector<std::array<int, kBins>> counts(3, std::array<int, kBins>{});
@@ -256,7 +269,7 @@ TEST(Samplers, UniformStaysInBoundsAndCoversThem) {
 TEST(Samplers, GoalBiasDrawsTheGoalWithItsProbability) {
   const Scenario s = load_or_die("scenarios/task1.json");
   for (double p : {0.0, 0.05, 0.3, 1.0}) {
-    auto sampler = builtin_samplers().at("goal-bias").build({&s.space, s.goal, p});
+    auto sampler = sampler_spec("goal-bias").make({&s.space, s.goal, p, nullptr, Json::object()});
     Rng rng(10);
     constexpr int kN = 100000;
     int goals = 0;

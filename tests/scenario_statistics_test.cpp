@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "core/planning/rrt.h"
+#include "core/samplers/sampler.h"
 #include "test_support.h"
 
 namespace rrtbench {
@@ -42,12 +44,12 @@ TEST_P(ConstructionQuery, UniformSolvesItAtTheMeasuredRate) {
   const Expectation e = GetParam();
   const Scenario s = testing::load_or_die(e.scenario);
   const ScenarioSetup setup = build_setup(s);
-  auto sampler = builtin_samplers().at("uniform").build({&s.space, s.goal, s.planner.goal_bias});
+  auto sampler = sampler_spec("uniform").make({&s.space, s.goal, s.planner.goal_bias, nullptr, Json::object()});
   Rrt rrt(setup.problem(s));
   int solved = 0;
   for (int seed = 1; seed <= e.seeds; ++seed) {
     Rng rng(seed);
-    solved += rrt.plan(*sampler, rng).success;
+    solved += rrt.plan(s.start, *sampler, rng).success;
   }
   const double sd = std::sqrt(e.measured_rate * (1 - e.measured_rate) / e.seeds);
   const double rate = static_cast<double>(solved) / e.seeds;

@@ -68,15 +68,35 @@ TEST(Stats, MeanIntervalCoversTheTrueMeanAboutNinetyFivePercentOfTheTime) {
   EXPECT_NEAR(covered / double(kExperiments), 0.95, 0.015);
 }
 
+RunIdentity id(std::string_view task, std::string_view sampler, std::uint64_t query, std::uint64_t trial) {
+  return RunIdentity{.task = task, .sampler = sampler, .query = query, .trial = trial};
+}
+
 TEST(Seeding, RunSeedDependsOnEveryPartAndNothingElse) {
-  const std::uint64_t s = run_seed(1, "task1", "uniform", 3, 4);
-  EXPECT_EQ(s, run_seed(1, "task1", "uniform", 3, 4));
-  EXPECT_NE(s, run_seed(2, "task1", "uniform", 3, 4));
-  EXPECT_NE(s, run_seed(1, "task2", "uniform", 3, 4));
-  EXPECT_NE(s, run_seed(1, "task1", "goal-bias", 3, 4));
-  EXPECT_NE(s, run_seed(1, "task1", "uniform", 4, 3));
-  EXPECT_NE(s, run_seed(1, "task1", "uniform", 3, 5));
+  const std::uint64_t s = run_seed(1, id("task1", "uniform", 3, 4));
+  EXPECT_EQ(s, run_seed(1, id("task1", "uniform", 3, 4)));
+  EXPECT_NE(s, run_seed(2, id("task1", "uniform", 3, 4)));
+  EXPECT_NE(s, run_seed(1, id("task2", "uniform", 3, 4)));
+  EXPECT_NE(s, run_seed(1, id("task1", "goal-bias", 3, 4)));
+  EXPECT_NE(s, run_seed(1, id("task1", "uniform", 4, 3)));
+  EXPECT_NE(s, run_seed(1, id("task1", "uniform", 3, 5)));
   EXPECT_LT(s, 1ULL << 63);
+}
+
+TEST(Seeding, ThePapersPlannerOnTheBaseVariantKeepsTheSeedsOfBeforePlannersExisted) {
+  // The value run_seed(1, "task1", "uniform", 3, 4) had when a seed was (task, sampler, query,
+  // trial) only; committed results and the quick baseline depend on it.
+  EXPECT_EQ(run_seed(1, id("task1", "uniform", 3, 4)), run_seed(1, RunIdentity{"task1", "base", "rrt", "uniform", 3, 4}));
+  RunIdentity sst = id("task1", "uniform", 3, 4);
+  sst.planner = "sst";
+  RunIdentity variant = id("task1", "uniform", 3, 4);
+  variant.variant = "dt0.25";
+  const std::uint64_t rrt = run_seed(1, id("task1", "uniform", 3, 4));
+  EXPECT_NE(run_seed(1, sst), rrt);
+  EXPECT_NE(run_seed(1, variant), rrt);
+  EXPECT_NE(run_seed(1, variant), run_seed(1, sst));
+  sst.variant = "dt0.25";
+  EXPECT_NE(run_seed(1, sst), run_seed(1, variant));
 }
 
 }  // namespace

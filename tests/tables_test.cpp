@@ -40,24 +40,27 @@ struct Metrics {
 // The start depends on (task, query) only, as random-query starts do.
 RunRow row(const std::string& task, const std::string& sampler, int query, int trial, const Metrics& m) {
   RunRow r;
-  r.task = task;
-  r.sampler = sampler;
-  r.query = query;
-  r.trial = trial;
+  r.key = RunKey{task, "base", "rrt", sampler, query, trial};
   r.seed = 1000u * static_cast<unsigned>(query) + static_cast<unsigned>(trial) + 7u;
   r.dim = 3;
   r.start[0] = 0.25 + 0.01 * query;
   r.start[1] = 0.3 + 0.001 * static_cast<double>(task.size());
   r.start[2] = -0.1 * query;
-  r.success = m.success;
-  r.iterations = m.success ? 5000 + trial : 10000;
-  r.tree_vertices = m.tree;
-  r.added_vertices = m.tree - 1;
-  r.connectivity = m.connectivity;
-  r.path_vertices = m.success ? m.path_vertices : 0;
-  r.path_length_m = m.success ? m.path_m : 0.0;
-  r.collision_checks = 58 * r.iterations;
-  r.time_s = 0.125 + 0.01 * trial;
+  const int iterations = m.success ? 5000 + trial : 10000;
+  r.metrics.assign(run_metrics().size(), 0.0);
+  auto set = [&](const char* column, double v) { r.metrics[static_cast<std::size_t>(run_metric_index(column))] = v; };
+  set("success", m.success);
+  set("iterations", iterations);
+  set("tree_vertices", m.tree);
+  set("added_vertices", m.tree - 1);
+  set("connectivity", m.connectivity);
+  set("path_vertices", m.success ? m.path_vertices : 0);
+  set("path_length_m", m.success ? m.path_m : 0.0);
+  set("collision_checks", 58.0 * iterations);
+  set("first_solution_iteration", m.success ? iterations : 0);
+  set("first_path_m", m.success ? m.path_m : 0.0);
+  set("best_cost", m.success ? 0.5 * m.path_m : 0.0);
+  set("time_s", 0.125 + 0.01 * trial);
   return r;
 }
 
@@ -177,8 +180,8 @@ TEST(Tables, TableCsvHasMeansIntervalsAndWilsonIntervals) {
   EXPECT_EQ(u.at("path_m"), "0.2");
   EXPECT_EQ(u.at("successes"), "3");
   EXPECT_EQ(u.at("success_rate"), "0.75");
-  EXPECT_NEAR(num(u, "success_ci_low"), 0.30064, 1e-4);
-  EXPECT_NEAR(num(u, "success_ci_high"), 0.95442, 1e-4);
+  EXPECT_NEAR(num(u, "success_rate_ci_low"), 0.30064, 1e-4);
+  EXPECT_NEAR(num(u, "success_rate_ci_high"), 0.95442, 1e-4);
   // No successful run: no path figures; 0 of 2 has the Wilson interval [0, 1.9207/2.9207].
   const auto& c = t[1];
   EXPECT_EQ(c.at("sampler"), "custom");
@@ -187,8 +190,8 @@ TEST(Tables, TableCsvHasMeansIntervalsAndWilsonIntervals) {
   EXPECT_EQ(c.at("path_vertices"), "");
   EXPECT_EQ(c.at("path_vertices_ci_low"), "");
   EXPECT_EQ(c.at("path_m_ci_high"), "");
-  EXPECT_EQ(c.at("success_ci_low"), "0");
-  EXPECT_NEAR(num(c, "success_ci_high"), 0.657620, 1e-5);
+  EXPECT_EQ(c.at("success_rate_ci_low"), "0");
+  EXPECT_NEAR(num(c, "success_rate_ci_high"), 0.657620, 1e-5);
 }
 
 TEST(Tables, TableRowsAreOrderedByTaskThenThePapersSamplerOrder) {
@@ -364,7 +367,7 @@ TEST(Tables, QueriesThatStartFromDifferentStatesCannotBePaired) {
     write_tables(rows, paper_dir(), {}, out.str());
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("task1 query 1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("task1 base rrt uniform query 1"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("cannot be paired"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(out.path / "table.csv"));
@@ -499,14 +502,13 @@ TEST(TableCommand, ARunInTwoShardsIsAnErrorNamingItsKey) {
   const std::string out = (work.path / "out").string();
   const CliRun r = run_exe("table " + (work.path / "a").string() + " " + (work.path / "b").string() + " --out " + out);
   EXPECT_EQ(r.status, 2);
-  const std::string key = all[9].task + " " + all[9].sampler + " query " + std::to_string(all[9].query) + " trial " +
-                          std::to_string(all[9].trial) + " appears twice";
+  const std::string key = all[9].key.text() + " appears twice";
   EXPECT_NE(r.err.find(key), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("identical rows"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
   // The same key with another result.
   std::vector<RunRow> c = {all[9]};
-  c[0].tree_vertices += 1;
+  c[0].metrics[static_cast<std::size_t>(run_metric_index("tree_vertices"))] += 1;
   write_runs(work.path / "c", c);
   const CliRun r2 = run_exe("table " + (work.path / "a").string() + " " + (work.path / "c").string() + " --out " + out);
   EXPECT_EQ(r2.status, 2);

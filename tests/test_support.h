@@ -7,6 +7,8 @@
 #include <numbers>
 #include <string>
 
+#include "core/planning/tree.h"
+#include "core/random.h"
 #include "core/scenario.h"
 
 namespace rrtbench::testing {

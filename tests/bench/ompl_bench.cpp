@@ -14,7 +14,7 @@
 #include <ompl/util/Console.h>
 
 #include "core/nearest_kdtree.h"
-#include "core/rrt.h"
+#include "core/planning/rrt.h"
 #include "core/samplers/uniform_sampler.h"
 #include "core/scenario.h"
 #include "ompl_bridge/ompl_planner.h"
@@ -53,25 +53,30 @@ const Task& task(int n) {
 
 struct RrtbenchPlanner {
   explicit RrtbenchPlanner(const Task& t) : rrt(t.problem) {}
-  PlanResult plan(Sampler& s, Rng& r) { return rrt.plan(s, r); }
+  PlanOutcome plan(Sampler& s, Rng& r) { return rrt.plan(rrt.problem().start, s, r); }
   Rrt rrt;
 };
 
 struct OmplPlannerSameDraws {
   explicit OmplPlannerSameDraws(const Task& t)
       : planner(t.problem, {.step_s = t.scenario.model.step.step_s,
-                            .rule = omplbridge::SuccessRule::kMslNearestVertex,
-                            .record_tree = false}) {}
-  PlanResult plan(Sampler& s, Rng& r) { return planner.plan(s, r); }
+                            .rule = omplbridge::SuccessRule::kMslNearestVertex}) {}
+  PlanOutcome plan(Sampler& s, Rng& r) { return planner.plan(s, r); }
   omplbridge::OmplPlanner planner;
 };
 
 // The tree both planners grow from seed 1, summarised, so each run can be checked against it.
-PlanResult reference_run(const Task& t) {
+struct Reference {
+  PlanOutcome outcome;
+  int tree_vertices = 0;
+};
+Reference reference_run(const Task& t) {
   Rrt rrt(t.problem);
   UniformSampler sampler(t.scenario.space);
   Rng rng(1);
-  return rrt.plan(sampler, rng);
+  Reference r{rrt.plan(t.problem.start, sampler, rng), 0};
+  r.tree_vertices = rrt.tree().size();
+  return r;
 }
 
 template <class Planner>
@@ -82,15 +87,15 @@ void BM_FullRun(benchmark::State& state) {
     state.SkipWithError(t.error.c_str());
     return;
   }
-  const PlanResult reference = reference_run(t);
+  const Reference reference = reference_run(t);
   Planner planner(t);
   UniformSampler sampler(t.scenario.space);
   std::int64_t iterations = 0;
   for (auto _ : state) {
     Rng rng(1);
-    const PlanResult r = planner.plan(sampler, rng);
-    if (r.iterations != reference.iterations || r.tree_vertices != reference.tree_vertices ||
-        r.collision_checks != reference.collision_checks) {
+    const PlanOutcome r = planner.plan(sampler, rng);
+    if (r.iterations != reference.outcome.iterations || r.goal_vertex != reference.outcome.goal_vertex ||
+        r.collision_checks != reference.outcome.collision_checks) {
       state.SkipWithError("the planner did not grow rrtbench's tree");
       break;
     }
@@ -112,7 +117,7 @@ struct NearestFixture {
     Rrt rrt(t.problem);
     UniformSampler sampler(t.scenario.space);
     Rng rng(1);
-    (void)rrt.plan(sampler, rng);
+    (void)rrt.plan(t.problem.start, sampler, rng);
     vertices = rrt.tree().state;
     Rng q(777);
     for (int i = 0; i < 4096; ++i) queries.push_back(sampler.sample(q));

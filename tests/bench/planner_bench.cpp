@@ -22,10 +22,10 @@
 #include "core/nearest.h"
 #include "core/nearest_kdtree.h"
 #include "core/random.h"
-#include "core/rrt.h"
+#include "core/planning/rrt.h"
 #include "core/samplers/uniform_sampler.h"
 #include "core/scenario.h"
-#include "core/tree.h"
+#include "core/planning/tree.h"
 #include "core/world.h"
 
 namespace rrtbench {
@@ -80,9 +80,9 @@ const std::vector<State>& grown_tree() {
       Rrt rrt(p);
       UniformSampler sampler(t.scenario.space);
       Rng rng(1);
-      const PlanResult r = rrt.plan(sampler, rng);
+      const PlanOutcome r = rrt.plan(p.start, sampler, rng);
       if (r.success) return std::vector<State>{};  // cannot happen with a 1e-9 tolerance
-      if (r.tree_vertices >= kMaxTreeN || p.max_iterations > 64 * kMaxTreeN)
+      if (rrt.tree().size() >= kMaxTreeN || p.max_iterations > 64 * kMaxTreeN)
         return rrt.tree().state;
     }
   }();
@@ -537,13 +537,13 @@ void BM_FullRun(benchmark::State& state) {
   std::int64_t iterations = 0, vertices = 0, checks = 0;
   for (auto _ : state) {
     Rng rng(1);
-    const PlanResult r = rrt.plan(sampler, rng);
+    const PlanOutcome r = rrt.plan(t.problem.start, sampler, rng);
     if (r.success || r.iterations != t.problem.max_iterations) {
       state.SkipWithError("run stopped before the iteration budget");
       break;
     }
     iterations += r.iterations;
-    vertices += r.tree_vertices;
+    vertices += rrt.tree().size();
     checks += r.collision_checks;
   }
   if (state.iterations() == 0 || iterations == 0) return;

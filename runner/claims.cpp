@@ -1,0 +1,85 @@
+// Claims judged on paired per-query differences (runner/tables.h).
+#include <cmath>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <tuple>
+
+#include "runner/csv.h"
+#include "runner/tables.h"
+
+namespace rrtbench::cli {
+
+ClaimResult evaluate_claim(const std::vector<RunRow>& rows, const Claim& claim) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  const RunMetricSpec* metric = table_metric(claim.metric);
+  if (!metric) throw std::invalid_argument("unknown metric " + claim.metric);
+  const bool over_successes = metric->summary == MetricSummary::kMeanOverSuccesses;
+  const std::string task = paper_task_name(claim.task);
+  std::map<int, std::vector<double>> a, b;  // query -> the metric of its (successful) trials
+  for (const RunRow& r : rows) {
+    if (r.key.task != task || r.key.planner != claim.planner || r.key.variant != kBaseVariant) continue;
+    auto* side = r.key.sampler == claim.sampler_a ? &a : r.key.sampler == claim.sampler_b ? &b : nullptr;
+    if (!side) continue;
+    auto& values = (*side)[r.key.query];
+    if (!over_successes || r.success()) values.push_back(r.metric(metric->column));
+  }
+  ClaimResult out;
+  out.difference = {kNaN, kNaN, kNaN};
+  if (a.empty() || b.empty()) {
+    out.verdict = "not run";
+    return out;
+  }
+  auto mean = [](const std::vector<double>& v) {
+    double s = 0.0;
+    for (double x : v) s += x;
+    return s / static_cast<double>(v.size());
+  };
+  std::vector<double> differences;
+  for (const auto& [query, va] : a) {
+    const auto it = b.find(query);
+    if (it == b.end() || va.empty() || it->second.empty()) continue;
+    differences.push_back(mean(va) - mean(it->second));
+  }
+  out.n_queries = static_cast<int>(differences.size());
+  out.verdict = "inconclusive";
+  if (differences.empty()) return out;
+  out.difference = mean_interval(differences);
+  if (differences.size() < 2) {  // one query: no interval
+    out.difference.lower = out.difference.upper = kNaN;
+    return out;
+  }
+  const bool above = out.difference.lower > 0.0, below = out.difference.upper < 0.0;
+  if (claim.direction == '>')
+    out.verdict = above ? "holds" : below ? "does not hold" : "inconclusive";
+  else
+    out.verdict = below ? "holds" : above ? "does not hold" : "inconclusive";
+  return out;
+}
+
+std::string claims_csv(const std::vector<Claim>& claims, const std::vector<PaperCell>& paper,
+                       const std::vector<RunRow>& rows) {
+  std::map<std::tuple<int, std::string, std::string>, double> paper_value;
+  for (const PaperCell& c : paper) paper_value[{c.task, c.sampler, c.metric}] = c.value;
+  std::string out = csv_line({"id", "task", "planner", "metric", "sampler_a", "direction", "sampler_b",
+                              "paper_a", "paper_b", "paper_agrees", "n_queries", "estimate", "ci_low",
+                              "ci_high", "verdict", "description"});
+  for (const Claim& c : claims) {
+    // The paper's figures are for its planner only.
+    const bool papers = c.planner == kDefaultPlanner;
+    const auto a = papers ? paper_value.find({c.task, c.sampler_a, c.metric}) : paper_value.end();
+    const auto b = papers ? paper_value.find({c.task, c.sampler_b, c.metric}) : paper_value.end();
+    const bool both = a != paper_value.end() && b != paper_value.end();
+    std::string agrees;
+    if (both) agrees = (c.direction == '>' ? a->second > b->second : a->second < b->second) ? "true" : "false";
+    const ClaimResult r = evaluate_claim(rows, c);
+    out += csv_line({c.id, paper_task_name(c.task), c.planner, c.metric, c.sampler_a, std::string(1, c.direction),
+                     c.sampler_b, a == paper_value.end() ? "" : table_number(a->second),
+                     b == paper_value.end() ? "" : table_number(b->second), agrees,
+                     r.verdict == "not run" ? "" : std::to_string(r.n_queries), table_number(r.difference.estimate),
+                     table_number(r.difference.lower), table_number(r.difference.upper), r.verdict, c.description});
+  }
+  return out;
+}
+
+}  // namespace rrtbench::cli

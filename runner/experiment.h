@@ -1,0 +1,30 @@
+#pragma once
+// An experiment plan expanded into its runs: every (task, variant, planner, sampler, query,
+// trial) in a fixed order, each with its seed; a shard is every N-th of them. The order and
+// the seeds depend on the plan only, never on threads, shards or interruptions.
+#include <cstdint>
+#include <vector>
+
+#include "runner/experiment_plan.h"
+#include "runner/runs_csv.h"
+
+namespace rrtbench::cli {
+
+struct PlannedRun {
+  int task = 0;     // index into plan.tasks
+  int planner = 0;  // index into plan.planners
+  int sampler = 0;  // index into plan.tasks[task].samplers
+  RunKey key;
+  std::uint64_t seed = 0;
+};
+
+/// Tasks in plan order, then planners, samplers, queries, trials.
+std::vector<PlannedRun> expand_plan(const ExperimentPlan& plan);
+
+/// Runs i with i mod shards == shard - 1 (1 <= shard <= shards).
+std::vector<PlannedRun> shard_of(const std::vector<PlannedRun>& runs, int shard, int shards);
+
+/// What a directory is a run of: a rerun resumes only the same configuration.
+OrderedJson run_config_json(const ExperimentPlan& plan, int shard, int shards);
+
+}  // namespace rrtbench::cli

@@ -1,0 +1,41 @@
+// rrtbench list: the registered components as JSON, so scripts read what the registries declare
+// (which samplers need a distribution, the metrics' labels) instead of guessing from names.
+#include <iostream>
+
+#include "core/planning/planner_registry.h"
+#include "core/samplers/sampler.h"
+#include "runner/args.h"
+#include "runner/commands.h"
+#include "runner/manifest.h"
+
+namespace rrtbench::cli {
+
+int list_command(const std::vector<std::string>& argv) {
+  const Args args(argv, {});
+  no_positional(args);
+  OrderedJson out;
+  out["planners"] = OrderedJson::array();
+  for (const auto& [name, p] : builtin_planners())
+    out["planners"].push_back({{"name", name},
+                               {"description", p.description},
+                               {"success_rule", p.success_rule},
+                               {"needs_section", p.needs_section}});
+  out["samplers"] = OrderedJson::array();
+  for (const auto& [name, s] : builtin_samplers()) {
+    OrderedJson params = OrderedJson::array();
+    for (const SamplerParam& p : s.params)
+      params.push_back({{"name", p.name},
+                        {"type", p.type == SamplerParam::Type::kNumber ? "number" : "text"},
+                        {"default", p.default_value},
+                        {"description", p.description}});
+    out["samplers"].push_back({{"name", name},
+                               {"description", s.description},
+                               {"needs_distribution", s.needs_distribution},
+                               {"params", params}});
+  }
+  out["metrics"] = run_metrics_json();
+  std::cout << out.dump(2) << "\n";
+  return 0;
+}
+
+}  // namespace rrtbench::cli

@@ -1,0 +1,31 @@
+#pragma once
+// DIR/manifest.json (where a run directory's results came from: commit, configuration,
+// machine, dependency versions, wall time) and DIR/metrics.json (the run metrics' registry as
+// the figures and the report read it: column, table name, label, kind, summary).
+#include <string>
+#include <vector>
+
+#include "core/json_reader.h"
+#include "runner/runs_csv.h"
+
+namespace rrtbench::cli {
+
+struct ManifestInputs {
+  OrderedJson config;
+  int jobs = 1;
+  std::size_t runs = 0;
+  std::size_t runs_this_invocation = 0;
+  double wall_s = 0.0;         // this invocation's
+  double planner_time_s = 0.0;  // the runs' time_s added up
+};
+
+/// Writes DIR/manifest.json. The wall time adds up over the invocations that made the results
+/// when `resumed` (the same configuration's manifest already there).
+void write_manifest(const std::string& dir, const ManifestInputs& in, bool resumed);
+
+/// The run metrics' registry.
+OrderedJson run_metrics_json();
+/// Writes run_metrics_json() to DIR/metrics.json.
+void write_metrics_description(const std::string& dir);
+
+}  // namespace rrtbench::cli
