@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 EXE   := $(BUILD)/runner/rrtbench
 
-.PHONY: all deps configure build reproduce figures report-sample baseline test bench asan clean compare-ompl
+.PHONY: all deps configure build reproduce transfer figures report-sample baseline test bench asan clean compare-ompl
 
 all: build
 
@@ -28,13 +28,24 @@ reproduce: build
 	@$(MAKE) --no-print-directory figures RUN_DIR=results/latest
 	@column -s, -t < results/latest/comparison.csv 2>/dev/null || cat results/latest/comparison.csv
 
+# The paper's transfer claim tested (scenarios/experiments/transfer.json): its experiments planned
+# with rrt and sst into results/transfer/, then the figures (trees of both planners) and
+# REPORT.md, whose transfer section says task by task whether the method transfers to SST.
+TRANSFER_DIR ?= results/transfer
+transfer: build
+	@$(EXE) reproduce --plan scenarios/experiments/transfer.json --out $(TRANSFER_DIR)
+	@$(MAKE) --no-print-directory figures RUN_DIR=$(TRANSFER_DIR) FIGURE_PLANNERS="rrt sst"
+	@column -s, -t < $(TRANSFER_DIR)/transfer_claims.csv 2>/dev/null | cut -c1-160 || cat $(TRANSFER_DIR)/transfer_claims.csv
+
 # Redraws a finished run's figures into $(RUN_DIR)/figures/ from its files, without planning again:
 # distribution_taskN.png (plot_distribution.py; --joint for JOINT_TASKS), trees_taskN.png
-# (plot_trees.py), growth_task4.png (plot_trees.py --growth), metrics_taskN.png (plot_metrics.py),
+# (plot_trees.py; trees_taskN_PLANNER.png for every other planner of FIGURE_PLANNERS), growth_task4.png
+# (plot_trees.py --growth), metrics_taskN.png (plot_metrics.py),
 # then $(RUN_DIR)/REPORT.md (make_report.py). A figure script that does not exist is skipped with
 # a message; one that exists and fails is reported, the others still run, and the target fails.
 RUN_DIR ?= results/latest
 GROWTH_TASKS ?= 4
+FIGURE_PLANNERS ?= rrt
 PY := /usr/bin/python3
 figures: build
 	@test -d $(RUN_DIR) || { echo "figures: no run directory $(RUN_DIR)" >&2; exit 2; }
@@ -50,10 +61,11 @@ figures: build
 	  done; \
 	else echo "figures: scripts/plot_distribution.py does not exist yet; skipping distribution figures"; fi; \
 	if [ -f scripts/plot_trees.py ]; then \
-	  for n in $$tasks; do \
-	    if $(PY) scripts/plot_trees.py --rrtbench $(EXE) --run-dir $(RUN_DIR) --task $$n --out $$fig/trees_task$$n.png; \
-	    then :; else echo "figures: plot_trees.py failed for task $$n" >&2; failed=1; fi; \
-	  done; \
+	  for n in $$tasks; do for p in $(FIGURE_PLANNERS); do \
+	    png=$$fig/trees_task$$n.png; [ "$$p" = rrt ] || png=$$fig/trees_task$${n}_$$p.png; \
+	    if $(PY) scripts/plot_trees.py --rrtbench $(EXE) --run-dir $(RUN_DIR) --task $$n --planner $$p --out $$png; \
+	    then :; else echo "figures: plot_trees.py failed for task $$n, planner $$p" >&2; failed=1; fi; \
+	  done; done; \
 	  for n in $(GROWTH_TASKS); do \
 	    [ -f $(RUN_DIR)/distributions/task$$n.json ] || continue; \
 	    if $(PY) scripts/plot_trees.py --rrtbench $(EXE) --run-dir $(RUN_DIR) --task $$n --out $$fig/growth_task$$n.png --growth; \

@@ -198,7 +198,11 @@ def build(run_dir, figures_dir, repo_root):
     for task in tasks:
         n = "".join(ch for ch in task if ch.isdigit()) or task
         out += [f"## Task {n}", ""]
-        figures = [(f"trees_task{n}.png", "Trees"), (f"growth_task{n}.png", "Tree growth"),
+        other_trees = sorted(f for f in os.listdir(figures_dir) if f.startswith(f"trees_task{n}_")) \
+            if os.path.isdir(figures_dir) else []
+        figures = [(f"trees_task{n}.png", "Trees")]
+        figures += [(f, f"Trees of {f[len(f'trees_task{n}_'):-4]}") for f in other_trees]
+        figures += [(f"growth_task{n}.png", "Tree growth"),
                    (f"metrics_task{n}.png", "Metrics against the paper"),
                    (f"distribution_task{n}.png", "Collected distribution")]
         for name, caption in figures:

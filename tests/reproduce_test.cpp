@@ -151,7 +151,10 @@ TEST_F(Reproduce, BadPlansFailBeforeAnyRun) {
   };
   for (const Case& c : {Case{R"("uniform", "goal-bias", "custom"]},)", R"("uniform", "gaussian", "custom"]},)", "unknown sampler \"gaussian\""},
                         Case{R"("../task3.json")", R"("../task9.json")", "cannot open file"},
-                        Case{R"("trials": 10)", R"("trials": 0)", "/trials: must be in [1, 1000000]"}}) {
+                        Case{R"("trials": 10)", R"("trials": 0)", "/trials: must be in [1, 1000000]"},
+                        Case{R"("trials": 10)", R"("trials": 10, "planners": ["rrt", "prm"])", "/planners/1: unknown planner \"prm\""},
+                        Case{R"("trials": 10)", R"("trials": 10, "planners": ["rrt", "rrt"])", "/planners/1: planner rrt appears twice"},
+                        Case{R"("trials": 10)", R"("trials": 10, "planners": [])", "/planners: expected a non-empty array"}}) {
     const fs::path plan = plan_with(c.from, c.to);
     const Result r = sh(kExe + " reproduce --plan " + plan.string() + " --out " + (root_ / "bad").string());
     EXPECT_EQ(r.status, 2) << c.to;
