@@ -1,5 +1,7 @@
 #include "core/planning/rrt.h"
 
+#include "core/planning/select_input.h"
+
 namespace rrtbench {
 
 Rrt::Rrt(const Problem& problem)
@@ -9,27 +11,7 @@ Rrt::Rrt(const Problem& problem)
 
 int Rrt::select_input(const State& x_near, const State& x_rand, State* x_new,
                       std::int64_t* checks) {
-  const Problem& p = problem();
-  const Metric& metric = *p.metric;
-  p.model->propagate_all(x_near, candidates_);
-  double d_min = metric(x_near, x_rand);
-  int best = -1;
-  const int n = p.model->input_count();
-  for (int i = 0; i < n; ++i) {
-    const State& x = candidates_[i];
-    const double d = metric(x, x_rand);
-    // MSL tests validity before x != x_near; the order cannot change the outcome or the
-    // number of checks, since x == x_near gives d == d_min, which never passes d < d_min.
-    if (d < d_min && x != x_near) {
-      ++*checks;
-      if (state_valid(p, x)) {
-        d_min = d;
-        best = i;
-      }
-    }
-  }
-  if (best >= 0) *x_new = candidates_[best];
-  return best;
+  return rrtbench::select_input(problem(), x_near, x_rand, candidates_, x_new, checks);
 }
 
 PlanOutcome Rrt::do_plan(const State& start, Sampler& sampler, Rng& rng) {

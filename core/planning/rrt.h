@@ -22,8 +22,9 @@ class Rrt final : public Planner {
  public:
   explicit Rrt(const Problem& problem);
 
-  /// MSL's SelectInput from x_near towards x_rand: the chosen input, or -1 when no candidate
-  /// improves; *x_new receives the end state. Counts validity tests in *checks.
+  /// MSL's SelectInput from x_near towards x_rand (core/planning/select_input.h, with this
+  /// planner's scratch): the chosen input, or -1 when no candidate improves; *x_new receives
+  /// the end state. Counts validity tests in *checks.
   int select_input(const State& x_near, const State& x_rand, State* x_new,
                    std::int64_t* checks);
 

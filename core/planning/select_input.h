@@ -1,0 +1,20 @@
+#pragma once
+// MSL's SelectInput (rrt.C), shared by the planners that extend towards a sample with it (Rrt,
+// and Sst with extension "select_input"): every input is tried for one planner step from
+// x_near; d_min starts at metric(x_near, x_rand), so a candidate must get strictly closer to
+// x_rand than x_near is; it must differ from x_near; the validity check runs only for a
+// candidate that beats the best so far; ties keep the earlier input.
+#include <cstdint>
+#include <span>
+
+#include "core/planning/problem.h"
+
+namespace rrtbench {
+
+/// The chosen input, or -1 when no candidate improves (then *x_new is untouched); *x_new
+/// receives the end state. Adds the validity tests it ran to *checks.
+/// `candidates` is scratch of at least problem.model->input_count() states; nothing allocates.
+int select_input(const Problem& problem, const State& x_near, const State& x_rand,
+                 std::span<State> candidates, State* x_new, std::int64_t* checks);
+
+}  // namespace rrtbench
