@@ -18,6 +18,7 @@ add_library(rrtbench_core
   planning/problem.cpp
   planning/rrt.cpp
   planning/select_input.cpp
+  planning/sst.cpp
   run_metrics/best_cost.cpp
   run_metrics/first_solution.cpp
   run_metrics/outcome_metrics.cpp

@@ -1,10 +1,37 @@
 #include "core/planning/planner_registry.h"
 
+#include <optional>
 #include <stdexcept>
 
 #include "core/planning/rrt.h"
+#include "core/planning/sst.h"
 
 namespace rrtbench {
+namespace {
+
+// /planner/sst: both radii required (> 0, finite), extension optional, nothing else. Every
+// problem goes to ctx at its pointer; nothing is returned when there was one.
+std::optional<SstParams> read_sst_params(const JsonContext& ctx, const Json& j,
+                                         const std::string& pointer) {
+  const std::size_t errors = ctx.error_count();
+  ObjectReader r(ctx, j, pointer);
+  if (!r.ok()) return std::nullopt;
+  SstParams params;
+  if (auto v = r.positive("selection_radius")) params.selection_radius = *v;
+  if (auto v = r.positive("pruning_radius")) params.pruning_radius = *v;
+  if (auto v = r.string("extension", false)) {
+    if (auto e = parse_sst_extension(*v))
+      params.extension = *e;
+    else
+      ctx.error(r.child("extension"),
+                "unknown extension \"" + *v + "\" (known: random_input, select_input)");
+  }
+  r.finish();
+  if (ctx.error_count() != errors) return std::nullopt;
+  return params;
+}
+
+}  // namespace
 
 const std::map<std::string, PlannerSpec>& builtin_planners() {
   static const std::map<std::string, PlannerSpec> planners = [] {
@@ -18,6 +45,26 @@ const std::map<std::string, PlannerSpec>& builtin_planners() {
         .check_section = {},
         .build = [](const Problem& problem, const Json*) -> std::unique_ptr<Planner> {
           return std::make_unique<Rrt>(problem);
+        }};
+    p["sst"] = PlannerSpec{
+        .name = "sst",
+        .description = "SST (Li, Littlefield, Bekris 2016) as OMPL's control::SST: best-near "
+                       "selection within selection_radius, witnesses pruning_radius apart, "
+                       "extension by SelectInput or one random input; anytime, runs the whole "
+                       "budget (docs/SST.md)",
+        .success_rule = kAnyVertexRule,
+        .needs_section = true,
+        .check_section = [](const JsonContext& ctx, const Json& section,
+                            const std::string& pointer, const StateSpace&) {
+          read_sst_params(ctx, section, pointer);
+        },
+        .build = [](const Problem& problem, const Json* section) -> std::unique_ptr<Planner> {
+          if (!section) throw std::invalid_argument("planner sst needs the section /planner/sst");
+          Diagnostics problems;
+          const std::optional<SstParams> params =
+              read_sst_params(JsonContext("planner sst", problems), *section, "/planner/sst");
+          if (!params) throw std::invalid_argument(problems.front().str());
+          return std::make_unique<Sst>(problem, *params);
         }};
     return p;
   }();
