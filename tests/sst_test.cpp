@@ -618,6 +618,22 @@ TEST(SstSection, ValidSectionLoadsAndBuilds) {
   EXPECT_EQ(dynamic_cast<const Sst&>(*p2).params().extension, SstExtension::kSelectInput);
 }
 
+TEST(SstSection, TheCommittedScenariosCarryTheScannedRadii) {
+  // docs/SST.md: the radius scan's choice per task (delta_BN = 2 delta_s).
+  const std::map<int, double> pruning = {{1, 0.00025}, {2, 0.002}, {3, 0.00025}, {4, 0.004},
+                                         {5, 0.02}};
+  for (const auto& [task, delta_s] : pruning) {
+    const Scenario s = load_or_die("scenarios/task" + std::to_string(task) + ".json");
+    ASSERT_TRUE(s.planner.sections.count("sst")) << "task " << task;
+    const ScenarioSetup setup = build_setup(s);
+    const auto planner = planner_spec("sst").build(setup.problem(s), &s.planner.sections.at("sst"));
+    const SstParams& params = dynamic_cast<const Sst&>(*planner).params();
+    EXPECT_EQ(params.pruning_radius, delta_s) << "task " << task;
+    EXPECT_EQ(params.selection_radius, 2 * delta_s) << "task " << task;
+    EXPECT_EQ(params.extension, SstExtension::kSelectInput) << "task " << task;
+  }
+}
+
 TEST(SstSection, EveryProblemIsReportedAtItsPointer) {
   const Json good = {{"selection_radius", 0.02}, {"pruning_radius", 0.01}};
   auto with = [&](const std::string& key, const Json& value) {
