@@ -14,10 +14,12 @@
 namespace rrtbench::omplbridge {
 
 // Debian's config.h leaves OMPL_VERSION empty; the numeric parts are set.
-std::string planner_name() {
-  return "ompl::control::RRT (OMPL " + std::to_string(OMPL_MAJOR_VERSION) + "." +
-         std::to_string(OMPL_MINOR_VERSION) + "." + std::to_string(OMPL_PATCH_VERSION) + ")";
+std::string ompl_version() {
+  return std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) + "." +
+         std::to_string(OMPL_PATCH_VERSION);
 }
+
+std::string planner_name() { return "ompl::control::RRT (OMPL " + ompl_version() + ")"; }
 
 /// control::RRT with its goal-biasing RNG seeded per run.
 class SeededRrt final : public oc::RRT {

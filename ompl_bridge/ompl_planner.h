@@ -24,6 +24,8 @@ namespace rrtbench::omplbridge {
 
 class SeededRrt;
 
+/// The OMPL this was built with, "1.5.2".
+std::string ompl_version();
 /// "ompl::control::RRT (OMPL 1.5.2)", for records and tables.
 std::string planner_name();
 
