@@ -1,9 +1,10 @@
-# rrtbench-ompl: the same scenarios planned by OMPL's control::RRT. Built only when the top level
-# found a usable OMPL (OMPL_INCLUDE_DIRS, OMPL_LIBRARIES from Debian's omplConfig.cmake).
+# rrtbench-ompl: the same scenarios planned by OMPL's control::RRT and control::SST. Built only
+# when the top level found a usable OMPL (OMPL_INCLUDE_DIRS, OMPL_LIBRARIES from Debian's omplConfig.cmake).
 add_library(rrtbench_ompl STATIC
   compare_command.cpp
   msl_select_input.cpp
   ompl_planner.cpp
+  ompl_sst_planner.cpp
   plan_command.cpp
   space_information.cpp
   tolerance_goal.cpp
