@@ -6,6 +6,12 @@
 //                        (an independent stream: the success rates are compared statistically);
 //   ompl-rrt-same-draws  control::RRT drawing rrtbench's x_rand from the same Rng (the same work
 //                        as rrtbench's run: its tree must be rrtbench's, and it is checked).
+// For --planners sst (needs the native planner "sst" in the registry, and /planner/sst):
+//   sst                  rrtbench's SST, built from /planner/sst, x_rand from the run's Rng;
+//   ompl-sst             control::SST with /planner/sst's radii and OMPL's own draws (x_rand and
+//                        the input), seeded from the same seed: compared statistically. OMPL's SST
+//                        extends by one random input, so it is the native sst's counterpart when
+//                        /planner/sst/extension is random_input (a note says when it is not).
 // --success-rule sets the OMPL RRT runs' goal test (rrtbench's is always msl_nearest_vertex; with
 // any_vertex_within_tolerance, "same tree" counts the runs whose outcome the rule left alone).
 // Writes DIR/runs.csv (rrtbench's runs.csv schema, the contender in the planner column),
@@ -25,6 +31,7 @@
 #include "core/samplers/uniform_sampler.h"
 #include "ompl_bridge/ompl_commands.h"
 #include "ompl_bridge/ompl_planner.h"
+#include "ompl_bridge/ompl_sst_planner.h"
 #include "runner/args.h"
 #include "runner/atomic_file.h"
 #include "runner/csv.h"
@@ -62,6 +69,16 @@ bool same_outcome(const Run& a, const Run& b) {
   return true;
 }
 
+/// /planner/sst for OMPL's SST; throws UsageError when it is missing or wrong.
+SstSection sst_section(const Scenario& scenario, const Json* section) {
+  if (!section) throw cli::UsageError("planner sst needs its parameters in " + scenario.file + " at /planner/sst");
+  try {
+    return read_sst_section(*section, scenario.model.step.step_s);
+  } catch (const std::invalid_argument& e) {
+    throw cli::UsageError(scenario.file + ": " + e.what());
+  }
+}
+
 std::string fixed(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
@@ -96,7 +113,8 @@ int compare_command(const std::vector<std::string>& argv) {
       e = list.find(',', b);
       if (e == std::string::npos) e = list.size();
       const std::string name = list.substr(b, e - b);
-      if (name != "rrt") throw UsageError("--planners: \"" + name + "\" has no OMPL counterpart here (known: rrt)");
+      if (name != "rrt" && name != "sst")
+        throw UsageError("--planners: \"" + name + "\" has no OMPL counterpart here (known: rrt, sst)");
       planners.push_back(name);
     }
   }
@@ -122,25 +140,37 @@ int compare_command(const std::vector<std::string>& argv) {
     for (const std::string& planner_name : planners) {
       const PlannerSpec& spec = cli::planner_for(planner_name, scenario);
       const auto section = scenario.planner.sections.find(planner_name);
-      std::unique_ptr<Planner> native =
-          spec.build(problem, section == scenario.planner.sections.end() ? nullptr : &section->second);
-      OmplPlanner ompl(problem, OmplOptions{.step_s = scenario.model.step.step_s, .rule = rule});
+      const Json* section_json = section == scenario.planner.sections.end() ? nullptr : &section->second;
+      std::unique_ptr<Planner> native = spec.build(problem, section_json);
       std::vector<Contender> contenders = {
-          {"rrt", "", false,
+          {planner_name, "", false,
            [&](std::uint64_t seed) {
              Rng rng(seed);
              return native->plan(problem.start, sampler, rng);
            },
            [&]() -> const Tree& { return native->tree(); }},
-          {"ompl-rrt", "rrt", false, [&](std::uint64_t seed) { return ompl.plan(seed, 0.0); },
-           [&]() -> const Tree& { return ompl.tree(); }},
-          {"ompl-rrt-same-draws", "rrt", true,
-           [&](std::uint64_t seed) {
-             Rng rng(seed);
-             return ompl.plan(sampler, rng);
-           },
-           [&]() -> const Tree& { return ompl.tree(); }},
       };
+      std::unique_ptr<OmplPlanner> ompl;
+      std::unique_ptr<OmplSstPlanner> ompl_sst;
+      if (planner_name == "rrt") {
+        ompl = std::make_unique<OmplPlanner>(problem, OmplOptions{.step_s = scenario.model.step.step_s, .rule = rule});
+        contenders.push_back({"ompl-rrt", "rrt", false, [&](std::uint64_t seed) { return ompl->plan(seed, 0.0); },
+                              [&]() -> const Tree& { return ompl->tree(); }});
+        contenders.push_back({"ompl-rrt-same-draws", "rrt", true,
+                              [&](std::uint64_t seed) {
+                                Rng rng(seed);
+                                return ompl->plan(sampler, rng);
+                              },
+                              [&]() -> const Tree& { return ompl->tree(); }});
+      } else {
+        const SstSection sst = sst_section(scenario, section_json);
+        if (sst.extension != "random_input")
+          std::cerr << scenario.name << ": note: /planner/sst/extension is " << sst.extension
+                    << "; OMPL's SST extends by one random input, so sst and ompl-sst differ there too\n";
+        ompl_sst = std::make_unique<OmplSstPlanner>(problem, sst.options);
+        contenders.push_back({"ompl-sst", "sst", false, [&](std::uint64_t seed) { return ompl_sst->plan(seed); },
+                              [&]() -> const Tree& { return ompl_sst->tree(); }});
+      }
       const int n = static_cast<int>(contenders.size());
       std::vector<std::vector<Run>> runs(static_cast<std::size_t>(n));
       for (int t = 0; t < trials; ++t) {
@@ -220,6 +250,7 @@ int compare_command(const std::vector<std::string>& argv) {
   manifest["command"] = "rrtbench-ompl compare";
   manifest["arguments"] = argv;
   manifest["ompl_planner"] = planner_name();
+  manifest["ompl_sst_planner"] = sst_planner_name();
   manifest["ompl_success_rule"] = success_rule_name(rule);
   manifest["trials"] = trials;
   manifest["seed"] = base_seed;
