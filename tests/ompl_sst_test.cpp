@@ -1,13 +1,20 @@
 // rrtbench-ompl's OMPL control::SST against rrtbench's problem (built only with OMPL).
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
 #include <limits>
 
 #include <ompl/util/Console.h>
 
+#include "core/planning/planner_registry.h"
 #include "core/run_metrics/run_metric.h"
 #include "ompl_bridge/ompl_planner.h"
 #include "ompl_bridge/ompl_sst_planner.h"
+#include "runner/runs_csv.h"
+#include "tests/shell_run.h"
 #include "tests/test_support.h"
 
 namespace rrtbench {
@@ -269,6 +276,97 @@ TEST(OmplSstSection, ReadsTheNativeSection) {
   }
   const Json inf = {{"selection_radius", std::numeric_limits<double>::infinity()}, {"pruning_radius", 0.01}};
   EXPECT_THROW(omplbridge::read_sst_section(inf, 0.4), std::invalid_argument);
+}
+
+// The executable. `--planner sst` and `--planners sst` look "sst" up in the planner registry, where
+// the native planner puts it, and read /planner/sst, which only a registry with "sst" lets a
+// scenario hold: until then those tests skip, and only the usage errors are checked.
+using testing::run_shell;
+const std::string kOmplExe = RRTBENCH_OMPL_EXE;
+
+bool native_sst_registered() { return builtin_planners().count("sst") > 0; }
+
+/// Task 1 with /planner/sst (random_input, the radii above) and a start 15 cm before the goal.
+std::filesystem::path task1_with_sst(const std::filesystem::path& dir) {
+  std::ifstream in(testing::source_path("scenarios/task1.json"));
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(in);
+  j["planner"]["sst"] = {{"selection_radius", 2 * kTask13PruningRadius},
+                         {"pruning_radius", kTask13PruningRadius},
+                         {"extension", "random_input"}};
+  j["query"]["start"] = {{"x_m", 0.9}, {"y_m", 0.3}, {"theta_rad", 0.0}};
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "task1_sst.json";
+  std::ofstream(file) << j.dump(2) << "\n";
+  return file;
+}
+
+nlohmann::json record_without_time(const std::string& line) {
+  nlohmann::json j = nlohmann::json::parse(line);
+  j.erase("time_s");
+  j.erase("iterations_per_s");
+  return j;
+}
+
+TEST(OmplSstCli, UsageErrorsComeBeforeTheScenarioLoads) {
+  const std::string task1 = testing::source_path("scenarios/task1.json");
+  struct Case {
+    std::string args, message;
+  };
+  for (const Case& c : {
+           Case{"plan --scenario " + task1 + " --planner sst --sampler uniform --sampling rrtbench",
+                "--sampling rrtbench is for rrt"},
+           Case{"plan --scenario " + task1 + " --planner sst --sampler goal-bias", "goal bias 0"},
+           Case{"plan --scenario " + task1 + " --planner sst --sampler uniform --success-rule msl_nearest_vertex",
+                "--success-rule is rrt's"},
+           Case{"compare " + task1 + " --planners rrt,prm --out /tmp/x", "(known: rrt, sst)"},
+       }) {
+    const auto r = run_shell(kOmplExe + " " + c.args);
+    EXPECT_EQ(r.status, 2) << c.args;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+  }
+  if (native_sst_registered()) return;
+  // Without the native planner, sst is an unknown planner, said so.
+  const auto r = run_shell(kOmplExe + " plan --scenario " + task1 + " --planner sst --sampler uniform");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("unknown planner \"sst\""), std::string::npos) << r.err;
+}
+
+TEST(OmplSstCli, PlanRunsOmplsSstFromTheSection) {
+  if (!native_sst_registered()) GTEST_SKIP() << "needs the native planner \"sst\" in the registry";
+  const auto dir = std::filesystem::temp_directory_path() / "rrtbench_ompl_sst_plan";
+  const std::string args = "plan --scenario " + task1_with_sst(dir).string() +
+                           " --planner sst --sampler uniform --seed 3 --max-iterations 2000 --tree-out " +
+                           (dir / "tree.csv").string();
+  const auto a = run_shell(kOmplExe + " " + args);
+  const auto b = run_shell(kOmplExe + " " + args);
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_EQ(b.status, 0) << b.err;
+  const nlohmann::json j = record_without_time(a.out);
+  EXPECT_EQ(j, record_without_time(b.out));  // a run replays alone
+  EXPECT_EQ(j["planner"], "sst");
+  EXPECT_EQ(j["implementation"], "ompl::control::SST (OMPL 1.5.2)");
+  EXPECT_EQ(j["sampling"], "ompl");
+  EXPECT_EQ(j["success_rule"], kAnyVertexRule);
+  EXPECT_EQ(j["iterations"], 2000);
+  EXPECT_TRUE(std::filesystem::exists(dir / "tree.csv"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(OmplSstCli, CompareRunsTheNativeSstBesideOmpls) {
+  if (!native_sst_registered()) GTEST_SKIP() << "needs the native planner \"sst\" in the registry";
+  const auto dir = std::filesystem::temp_directory_path() / "rrtbench_ompl_sst_compare";
+  std::filesystem::remove_all(dir);
+  const auto scenario = task1_with_sst(dir / "in");
+  const auto r = run_shell(kOmplExe + " compare " + scenario.string() +
+                           " --planners rrt,sst --trials 2 --max-iterations 400 --out " + (dir / "out").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<cli::RunRow> runs = cli::read_runs_csv((dir / "out" / "runs.csv").string());
+  ASSERT_EQ(runs.size(), 10u);  // rrt's three contenders and sst's two, two trials each
+  EXPECT_EQ(runs[6].key.planner, "sst");
+  EXPECT_EQ(runs[8].key.planner, "ompl-sst");
+  EXPECT_EQ(runs[6].seed, runs[8].seed);  // the same seed, OMPL's own draws
+  EXPECT_EQ(metric_value(runs[8].metrics, "iterations"), 400);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
