@@ -2,13 +2,12 @@
 
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 #include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/control/planners/sst/SST.h>
 
@@ -137,7 +136,7 @@ PlanOutcome OmplSstPlanner::plan(std::uint64_t seed) {
   return r;
 }
 
-void OmplSstPlanner::read_run(bool solved, PlanOutcome* r) {
+void OmplSstPlanner::read_run(bool ran_solve, PlanOutcome* r) {
   const int dim = problem_.space->dim;
   const Metric& metric = *problem_.metric;
   loop_.trim();
@@ -152,7 +151,7 @@ void OmplSstPlanner::read_run(bool solved, PlanOutcome* r) {
   live[0] = 1;  // the root's motion is never removed
   // Without a solve (the start at the goal) SST holds no motion, and the tree is the root.
   const std::vector<const ob::State*> motions =
-      solved ? planner_->motion_states() : std::vector<const ob::State*>{nullptr};
+      ran_solve ? planner_->motion_states() : std::vector<const ob::State*>{nullptr};
   for (const ob::State* s : motions)
     if (const auto it = id.find(s); it != id.end()) live[static_cast<std::size_t>(it->second)] = 1;
   for (int v = 1; v < tree_.size(); ++v)
@@ -160,7 +159,7 @@ void OmplSstPlanner::read_run(bool solved, PlanOutcome* r) {
   if (static_cast<int>(motions.size()) != tree_.live_vertices())
     throw std::logic_error("OMPL SST: " + std::to_string(motions.size()) + " motions, but the log has " +
                            std::to_string(tree_.live_vertices()) + " live vertices");
-  witnesses_ = solved ? planner_->witness_count() : 1;
+  witnesses_ = ran_solve ? planner_->witness_count() : 1;  // the root's, by convention
 
   // SST's solution is the first added vertex within tolerance of least cost (strictly cheaper
   // replaces); its cost is OMPL's, summed in the same order.

@@ -87,16 +87,17 @@ class OmplSstPlanner {
   /// order, with its parent, input and x_rand; a vertex no longer among SST's motions at the end
   /// is marked removed (never, with OMPL 1.5.2). Valid until the next plan().
   const Tree& tree() const { return tree_; }
-  /// The witnesses at the end of the last run: with pruning, the most vertices that could stay
-  /// active; tree().live_vertices() - witnesses() vertices were beaten by a cheaper one.
+  /// The witnesses at the end of the last run (1 when the start was at the goal): with pruning,
+  /// the most vertices that could stay active; tree().live_vertices() - witnesses() vertices
+  /// were beaten by a cheaper one.
   int witnesses() const { return witnesses_; }
   const Problem& problem() const { return problem_; }
   const OmplSstOptions& options() const { return options_; }
 
  private:
-  /// Builds tree_ from the log and the motions SST still holds (`solved`: whether solve() ran);
-  /// fills the outcome's goal and path fields.
-  void read_run(bool solved, PlanOutcome* r);
+  /// Builds tree_ from the log and the motions SST still holds (`ran_solve`: whether solve()
+  /// ran); fills the outcome's goal and path fields.
+  void read_run(bool ran_solve, PlanOutcome* r);
 
   Problem problem_;
   OmplSstOptions options_;

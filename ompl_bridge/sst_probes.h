@@ -12,6 +12,7 @@
 // extension of the k-th added vertex is the last propagation made before the goal heard of it.
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include <ompl/base/StateValidityChecker.h>
