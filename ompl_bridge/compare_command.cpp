@@ -7,11 +7,12 @@
 //   ompl-rrt-same-draws  control::RRT drawing rrtbench's x_rand from the same Rng (the same work
 //                        as rrtbench's run: its tree must be rrtbench's, and it is checked).
 // For --planners sst (needs the native planner "sst" in the registry, and /planner/sst):
-//   sst                  rrtbench's SST, built from /planner/sst, x_rand from the run's Rng;
+//   sst                  rrtbench's SST with /planner/sst's radii and, whatever the scenario says,
+//                        --sst-extension (default random_input), x_rand from the run's Rng;
 //   ompl-sst             control::SST with /planner/sst's radii and OMPL's own draws (x_rand and
 //                        the input), seeded from the same seed: compared statistically. OMPL's SST
-//                        extends by one random input, so it is the native sst's counterpart when
-//                        /planner/sst/extension is random_input (a note says when it is not).
+//                        extends by one random input, so random_input is the native sst's
+//                        like-for-like setting (a note says when --sst-extension is not).
 // --success-rule sets the OMPL RRT runs' goal test (rrtbench's is always msl_nearest_vertex; with
 // any_vertex_within_tolerance, "same tree" counts the runs whose outcome the rule left alone).
 // Writes DIR/runs.csv (rrtbench's runs.csv schema, the contender in the planner column),
@@ -20,6 +21,7 @@
 // its 95% interval, iterations per second over all runs, and rrtbench's throughput over each),
 // DIR/metrics.json and DIR/manifest.json.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -89,7 +91,7 @@ std::string fixed(double v, int digits) {
 
 int compare_command(const std::vector<std::string>& argv) {
   using cli::UsageError;
-  const cli::Args args(argv, {"out", "trials", "seed", "max-iterations", "success-rule", "planners"});
+  const cli::Args args(argv, {"out", "trials", "seed", "max-iterations", "success-rule", "planners", "sst-extension"});
   if (args.positional().empty()) throw UsageError("expected one or more scenario files");
   const std::string out_dir = args.required("out");
   const int trials = static_cast<int>(cli::parse_integer(args.get("trials").value_or("100"), "--trials", 1, 1'000'000));
@@ -106,6 +108,9 @@ int compare_command(const std::vector<std::string>& argv) {
       throw UsageError(std::string("--success-rule: ") + e.what());
     }
   }
+  const std::string sst_extension = args.get("sst-extension").value_or("random_input");
+  if (sst_extension != "random_input" && sst_extension != "select_input")
+    throw UsageError("--sst-extension: \"" + sst_extension + "\" is not random_input or select_input");
   std::vector<std::string> planners;
   {
     std::string list = args.get("planners").value_or("rrt");
@@ -127,10 +132,11 @@ int compare_command(const std::vector<std::string>& argv) {
   summary_csv << "scenario,planner,runs,successes,success_rate,success_lo,success_hi,"
                  "tree_density,tree_density_lo,tree_density_hi,iterations,time_s,iterations_per_s,"
                  "rrtbench_speed_ratio,success_minus_rrtbench,success_minus_rrtbench_lo,"
-                 "success_minus_rrtbench_hi,same_tree_runs\n";
+                 "success_minus_rrtbench_hi,same_tree_runs,best_cost,best_cost_lo,best_cost_hi\n";
   md << "| scenario | planner | success (95% CI) | success − rrtbench's (95% CI) | "
-        "tree density (95% CI) | iterations/s | rrtbench's speed over it | same tree as rrtbench |\n"
-        "|---|---|---|---|---|---|---|---|\n";
+        "tree density (95% CI) | best cost over successes (95% CI) | iterations/s | rrtbench's speed over it | "
+        "same tree as rrtbench |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
 
   for (Scenario& scenario : scenarios) {
     if (max_iterations) scenario.planner.max_iterations = *max_iterations;
@@ -140,7 +146,11 @@ int compare_command(const std::vector<std::string>& argv) {
     for (const std::string& planner_name : planners) {
       const PlannerSpec& spec = cli::planner_for(planner_name, scenario);
       const auto section = scenario.planner.sections.find(planner_name);
-      const Json* section_json = section == scenario.planner.sections.end() ? nullptr : &section->second;
+      Json section_copy = section == scenario.planner.sections.end() ? Json() : section->second;
+      // OMPL's SST extends by one random input: its like-for-like native counterpart does too,
+      // unless --sst-extension says otherwise.
+      if (planner_name == "sst" && section_copy.is_object()) section_copy["extension"] = sst_extension;
+      const Json* section_json = section_copy.is_null() ? nullptr : &section_copy;
       std::unique_ptr<Planner> native = spec.build(problem, section_json);
       std::vector<Contender> contenders = {
           {planner_name, "", false,
@@ -228,6 +238,8 @@ int compare_command(const std::vector<std::string>& argv) {
         const bool reference = who.reference.empty();
         const Interval& success = s.of("success");
         const Interval& density = s.of("tree_vertices");
+        const Interval& cost = s.of("best_cost");
+        const bool costed = !std::isnan(cost.estimate);  // no successful run, no cost
         const std::string same = who.same_draws ? std::to_string(same_tree) : "";
         summary_csv << scenario.name << "," << who.name << "," << s.runs << "," << s.successes << ","
                     << fixed(success.estimate, 4) << "," << fixed(success.lower, 4) << "," << fixed(success.upper, 4)
@@ -235,12 +247,17 @@ int compare_command(const std::vector<std::string>& argv) {
                     << fixed(density.upper, 1) << "," << static_cast<long long>(iterations) << "," << fixed(time, 4)
                     << "," << fixed(rate, 0) << "," << fixed(ratio, 2) << ","
                     << (reference ? ",," : fixed(diff.estimate, 4) + "," + fixed(diff.lower, 4) + "," + fixed(diff.upper, 4))
-                    << "," << same << "\n";
+                    << "," << same << ","
+                    << (costed ? fixed(cost.estimate, 4) + "," + fixed(cost.lower, 4) + "," + fixed(cost.upper, 4) : ",,")
+                    << "\n";
         md << "| " << scenario.name << " | " << who.name << " | " << fixed(success.estimate, 3) << " ["
            << fixed(success.lower, 3) << ", " << fixed(success.upper, 3) << "] | "
            << (reference ? "—" : fixed(diff.estimate, 3) + " [" + fixed(diff.lower, 3) + ", " + fixed(diff.upper, 3) + "]")
            << " | " << fixed(density.estimate, 0) << " [" << fixed(density.lower, 0) << ", " << fixed(density.upper, 0)
-           << "] | " << fixed(rate / 1000.0, 1) << "k | " << (reference ? "—" : fixed(ratio, 1) + "×") << " | "
+           << "] | "
+           << (costed ? fixed(cost.estimate, 4) + " [" + fixed(cost.lower, 4) + ", " + fixed(cost.upper, 4) + "]" : "—")
+           << " | "
+           << fixed(rate / 1000.0, 1) << "k | " << (reference ? "—" : fixed(ratio, 1) + "×") << " | "
            << (who.same_draws ? same + " / " + std::to_string(trials) : "—") << " |\n";
       }
     }

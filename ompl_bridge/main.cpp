@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
       {"compare",
        {"rrtbench-ompl compare SCENARIO.json... --out DIR [--trials N] [--seed BASE] "
         "[--max-iterations N] [--success-rule msl_nearest_vertex|any_vertex_within_tolerance] "
-        "[--planners rrt,sst]",
+        "[--planners rrt,sst] [--sst-extension random_input|select_input]",
         compare_command}},
   };
   return rrtbench::cli::dispatch("rrtbench-ompl",

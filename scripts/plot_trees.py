@@ -118,6 +118,7 @@ def replay(exe, scenario, row, names, run_dir, task, draw, learned, tmp):
     tree = {
         "parent": np.array([int(r["parent"]) for r in tr]),
         "on_path": np.array([r["on_path"] == "1" for r in tr]),
+        "live": np.array([r["removed"] == "0" for r in tr]),
         "xy": np.array([[float(r[xn]), float(r[yn])] for r in tr]),
         "theta": np.array([float(r[names[2]]) for r in tr]),
         "success": bool(summary.get("success")),
@@ -184,11 +185,13 @@ def draw_tree(ax, tree, n, norm, with_path, scale):
     # Dots shrink as the tree fills the panel: a 100-vertex tree stays visible, 8,000 stay a tree.
     vsize = float(np.clip(1500.0 / max(n, 1), 1.5, 10.0)) * min(1.0, scale / 2.5)
     xy, parent = tree["xy"][:n], tree["parent"][:n]
-    kids = np.nonzero(parent >= 0)[0]
+    # A pruning planner's removed vertices are no longer in the tree (the path may still use them).
+    shown = tree["live"][:n] | tree["on_path"][:n]
+    kids = np.nonzero((parent >= 0) & shown)[0]
     segs = np.stack([xy[kids], xy[parent[kids]]], axis=1)
     ax.add_collection(LineCollection(segs, colors=EDGE, linewidths=0.35, zorder=2))
-    sc = ax.scatter(xy[:, 0], xy[:, 1], c=tree["dist"][:n], cmap=CMAP, norm=norm, s=vsize, linewidths=0,
-                    zorder=3)
+    sc = ax.scatter(xy[shown, 0], xy[shown, 1], c=tree["dist"][:n][shown], cmap=CMAP, norm=norm, s=vsize,
+                    linewidths=0, zorder=3)
     if with_path and tree["on_path"][:n].any():
         onp = np.nonzero(tree["on_path"][:n] & (parent >= 0))[0]
         psegs = np.stack([xy[onp], xy[parent[onp]]], axis=1)
@@ -269,6 +272,7 @@ def main():
         for c_i in range(cols):
             s, row, tree = trees[r_i] if a.growth else trees[c_i]
             total = len(tree["xy"])
+            live = int(tree["live"].sum())
             step = GROWTH_STEPS[c_i] if a.growth else None
             n = total if step is None else min(step, total)
             left = (0.4 + c_i * (pw + 0.45)) / fig_w
@@ -280,7 +284,7 @@ def main():
             if a.growth:
                 label = f"{s}: after {n:,} vertices" if step is not None else f"{s}: all {n:,} vertices, {status}"
             else:
-                label = f"{s}\n{n:,} vertices, {status} (trial {row['trial']})"
+                label = f"{s}\n{live:,} vertices, {status} (trial {row['trial']})"
             ax.set_title(label, fontsize=9)
     cax = fig.add_axes([(fig_w - cbar_w + 0.05) / fig_w, 0.2, 0.12 / fig_w, 0.6])
     cb = fig.colorbar(sc, cax=cax)
