@@ -84,6 +84,7 @@ ExperimentPlan load_experiment_plan(const std::string& path) {
         ObjectReader t(ctx, (*tasks)[i], ptr);
         if (!t.ok()) continue;
         PlanTask pt;
+        bool scenario_loaded = false;
         if (auto v = t.integer("task", 1, 1000)) {
           pt.task = static_cast<int>(*v);
           if (!seen.insert(pt.task).second) ctx.error(t.child("task"), "task " + std::to_string(pt.task) + " appears twice");
@@ -94,7 +95,8 @@ ExperimentPlan load_experiment_plan(const std::string& path) {
           ScenarioLoad load = load_scenario_file(pt.scenario_file);
           for (const Diagnostic& d : load.diagnostics)
             ctx.error(t.child("scenario"), "scenario does not load: " + d.str());
-          if (load.scenario) pt.scenario = std::move(*load.scenario);
+          scenario_loaded = load.scenario.has_value();
+          if (scenario_loaded) pt.scenario = std::move(*load.scenario);
         }
         if (const Json* s = t.get("samplers")) {
           if (!s->is_array() || s->empty()) {
@@ -117,9 +119,9 @@ ExperimentPlan load_experiment_plan(const std::string& path) {
           }
         }
         for (const std::string& name : plan.planners) {
-          const auto specs = builtin_planners().find(name);
-          if (specs != builtin_planners().end() && specs->second.needs_section && !pt.scenario_file.empty() &&
-              pt.scenario.name.size() && !pt.scenario.planner.sections.count(name))
+          const auto spec = builtin_planners().find(name);
+          if (scenario_loaded && spec != builtin_planners().end() && spec->second.needs_section &&
+              !pt.scenario.planner.sections.count(name))
             ctx.error(t.child("scenario"), "planner " + name + " needs its parameters at /planner/" + name +
                                                " in " + pt.scenario_file);
         }

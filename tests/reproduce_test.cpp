@@ -2,6 +2,7 @@
 // interruption, replay of single rows, shards merged by `rrtbench table`, bad plans.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -123,6 +124,63 @@ TEST_F(Reproduce, EveryRowReplaysWithPlan) {
     ++checked;
   }
   EXPECT_GE(checked, 4);
+}
+
+// The paper's plan with planners rrt and sst, in the test's directory.
+fs::path two_planner_plan(const fs::path& root) {
+  std::string text = read(kSource + "/scenarios/experiments/paper.json");
+  const std::string anchor = R"("trials": 10,)";
+  text.replace(text.find(anchor), anchor.size(), anchor + R"( "planners": ["rrt", "sst"],)");
+  for (std::size_t at; (at = text.find("\"../task")) != std::string::npos;) text.replace(at, 4, "\"" + kSource + "/scenarios/");
+  const fs::path p = root / "two_planners.json";
+  std::ofstream(p) << text;
+  return p;
+}
+
+std::string rows_of(const fs::path& dir, const std::string& planner) {
+  std::string out;
+  for (const RunRow& r : read_runs_csv((dir / "runs.csv").string()))
+    if (r.key.planner == planner) out += to_csv_line_without_time(r) + "\n";
+  return out;
+}
+
+TEST_F(Reproduce, ASecondPlannerChangesNoRunOfTheFirstAndNothingDependsOnThreads) {
+  const fs::path plan = two_planner_plan(root_);
+  auto two = [&](const std::string& dir, const std::string& jobs) {
+    return kExe + " reproduce --plan " + plan.string() + " --paper " + kSource +
+           "/results/paper --tasks 2 --trials 1 --jobs " + jobs + " --out " + (root_ / dir).string();
+  };
+  ASSERT_EQ(sh(run("rrt_only")).status, 0);
+  const Result a = sh(two("both1", "1"));
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_EQ(sh(two("both2", "2")).status, 0);
+  const std::string rrt = rows_of(root_ / "rrt_only", "rrt");
+  EXPECT_EQ(rows_of(root_ / "both1", "rrt"), rrt);
+  EXPECT_EQ(std::count(rrt.begin(), rrt.end(), '\n'), 30);
+  const std::string sst = rows_of(root_ / "both1", "sst");
+  EXPECT_EQ(std::count(sst.begin(), sst.end(), '\n'), 30);
+  EXPECT_EQ(rows_of(root_ / "both2", "sst"), sst);
+  EXPECT_EQ(runs_without_time(root_ / "both1"), runs_without_time(root_ / "both2"));
+  for (const char* f : {"table.csv", "claims.csv", "transfer_claims.csv"})
+    EXPECT_EQ(read(root_ / "both1" / f), read(root_ / "both2" / f)) << f;
+  // Both planners' cells in the table; the transfer claims judged for sst on task 2 only.
+  const std::string table = read(root_ / "both1" / "table.csv");
+  EXPECT_NE(table.find("task2,base,sst,custom,10,"), std::string::npos) << table;
+  EXPECT_NE(table.find("task2,base,rrt,custom,10,"), std::string::npos) << table;
+  const std::string transfer = read(root_ / "both1" / "transfer_claims.csv");
+  EXPECT_NE(transfer.find("X-sst-success-C-gt-U-t2,task2,sst,"), std::string::npos) << transfer;
+  EXPECT_NE(transfer.find("not run"), std::string::npos);  // the tasks not planned
+  EXPECT_FALSE(fs::exists(root_ / "rrt_only" / "transfer_claims.csv"));
+}
+
+TEST_F(Reproduce, APlannerWhoseParametersAScenarioLacksFailsBeforeAnyRun) {
+  const fs::path plan = root_ / "sst_plan.json";
+  std::ofstream(plan) << R"({"name": "x", "base_seed": 1, "trials": 1, "planners": ["rrt", "sst"], "tasks": [)"
+                      << R"({"task": 1, "scenario": ")" << kSource << R"(/tests/data/good/fixture.json", "queries": 1, "samplers": ["uniform"]}]})";
+  const Result r = sh(kExe + " reproduce --plan " + plan.string() + " --out " + (root_ / "sst").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("/tasks/0/scenario: planner sst needs its parameters at /planner/sst"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(root_ / "sst" / "runs.journal.csv"));
 }
 
 TEST_F(Reproduce, ShardsMergeIntoTheTablesOfOneRun) {
