@@ -142,11 +142,12 @@ distributions: build
 	  results/distributions/task*.json && echo results/collection.csv || failed=1; \
 	exit $$failed
 
-# Debug build with AddressSanitizer and UndefinedBehaviorSanitizer, running the same tests.
+# Debug build with AddressSanitizer and UndefinedBehaviorSanitizer, running the same tests (leaks
+# inside OMPL itself are suppressed by tests/lsan.supp, which says which and why).
 asan: deps
 	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DRRTBENCH_SANITIZE=ON -DRRTBENCH_BUILD_BENCH=OFF >/dev/null
 	@cmake --build build-asan -j $(JOBS)
-	@cd build-asan && ctest --output-on-failure -j $(JOBS) -LE "long|regression"
+	@cd build-asan && ASAN_OPTIONS=fast_unwind_on_malloc=0 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp ctest --output-on-failure -j $(JOBS) -LE "long|regression"
 
 clean:
 	@rm -rf $(BUILD) build-asan

@@ -17,6 +17,7 @@
 #include "ompl_bridge/ompl_planner.h"
 #include "ompl_bridge/space_information.h"
 #include "ompl_bridge/state_space.h"
+#include "runner/csv.h"
 #include "runner/runs_csv.h"
 #include "tests/shell_run.h"
 #include "tests/test_support.h"
@@ -332,17 +333,11 @@ TEST(OmplCli, CompareWritesItsTablesAndFindsTheSameTrees) {
   EXPECT_EQ(runs[0].key.planner, "rrt");
   EXPECT_EQ(runs[3].key.planner, "ompl-rrt");
   EXPECT_EQ(runs[6].key.planner, "ompl-rrt-same-draws");
-  std::ifstream in(dir / "summary.csv");
-  std::string header, line;
-  std::getline(in, header);
-  int rows = 0;
-  while (std::getline(in, line)) {
-    ++rows;
-    if (line.rfind("task2,ompl-rrt-same-draws,", 0) == 0) {
-      EXPECT_EQ(line.substr(line.rfind(',') + 1), "3") << line;
-    }
-  }
-  EXPECT_EQ(rows, 3);
+  const cli::CsvFile summary = cli::read_csv((dir / "summary.csv").string());
+  ASSERT_EQ(summary.rows.size(), 3u);
+  const int same = summary.column("same_tree_runs"), planner = summary.column("planner");
+  EXPECT_EQ(summary.rows[2][planner], "ompl-rrt-same-draws");
+  EXPECT_EQ(summary.rows[2][same], "3");
   std::filesystem::remove_all(dir);
 }
 
