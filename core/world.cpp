@@ -17,6 +17,11 @@ struct World::Shapes {
   b2PolygonShape footprint;  // in the body frame, reference point at the origin
 };
 
+std::string box2d_version() {
+  return std::to_string(b2_version.major) + "." + std::to_string(b2_version.minor) + "." +
+         std::to_string(b2_version.revision);
+}
+
 World::~World() = default;
 World::World(World&&) noexcept = default;
 World& World::operator=(World&&) noexcept = default;

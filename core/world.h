@@ -2,6 +2,7 @@
 // The workspace: a rectangle whose edges are walls, convex obstacles, and the robot's
 // rectangular footprint. Collision is tested at a single pose (MSL checks end states only).
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/polygon.h"
@@ -23,6 +24,9 @@ struct FootprintDef {
 struct Obstacle {
   std::vector<Vec2> polygon;  // convex, validated by polygon_defect
 };
+
+/// "MAJOR.MINOR.REVISION" of the Box2D library the world tests collisions with, for manifests.
+std::string box2d_version();
 
 class World {
  public:

@@ -15,7 +15,9 @@
 //                        like-for-like setting (a note says when --sst-extension is not).
 // --success-rule sets the OMPL RRT runs' goal test (rrtbench's is always msl_nearest_vertex; with
 // any_vertex_within_tolerance, "same tree" counts the runs whose outcome the rule left alone).
-// Writes DIR/runs.csv (rrtbench's runs.csv schema, the contender in the planner column),
+// Every run plans the scenario's construction query (query -1 in the key). Writes DIR/runs.csv
+// (rrtbench's runs.csv schema: the contender in the planner column, a native planner's
+// --sst-extension override as the variant, e.g. random_input),
 // DIR/summary.csv and DIR/summary.md (per scenario and contender: success with its Wilson 95%
 // interval and its difference from its rrtbench planner's with a 95% interval, tree density with
 // its 95% interval, iterations per second over all runs, and rrtbench's throughput over each),
@@ -29,6 +31,7 @@
 #include <sstream>
 
 #include "core/planning/planner_registry.h"
+#include "core/planning/sst.h"
 #include "core/run_metrics/summary.h"
 #include "core/samplers/uniform_sampler.h"
 #include "ompl_bridge/ompl_commands.h"
@@ -109,7 +112,7 @@ int compare_command(const std::vector<std::string>& argv) {
     }
   }
   const std::string sst_extension = args.get("sst-extension").value_or("random_input");
-  if (sst_extension != "random_input" && sst_extension != "select_input")
+  if (!parse_sst_extension(sst_extension))
     throw UsageError("--sst-extension: \"" + sst_extension + "\" is not random_input or select_input");
   std::vector<std::string> planners;
   {
@@ -149,7 +152,12 @@ int compare_command(const std::vector<std::string>& argv) {
       Json section_copy = section == scenario.planner.sections.end() ? Json() : section->second;
       // OMPL's SST extends by one random input: its like-for-like native counterpart does too,
       // unless --sst-extension says otherwise.
-      if (planner_name == "sst" && section_copy.is_object()) section_copy["extension"] = sst_extension;
+      // A run planned with another extension than the scenario's is a variant of it: its key says so.
+      std::string variant(kBaseVariant);
+      if (planner_name == "sst" && section_copy.is_object()) {
+        if (section_copy.value("extension", "select_input") != sst_extension) variant = sst_extension;
+        section_copy["extension"] = sst_extension;
+      }
       const Json* section_json = section_copy.is_null() ? nullptr : &section_copy;
       std::unique_ptr<Planner> native = spec.build(problem, section_json);
       std::vector<Contender> contenders = {
@@ -184,7 +192,8 @@ int compare_command(const std::vector<std::string>& argv) {
       const int n = static_cast<int>(contenders.size());
       std::vector<std::vector<Run>> runs(static_cast<std::size_t>(n));
       for (int t = 0; t < trials; ++t) {
-        const cli::RunKey reference_key{scenario.name, "base", planner_name, "uniform", 0, t};
+        // Query -1: the construction query (records say the same); the seed is the key's own.
+        const cli::RunKey reference_key{scenario.name, variant, planner_name, "uniform", -1, t};
         const std::uint64_t seed = run_seed(base_seed, reference_key.identity());
         for (int k = 0; k < n; ++k) {
           const int c = (t + k) % n;

@@ -11,6 +11,7 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/control/planners/sst/SST.h>
 
+#include "core/planning/sst.h"
 #include "ompl_bridge/ompl_planner.h"
 #include "ompl_bridge/space_information.h"
 #include "ompl_bridge/state_space.h"
@@ -20,31 +21,16 @@ namespace rrtbench::omplbridge {
 std::string sst_planner_name() { return "ompl::control::SST (OMPL " + ompl_version() + ")"; }
 
 SstSection read_sst_section(const Json& section, double step_s) {
-  if (!section.is_object()) throw std::invalid_argument("/planner/sst must be an object");
-  SstSection s;
-  s.options.step_s = step_s;
-  s.extension = "select_input";
-  auto radius = [&](const char* key) {
-    const auto it = section.find(key);
-    if (it == section.end() || !it->is_number())
-      throw std::invalid_argument(std::string("/planner/sst/") + key + " must be a number");
-    const double r = it->get<double>();
-    if (!(r > 0.0) || !std::isfinite(r))
-      throw std::invalid_argument(std::string("/planner/sst/") + key + " must be > 0 and finite");
-    return r;
-  };
-  s.options.selection_radius = radius("selection_radius");
-  s.options.pruning_radius = radius("pruning_radius");
-  for (const auto& [key, value] : section.items()) {
-    if (key == "selection_radius" || key == "pruning_radius") continue;
-    if (key != "extension")
-      throw std::invalid_argument("/planner/sst/" + key + " is not a parameter of sst");
-    if (!value.is_string() ||
-        (value.get<std::string>() != "select_input" && value.get<std::string>() != "random_input"))
-      throw std::invalid_argument("/planner/sst/extension must be \"select_input\" or \"random_input\"");
-    s.extension = value.get<std::string>();
+  // The native planner's reader: one parser of /planner/sst, one set of messages.
+  Diagnostics problems;
+  const auto params = read_sst_params(JsonContext("the scenario", problems), section, "/planner/sst");
+  if (!params) {
+    std::string msg;
+    for (const Diagnostic& d : problems) msg += (msg.empty() ? "" : "; ") + d.pointer + ": " + d.message;
+    throw std::invalid_argument(msg);
   }
-  return s;
+  return SstSection{OmplSstOptions{step_s, params->selection_radius, params->pruning_radius},
+                    sst_extension_name(params->extension)};
 }
 
 /// control::SST with its RNG seeded per run, and read access to what it keeps about the run.

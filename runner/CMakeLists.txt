@@ -27,7 +27,7 @@ add_library(rrtbench_cli STATIC
   tree_csv.cpp
   validate_command.cpp
 )
-target_link_libraries(rrtbench_cli PUBLIC rrtbench_core Threads::Threads PRIVATE box2d::box2d)
+target_link_libraries(rrtbench_cli PUBLIC rrtbench_core Threads::Threads)
 # The manifest records the commit of the source tree the binary was built from.
 target_compile_definitions(rrtbench_cli PRIVATE RRTBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

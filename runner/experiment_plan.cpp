@@ -9,7 +9,7 @@
 
 #include "core/json_reader.h"
 #include "core/planning/planner_registry.h"
-#include "core/samplers/sampler.h"
+#include "core/samplers/sampler_registry.h"
 #include "core/seeding.h"
 
 namespace rrtbench::cli {

@@ -11,8 +11,9 @@ std::vector<RunRow> read_journal(const std::string& path) {
   const std::string text((std::istreambuf_iterator<char>(in)), {});
   std::vector<RunRow> rows;
   std::size_t begin = 0;
-  for (std::size_t end; (end = text.find('\n', begin)) != std::string::npos; begin = end + 1)
-    rows.push_back(parse_csv_line(text.substr(begin, end - begin), path));
+  int line = 1;
+  for (std::size_t end; (end = text.find('\n', begin)) != std::string::npos; begin = end + 1, ++line)
+    rows.push_back(parse_csv_line(text.substr(begin, end - begin), path + ": line " + std::to_string(line)));
   if (begin != text.size()) std::ofstream(path, std::ios::binary | std::ios::trunc) << text.substr(0, begin);
   return rows;
 }

@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "core/planning/planner_registry.h"
-#include "core/samplers/sampler.h"
+#include "core/samplers/sampler_registry.h"
 #include "runner/args.h"
 #include "runner/commands.h"
 #include "runner/manifest.h"

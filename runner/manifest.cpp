@@ -1,10 +1,9 @@
 #include "runner/manifest.h"
 
-#include <box2d/b2_settings.h>
-
 #include <fstream>
 
 #include "core/run_metrics/run_metric.h"
+#include "core/world.h"
 #include "runner/atomic_file.h"
 #include "runner/provenance.h"
 
@@ -18,8 +17,7 @@ void write_manifest(const std::string& dir, const ManifestInputs& in, bool resum
   manifest["config"] = in.config;
   manifest["machine"] = machine_json();
   manifest["jobs"] = in.jobs;
-  manifest["dependencies"] = {{"box2d", std::to_string(b2_version.major) + "." + std::to_string(b2_version.minor) + "." +
-                                            std::to_string(b2_version.revision)},
+  manifest["dependencies"] = {{"box2d", box2d_version()},
                               {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
                                                     std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." +
                                                     std::to_string(NLOHMANN_JSON_VERSION_PATCH)},

@@ -3,6 +3,7 @@
 // terminal; otherwise a plain line at most every 10% or 10 s, so logs stay short.
 #include <chrono>
 #include <cstdio>
+#include <mutex>
 #include <unistd.h>
 
 namespace rrtbench::cli {
@@ -13,8 +14,9 @@ class Progress {
       : total_(total), done_(already_done), start_done_(already_done), tty_(::isatty(2) != 0),
         start_(std::chrono::steady_clock::now()), last_(start_) {}
 
-  /// Call once per finished run (from one thread at a time).
+  /// Call once per finished run; safe from several threads.
   void tick() {
+    std::lock_guard<std::mutex> lock(mutex_);
     ++done_;
     const auto now = std::chrono::steady_clock::now();
     const double since_print = std::chrono::duration<double>(now - last_).count();
@@ -35,6 +37,7 @@ class Progress {
   int total_, done_, start_done_, printed_at_ = 0;
   bool tty_;
   std::chrono::steady_clock::time_point start_, last_;
+  std::mutex mutex_;
 };
 
 }  // namespace rrtbench::cli

@@ -13,6 +13,7 @@
 
 #include "core/distribution_file.h"
 #include "core/planning/planner_registry.h"
+#include "core/samplers/sampler_registry.h"
 #include "runner/args.h"
 #include "runner/atomic_file.h"
 #include "runner/collection.h"
@@ -216,7 +217,12 @@ int reproduce_command(const std::vector<std::string>& argv) {
     }
     const State& start = ts.starts[r.key.query];
     Rng rng(r.seed);
-    const PlanOutcome outcome = slot.planner->plan(start, *slot.sampler, rng);
+    PlanOutcome outcome;
+    try {
+      outcome = slot.planner->plan(start, *slot.sampler, rng);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(r.key.text() + ": " + e.what());
+    }
     fresh[i] = RunRow{r.key, r.seed, pt.scenario.space.dim, start, compute_run_metrics(problem, slot.planner->tree(), outcome)};
     journal.append(fresh[i]);
     progress.tick();

@@ -9,7 +9,7 @@
 
 #include "core/distribution.h"
 #include "core/record.h"
-#include "core/samplers/sampler.h"
+#include "core/samplers/sampler_registry.h"
 #include "core/scenario.h"
 #include "runner/args.h"
 

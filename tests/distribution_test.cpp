@@ -29,7 +29,7 @@
 #include "core/samplers/custom_joint_sampler.h"
 #include "core/samplers/custom_sampler.h"
 #include "core/samplers/discrete_draw.h"
-#include "core/samplers/sampler.h"
+#include "core/samplers/sampler_registry.h"
 
 #include "allocation_counter.h"
 

@@ -14,9 +14,9 @@
 #include "core/models/dynamic_bicycle.h"
 #include "core/nearest.h"
 #include "core/nearest_kdtree.h"
-#include "core/samplers/sampler.h"
+#include "core/samplers/sampler_registry.h"
 #include "core/planning/rrt.h"
-#include "core/samplers/sampler.h"
+#include "core/samplers/sampler_registry.h"
 #include "test_support.h"
 
 #include "allocation_counter.h"

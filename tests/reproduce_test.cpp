@@ -10,7 +10,7 @@
 #include <string>
 
 #include "core/run_metrics/run_metric.h"
-#include "core/samplers/sampler.h"
+#include "core/samplers/sampler_registry.h"
 #include "runner/csv.h"
 #include "runner/runs_csv.h"
 #include "shell_run.h"

@@ -10,7 +10,7 @@
 #include "core/planning/rrt.h"
 #include "core/run_metrics/run_metric.h"
 #include "core/samplers/goal_bias_sampler.h"
-#include "core/samplers/sampler.h"
+#include "core/samplers/sampler_registry.h"
 #include "test_support.h"
 
 #include "allocation_counter.h"

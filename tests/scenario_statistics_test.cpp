@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "core/planning/rrt.h"
-#include "core/samplers/sampler.h"
+#include "core/samplers/sampler_registry.h"
 #include "test_support.h"
 
 namespace rrtbench {

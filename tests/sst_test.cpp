@@ -16,7 +16,7 @@
 #include "core/planning/rrt.h"
 #include "core/planning/sst.h"
 #include "core/samplers/discrete_draw.h"
-#include "core/samplers/sampler.h"
+#include "core/samplers/sampler_registry.h"
 #include "test_support.h"
 
 #include "allocation_counter.h"

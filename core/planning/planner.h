@@ -9,9 +9,10 @@
 #include "core/planning/problem.h"
 #include "core/planning/tree.h"
 #include "core/random.h"
-#include "core/samplers/sampler.h"
 
 namespace rrtbench {
+
+class Sampler;  // core/samplers/sampler.h
 
 /// The names of the goal tests a planner can use, as records write them.
 inline constexpr const char* kMslNearestVertexRule = "msl_nearest_vertex";

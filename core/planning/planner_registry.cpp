@@ -7,31 +7,7 @@
 #include "core/planning/sst.h"
 
 namespace rrtbench {
-namespace {
 
-// /planner/sst: both radii required (> 0, finite), extension optional, nothing else. Every
-// problem goes to ctx at its pointer; nothing is returned when there was one.
-std::optional<SstParams> read_sst_params(const JsonContext& ctx, const Json& j,
-                                         const std::string& pointer) {
-  const std::size_t errors = ctx.error_count();
-  ObjectReader r(ctx, j, pointer);
-  if (!r.ok()) return std::nullopt;
-  SstParams params;
-  if (auto v = r.positive("selection_radius")) params.selection_radius = *v;
-  if (auto v = r.positive("pruning_radius")) params.pruning_radius = *v;
-  if (auto v = r.string("extension", false)) {
-    if (auto e = parse_sst_extension(*v))
-      params.extension = *e;
-    else
-      ctx.error(r.child("extension"),
-                "unknown extension \"" + *v + "\" (known: random_input, select_input)");
-  }
-  r.finish();
-  if (ctx.error_count() != errors) return std::nullopt;
-  return params;
-}
-
-}  // namespace
 
 const std::map<std::string, PlannerSpec>& builtin_planners() {
   static const std::map<std::string, PlannerSpec> planners = [] {

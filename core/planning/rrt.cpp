@@ -1,6 +1,7 @@
 #include "core/planning/rrt.h"
 
 #include "core/planning/select_input.h"
+#include "core/samplers/sampler.h"
 
 namespace rrtbench {
 

@@ -7,6 +7,7 @@
 
 #include "core/planning/select_input.h"
 #include "core/samplers/discrete_draw.h"
+#include "core/samplers/sampler.h"
 
 namespace rrtbench {
 namespace {
@@ -204,5 +205,26 @@ PlanOutcome Sst::do_plan(const State& start, Sampler& sampler, Rng& rng) {
   }
   return r;
 }
+
+std::optional<SstParams> read_sst_params(const JsonContext& ctx, const Json& j,
+                                         const std::string& pointer) {
+  const std::size_t errors = ctx.error_count();
+  ObjectReader r(ctx, j, pointer);
+  if (!r.ok()) return std::nullopt;
+  SstParams params;
+  if (auto v = r.positive("selection_radius")) params.selection_radius = *v;
+  if (auto v = r.positive("pruning_radius")) params.pruning_radius = *v;
+  if (auto v = r.string("extension", false)) {
+    if (auto e = parse_sst_extension(*v))
+      params.extension = *e;
+    else
+      ctx.error(r.child("extension"),
+                "unknown extension \"" + *v + "\" (known: random_input, select_input)");
+  }
+  r.finish();
+  if (ctx.error_count() != errors) return std::nullopt;
+  return params;
+}
+
 
 }  // namespace rrtbench

@@ -26,9 +26,11 @@
 // built once at the end of a successful run.
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
+#include "core/json_reader.h"
 #include "core/nearest_kdtree.h"
 #include "core/planning/planner.h"
 
@@ -58,6 +60,11 @@ struct SstParams {
   double pruning_radius = 0.0;
   SstExtension extension = SstExtension::kSelectInput;
 };
+
+/// Reads /planner/sst: both radii required (> 0, finite), extension optional, nothing else.
+/// Every problem goes to ctx at its pointer; nothing is returned when there was one.
+std::optional<SstParams> read_sst_params(const JsonContext& ctx, const Json& section,
+                                         const std::string& pointer);
 
 /// Buffers are sized once (max_iterations + 1 vertices and witnesses), reused across runs.
 class Sst final : public Planner {

@@ -5,7 +5,7 @@
 #include "core/samplers/custom_joint_sampler.h"
 #include "core/samplers/custom_sampler.h"
 #include "core/samplers/goal_bias_sampler.h"
-#include "core/samplers/sampler.h"
+#include "core/samplers/sampler_registry.h"
 #include "core/samplers/uniform_sampler.h"
 
 namespace rrtbench {
@@ -19,8 +19,11 @@ SamplerParam draw_param() {
           .type = SamplerParam::Type::kText,
           .default_value = "alias",
           .check = [](const Json& v) -> std::optional<std::string> {
-            if (parse_draw_method(v.get<std::string>())) return std::nullopt;
-            return "\"" + v.get<std::string>() + "\" is not alias or rejection";
+            const std::string& name = v.get_ref<const std::string&>();
+            if (parse_draw_method(name)) return std::nullopt;
+            std::string why = "\"";  // appended, not added up: GCC 12's -Wrestrict misfires on a + chain here
+            why.append(name).append("\" is not alias or rejection");
+            return why;
           }};
 }
 
@@ -55,7 +58,7 @@ Json SamplerSpec::resolve_params(const Json& given) const {
       throw std::invalid_argument("sampler " + name + ": " + key + " must be " +
                                   (p->type == SamplerParam::Type::kNumber ? "a number" : "a string") +
                                   ", found " + json_type_name(value));
-    if (auto why = p->check(value)) throw std::invalid_argument("sampler " + name + ": " + key + ": " + *why);
+    if (auto why = p->check ? p->check(value) : std::nullopt) throw std::invalid_argument("sampler " + name + ": " + key + ": " + *why);
     out[key] = value;
   }
   for (const SamplerParam& p : params)
