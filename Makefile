@@ -35,7 +35,7 @@ TRANSFER_DIR ?= results/transfer
 transfer: build
 	@$(EXE) reproduce --plan scenarios/experiments/transfer.json --out $(TRANSFER_DIR)
 	@$(MAKE) --no-print-directory figures RUN_DIR=$(TRANSFER_DIR) FIGURE_PLANNERS="rrt sst"
-	@column -s, -t < $(TRANSFER_DIR)/transfer_claims.csv 2>/dev/null | cut -c1-160 || cat $(TRANSFER_DIR)/transfer_claims.csv
+	@cut -d, -f1-15 $(TRANSFER_DIR)/transfer_claims.csv | column -s, -t
 
 # Redraws a finished run's figures into $(RUN_DIR)/figures/ from its files, without planning again:
 # distribution_taskN.png (plot_distribution.py; --joint for JOINT_TASKS), trees_taskN.png

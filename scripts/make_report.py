@@ -77,12 +77,15 @@ def fmt(x, signed=False):
 
 def read_labels(run_dir):
     """Table name -> label of the run metrics (metrics.json), for phrasing claims on metrics
-    beyond the paper's."""
-    try:
-        with open(os.path.join(run_dir, "metrics.json")) as f:
-            return {m["table_name"]: m["label"] for m in json.load(f) if m.get("table_name")}
-    except (OSError, ValueError, KeyError, TypeError):
+    beyond the paper's; none when the run directory predates metrics.json."""
+    path = os.path.join(run_dir, "metrics.json")
+    if not os.path.exists(path):
         return {}
+    try:
+        with open(path) as f:
+            return {m["table_name"]: m["label"] for m in json.load(f) if m.get("table_name")}
+    except (OSError, ValueError, KeyError, TypeError, AttributeError) as e:
+        raise ReportError(f"{path}: not rrtbench's metrics.json ({e})")
 
 
 LABELS = {}
@@ -316,8 +319,8 @@ def main():
         print(f"make_report.py: {a.run_dir}: not a directory", file=sys.stderr)
         return 2
     figures_dir = os.path.abspath(a.figures_dir) if a.figures_dir else os.path.join(run_dir, "figures")
-    LABELS.update(read_labels(run_dir))
     try:
+        LABELS.update(read_labels(run_dir))
         text = build(run_dir, figures_dir, os.path.abspath(a.repo_root))
     except ReportError as e:
         print(f"make_report.py: {e}", file=sys.stderr)

@@ -100,7 +100,6 @@ def plot_task(task, rows, paper, metrics, out):
     fig, axes = plt.subplots(1, len(metrics), figsize=(3.0 * len(metrics), 3.4 + 0.25 * (len(planners) > 1)),
                              dpi=DPI, squeeze=False)
     for ax, (key, label, summary) in zip(axes[0], metrics):
-        paper_key = key
         xs = range(len(samplers))
         any_paper = False
         for i, r in enumerate(rows):
@@ -109,7 +108,7 @@ def plot_task(task, rows, paper, metrics, out):
                 err = [[v - lo], [hi - v]] if lo is not None and hi is not None else None
                 ax.errorbar([i - 0.1], [v], yerr=err, fmt="o", color=RUN, ms=5, capsize=3, lw=1.2)
             papers = r["planner"] == "rrt" and r["variant"] == "base"
-            pv = number(paper.get((task, r["sampler"]), {}).get(paper_key)) if papers else None
+            pv = number(paper.get((task, r["sampler"]), {}).get(key)) if papers else None
             if pv is not None:
                 any_paper = True
                 ax.plot([i + 0.12], [pv], "x", color=PAPER, ms=7, mew=2)

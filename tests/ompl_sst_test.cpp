@@ -278,13 +278,10 @@ TEST(OmplSstSection, ReadsTheNativeSection) {
   EXPECT_THROW(omplbridge::read_sst_section(inf, 0.4), std::invalid_argument);
 }
 
-// The executable. `--planner sst` and `--planners sst` look "sst" up in the planner registry, where
-// the native planner puts it, and read /planner/sst, which only a registry with "sst" lets a
-// scenario hold: until then those tests skip, and only the usage errors are checked.
+// The executable: `--planner sst` and `--planners sst` look "sst" up in the planner registry and
+// read /planner/sst.
 using testing::run_shell;
 const std::string kOmplExe = RRTBENCH_OMPL_EXE;
-
-bool native_sst_registered() { return builtin_planners().count("sst") > 0; }
 
 /// Task 1 with /planner/sst (random_input, the radii above) and a start 15 cm before the goal.
 std::filesystem::path task1_with_sst(const std::filesystem::path& dir) {
@@ -324,15 +321,9 @@ TEST(OmplSstCli, UsageErrorsComeBeforeTheScenarioLoads) {
     EXPECT_EQ(r.status, 2) << c.args;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
   }
-  if (native_sst_registered()) return;
-  // Without the native planner, sst is an unknown planner, said so.
-  const auto r = run_shell(kOmplExe + " plan --scenario " + task1 + " --planner sst --sampler uniform");
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("unknown planner \"sst\""), std::string::npos) << r.err;
 }
 
 TEST(OmplSstCli, PlanRunsOmplsSstFromTheSection) {
-  if (!native_sst_registered()) GTEST_SKIP() << "needs the native planner \"sst\" in the registry";
   const auto dir = std::filesystem::temp_directory_path() / "rrtbench_ompl_sst_plan";
   const std::string args = "plan --scenario " + task1_with_sst(dir).string() +
                            " --planner sst --sampler uniform --seed 3 --max-iterations 2000 --tree-out " +
@@ -353,7 +344,6 @@ TEST(OmplSstCli, PlanRunsOmplsSstFromTheSection) {
 }
 
 TEST(OmplSstCli, CompareRunsTheNativeSstBesideOmpls) {
-  if (!native_sst_registered()) GTEST_SKIP() << "needs the native planner \"sst\" in the registry";
   const auto dir = std::filesystem::temp_directory_path() / "rrtbench_ompl_sst_compare";
   std::filesystem::remove_all(dir);
   const auto scenario = task1_with_sst(dir / "in");

@@ -18,15 +18,6 @@ void check_radius(double r, const char* name) {
                                 std::to_string(r));
 }
 
-/// Tree::path_to with exactly one allocation: root .. v.
-std::vector<int> path_to(const Tree& tree, int v) {
-  std::size_t n = 0;
-  for (int u = v; u >= 0; u = tree.parent[u]) ++n;
-  std::vector<int> path(n);
-  for (int u = v; u >= 0; u = tree.parent[u]) path[--n] = u;
-  return path;
-}
-
 }  // namespace
 
 const char* sst_extension_name(SstExtension e) {
@@ -200,8 +191,8 @@ PlanOutcome Sst::do_plan(const State& start, Sampler& sampler, Rng& rng) {
   if (r.success) {
     // Parents never change and pruned vertices keep their data, so the paths read now are the
     // paths as they were when found.
-    r.path = path_to(tree, best);
-    r.first_path = path_to(tree, first);
+    r.path = tree.path_to(best);
+    r.first_path = tree.path_to(first);
   }
   return r;
 }

@@ -48,11 +48,13 @@ struct Tree {
     removed[v] = 1;
     ++removed_count;
   }
-  /// Vertex ids from the root to `v`, inclusive.
+  /// Vertex ids from the root to `v`, inclusive (one allocation).
   std::vector<int> path_to(int v) const {
-    std::vector<int> path;
-    for (; v >= 0; v = parent[v]) path.push_back(v);
-    return {path.rbegin(), path.rend()};
+    std::size_t n = 0;
+    for (int u = v; u >= 0; u = parent[u]) ++n;
+    std::vector<int> path(n);
+    for (int u = v; u >= 0; u = parent[u]) path[--n] = u;
+    return path;
   }
 };
 
