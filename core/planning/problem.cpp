@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include "core/world.h"
-
 namespace rrtbench {
 
 bool within_tolerance(const StateSpace& space, const State& a, const State& b,
@@ -13,10 +11,6 @@ bool within_tolerance(const StateSpace& space, const State& a, const State& b,
     if (!(d <= tolerance[i])) return false;
   }
   return true;
-}
-
-bool state_valid(const Problem& p, const State& s) {
-  return p.space->contains(s) && p.world->footprint_free(s[0], s[1], s[2]);
 }
 
 }  // namespace rrtbench

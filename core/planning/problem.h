@@ -1,13 +1,13 @@
 #pragma once
 // What every planner plans against, and the two tests all of them share: validity of a state
-// and MSL's per-coordinate goal tolerance. No planner, loader or Box2D header is needed here.
+// and MSL's per-coordinate goal tolerance. No planner, loader or Box2D header is needed here
+// (world.h keeps Box2D behind world.cpp).
 #include "core/metric.h"
 #include "core/models/model.h"
 #include "core/state.h"
+#include "core/world.h"
 
 namespace rrtbench {
-
-class World;  // core/world.h
 
 /// Everything a run plans against; all referenced objects outlive the planner.
 /// Invariants: every pointer set; goal_tolerance > 0 per coordinate; 0 <= max_iterations < INT_MAX.
@@ -26,7 +26,10 @@ struct Problem {
 bool within_tolerance(const StateSpace& space, const State& a, const State& b,
                       const State& tolerance);
 
-/// True when s satisfies the state bounds and its footprint is free.
-bool state_valid(const Problem& p, const State& s);
+/// True when s satisfies the state bounds and its footprint is free. Inline: the planners call it
+/// for every candidate that beats the best.
+inline bool state_valid(const Problem& p, const State& s) {
+  return p.space->contains(s) && p.world->footprint_free(s[0], s[1], s[2]);
+}
 
 }  // namespace rrtbench
