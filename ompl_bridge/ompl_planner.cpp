@@ -89,11 +89,7 @@ PlanOutcome OmplPlanner::solve() {
   const int dim = problem_.space->dim;
   counters_ = {};
   log_.clear();
-  pdef_->clearStartStates();
-  pdef_->clearSolutionPaths();
-  ob::ScopedState<> start(si_);
-  from_state(problem_.start, start.get(), dim);
-  pdef_->addStartState(start);
+  set_only_start(*pdef_, si_, problem_.start, dim);
   goal_->reset(problem_.start);
   // MSL tests the start before the first iteration; control::RRT never asks about the root.
   if (!goal_->solved()) {

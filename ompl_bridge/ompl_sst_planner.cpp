@@ -100,11 +100,7 @@ PlanOutcome OmplSstPlanner::plan(std::uint64_t seed) {
   planner_->clear();  // frees the last run's motions and samplers; solve() allocates them anew
   planner_->seed(planner_seed);
   loop_.clear();
-  pdef_->clearStartStates();
-  pdef_->clearSolutionPaths();
-  ob::ScopedState<> start(si_);
-  from_state(problem_.start, start.get(), dim);
-  pdef_->addStartState(start);
+  set_only_start(*pdef_, si_, problem_.start, dim);
   goal_->reset(problem_.start);
 
   PlanOutcome r;

@@ -1,5 +1,7 @@
 #include "ompl_bridge/space_information.h"
 
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
 #include <ompl/control/spaces/DiscreteControlSpace.h>
 
 #include "ompl_bridge/model_propagator.h"
@@ -18,6 +20,15 @@ std::shared_ptr<oc::SpaceInformation> make_space_information(const Problem& prob
   si->setMinMaxControlDuration(1, 1);
   si->setup();
   return si;
+}
+
+void set_only_start(ob::ProblemDefinition& pdef, const std::shared_ptr<oc::SpaceInformation>& si,
+                    const State& start, int dim) {
+  pdef.clearStartStates();
+  pdef.clearSolutionPaths();
+  ob::ScopedState<> s(si);
+  from_state(start, s.get(), dim);
+  pdef.addStartState(s);
 }
 
 }  // namespace rrtbench::omplbridge

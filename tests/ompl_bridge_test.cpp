@@ -136,17 +136,6 @@ TEST_F(OmplBridge, SelectInputAgreesWithRrtOnRandomPairs) {
   }
 }
 
-void expect_same_run(const PlanOutcome& a, const PlanOutcome& b) {
-  EXPECT_EQ(a.success, b.success);
-  EXPECT_EQ(a.iterations, b.iterations);
-  EXPECT_EQ(a.goal_vertex, b.goal_vertex);
-  EXPECT_EQ(a.goal_distance, b.goal_distance);
-  EXPECT_EQ(a.collision_checks, b.collision_checks);
-  EXPECT_EQ(a.path, b.path);
-  EXPECT_EQ(a.first_path, b.first_path);
-  EXPECT_EQ(a.first_solution_iteration, b.first_solution_iteration);
-}
-
 TEST_F(OmplBridge, RrtbenchDrawsGrowRrtbenchsTreeOnEveryTask) {
   // control::RRT with the same x_rand, SelectInput, GNAT's exact nearest vertex and MSL's goal
   // test must grow the very tree rrtbench grows, vertex by vertex.
@@ -162,7 +151,7 @@ TEST_F(OmplBridge, RrtbenchDrawsGrowRrtbenchsTreeOnEveryTask) {
       Rng a(seed), b(seed);
       const PlanOutcome ours = rrt.plan(t.problem.start, sampler, a);
       const PlanOutcome theirs = ompl.plan(sampler, b);
-      expect_same_run(ours, theirs);
+      testing::expect_same_run(ours, theirs);
       MetricValues m_ours = compute_run_metrics(t.problem, rrt.tree(), ours);
       MetricValues m_theirs = compute_run_metrics(t.problem, ompl.tree(), theirs);
       m_ours[static_cast<std::size_t>(run_metric_index("time_s"))] = 0.0;
@@ -207,7 +196,7 @@ TEST_F(OmplBridge, RunsReplayAloneWhateverRanBefore) {
   (void)busy.plan(7, 0.05);
   const PlanOutcome after = busy.plan(8, 0.05);
   OmplPlanner fresh(t.problem, t.options());
-  expect_same_run(fresh.plan(8, 0.05), after);
+  testing::expect_same_run(fresh.plan(8, 0.05), after);
   EXPECT_NE(fresh.plan(9, 0.05).collision_checks, after.collision_checks);  // the seed matters
 }
 

@@ -55,17 +55,6 @@ double path_cost(const Problem& p, const Tree& t, const std::vector<int>& path) 
   return c;
 }
 
-void expect_same_run(const PlanOutcome& a, const PlanOutcome& b) {
-  EXPECT_EQ(a.success, b.success);
-  EXPECT_EQ(a.iterations, b.iterations);
-  EXPECT_EQ(a.goal_vertex, b.goal_vertex);
-  EXPECT_EQ(a.goal_distance, b.goal_distance);
-  EXPECT_EQ(a.collision_checks, b.collision_checks);
-  EXPECT_EQ(a.path, b.path);
-  EXPECT_EQ(a.first_path, b.first_path);
-  EXPECT_EQ(a.first_solution_iteration, b.first_solution_iteration);
-}
-
 /// What every run must satisfy, success or not.
 void expect_sound_run(const Task& t, const OmplSstPlanner& sst, const PlanOutcome& r) {
   const Tree& tree = sst.tree();
@@ -220,7 +209,7 @@ TEST_F(OmplSst, RunsReplayAloneWhateverRanBefore) {
   const PlanOutcome after = busy.plan(8);
   const std::uint64_t after_tree = testing::tree_hash(busy.tree());
   OmplSstPlanner fresh(t.problem, t.options(kTask13PruningRadius));
-  expect_same_run(fresh.plan(8), after);
+  testing::expect_same_run(fresh.plan(8), after);
   EXPECT_EQ(testing::tree_hash(fresh.tree()), after_tree);
   EXPECT_EQ(fresh.witnesses(), busy.witnesses());
   (void)fresh.plan(9);

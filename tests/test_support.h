@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string>
 
+#include "core/planning/planner.h"
 #include "core/planning/tree.h"
 #include "core/random.h"
 #include "core/scenario.h"
@@ -34,6 +35,18 @@ inline StateSpace task1_space() {
   s.lower = {0.0, 0.0, -std::numbers::pi};
   s.upper = {1.8, 1.125, std::numbers::pi};
   return s;
+}
+
+/// Two runs' outcomes are the same but for their time.
+inline void expect_same_run(const PlanOutcome& a, const PlanOutcome& b) {
+  EXPECT_EQ(a.success, b.success);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(a.goal_vertex, b.goal_vertex);
+  EXPECT_EQ(a.goal_distance, b.goal_distance);
+  EXPECT_EQ(a.collision_checks, b.collision_checks);
+  EXPECT_EQ(a.path, b.path);
+  EXPECT_EQ(a.first_path, b.first_path);
+  EXPECT_EQ(a.first_solution_iteration, b.first_solution_iteration);
 }
 
 /// FNV-1a over the bytes of every vertex's state, parent, input and sample.
