@@ -70,19 +70,11 @@ int batch_command(const std::vector<std::string>& argv) {
                                    .trial = static_cast<std::uint64_t>(trial)});
     Planner& p = *planners[worker];
     Rng rng(seed);
+    const PlanOutcome outcome = p.plan(starts[query], *worker_samplers[worker], rng);
     RunRecord& r = records[index];
-    r.outcome = p.plan(starts[query], *worker_samplers[worker], rng);
-    r.metrics = compute_run_metrics(problem, p.tree(), r.outcome);
-    r.planner = planner.name;
-    r.success_rule = planner.success_rule;
-    r.scenario = scenario.name;
-    r.scenario_hash = scenario.content_hash;
-    r.seed = seed;
+    r = make_record(planner, scenario, sampler_choice, problem, seed, starts[query], outcome, p.tree());
     r.query = query;
     r.trial = trial;
-    r.start = starts[query];
-    r.goal = scenario.goal;
-    sampler_choice.annotate(r);
   });
 
   if (auto out = args.get("out")) {

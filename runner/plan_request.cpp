@@ -54,19 +54,25 @@ std::unique_ptr<Planner> PlanRequest::build_planner() const {
   return planner_->build(problem_, it == scenario_.planner.sections.end() ? nullptr : &it->second);
 }
 
-RunRecord PlanRequest::record(const PlanOutcome& outcome, const Tree& tree) const {
+RunRecord make_record(const PlannerSpec& planner, const Scenario& scenario, const SamplerChoice& sampler,
+                      const Problem& problem, std::uint64_t seed, const State& start, const PlanOutcome& outcome,
+                      const Tree& tree) {
   RunRecord record;
-  record.planner = planner_->name;
-  record.success_rule = planner_->success_rule;
-  record.scenario = scenario_.name;
-  record.scenario_hash = scenario_.content_hash;
-  record.seed = seed_;
-  record.start = problem_.start;
-  record.goal = problem_.goal;
+  record.planner = planner.name;
+  record.success_rule = planner.success_rule;
+  record.scenario = scenario.name;
+  record.scenario_hash = scenario.content_hash;
+  record.seed = seed;
+  record.start = start;
+  record.goal = problem.goal;
   record.outcome = outcome;
-  record.metrics = compute_run_metrics(problem_, tree, outcome);
-  sampler_->annotate(record);
+  record.metrics = compute_run_metrics(problem, tree, outcome);
+  sampler.annotate(record);
   return record;
+}
+
+RunRecord PlanRequest::record(const PlanOutcome& outcome, const Tree& tree) const {
+  return make_record(*planner_, scenario_, *sampler_, problem_, seed_, problem_.start, outcome, tree);
 }
 
 }  // namespace rrtbench::cli

@@ -23,6 +23,12 @@ std::vector<std::string> plan_request_flags();
 /// the scenario (a planner that needs /planner/NAME must find it). Throws UsageError.
 const PlannerSpec& planner_for(const std::string& name, const Scenario& scenario);
 
+/// The record of one run: its planner and scenario, the sampler's options, and the metrics of
+/// (problem, tree, outcome). `problem` is the one the run planned (its goal is the record's).
+RunRecord make_record(const PlannerSpec& planner, const Scenario& scenario, const SamplerChoice& sampler,
+                      const Problem& problem, std::uint64_t seed, const State& start, const PlanOutcome& outcome,
+                      const Tree& tree);
+
 class PlanRequest {
  public:
   /// Throws UsageError for a bad scenario, planner, sampler, seed, iteration budget or start.

@@ -224,13 +224,6 @@ using testing::run_shell;
 const std::string kOmplExe = RRTBENCH_OMPL_EXE;
 const std::string kTask2 = testing::source_path("scenarios/task2.json");
 
-nlohmann::json record_without_time(const std::string& line) {
-  nlohmann::json j = nlohmann::json::parse(line);
-  j.erase("time_s");
-  j.erase("iterations_per_s");
-  return j;
-}
-
 TEST(OmplCli, PlanPrintsRrtbenchsRecordAndTree) {
   const auto dir = std::filesystem::temp_directory_path() / "rrtbench_ompl_cli";
   std::filesystem::create_directories(dir);
@@ -239,7 +232,7 @@ TEST(OmplCli, PlanPrintsRrtbenchsRecordAndTree) {
   const auto theirs = run_shell(kOmplExe + " " + args + (dir / "b.csv").string() + " --sampling rrtbench");
   ASSERT_EQ(ours.status, 0) << ours.err;
   ASSERT_EQ(theirs.status, 0) << theirs.err;
-  nlohmann::json a = record_without_time(ours.out), b = record_without_time(theirs.out);
+  nlohmann::json a = testing::record_without_time(ours.out), b = testing::record_without_time(theirs.out);
   EXPECT_EQ(b["planner"], "rrt");
   EXPECT_EQ(b["implementation"], "ompl::control::RRT (OMPL 1.5.2)");
   EXPECT_EQ(b["sampling"], "rrtbench");
@@ -271,10 +264,10 @@ TEST(OmplCli, LearnedSamplersPlanTheSameWithRrtbenchsDraws) {
     const auto theirs = run_shell(kOmplExe + " " + args + " --sampling rrtbench");
     ASSERT_EQ(ours.status, 0) << ours.err;
     ASSERT_EQ(theirs.status, 0) << theirs.err;
-    nlohmann::json b = record_without_time(theirs.out);
+    nlohmann::json b = testing::record_without_time(theirs.out);
     b.erase("implementation");
     b.erase("sampling");
-    EXPECT_EQ(record_without_time(ours.out), b) << sampler;
+    EXPECT_EQ(testing::record_without_time(ours.out), b) << sampler;
     EXPECT_EQ(b["draw"], "rejection");
   }
 }

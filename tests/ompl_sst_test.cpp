@@ -286,13 +286,6 @@ std::filesystem::path task1_with_sst(const std::filesystem::path& dir) {
   return file;
 }
 
-nlohmann::json record_without_time(const std::string& line) {
-  nlohmann::json j = nlohmann::json::parse(line);
-  j.erase("time_s");
-  j.erase("iterations_per_s");
-  return j;
-}
-
 TEST(OmplSstCli, UsageErrorsComeBeforeTheScenarioLoads) {
   const std::string task1 = testing::source_path("scenarios/task1.json");
   struct Case {
@@ -321,8 +314,8 @@ TEST(OmplSstCli, PlanRunsOmplsSstFromTheSection) {
   const auto b = run_shell(kOmplExe + " " + args);
   ASSERT_EQ(a.status, 0) << a.err;
   ASSERT_EQ(b.status, 0) << b.err;
-  const nlohmann::json j = record_without_time(a.out);
-  EXPECT_EQ(j, record_without_time(b.out));  // a run replays alone
+  const nlohmann::json j = testing::record_without_time(a.out);
+  EXPECT_EQ(j, testing::record_without_time(b.out));  // a run replays alone
   EXPECT_EQ(j["planner"], "sst");
   EXPECT_EQ(j["implementation"], "ompl::control::SST (OMPL 1.5.2)");
   EXPECT_EQ(j["sampling"], "ompl");

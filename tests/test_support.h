@@ -37,6 +37,14 @@ inline StateSpace task1_space() {
   return s;
 }
 
+/// A printed run record without its time fields, which differ from run to run.
+inline nlohmann::json record_without_time(const std::string& line) {
+  nlohmann::json j = nlohmann::json::parse(line);
+  j.erase("time_s");
+  j.erase("iterations_per_s");
+  return j;
+}
+
 /// Two runs' outcomes are the same but for their time.
 inline void expect_same_run(const PlanOutcome& a, const PlanOutcome& b) {
   EXPECT_EQ(a.success, b.success);
