@@ -224,6 +224,8 @@ int NearestKdTree::nearest(const State& raw) const {
       stack_.emplace_back(node.right, br);
     }
   }
+  // Only a metric that is not finite against every vertex (a query of NaN or inf) leaves no best.
+  if (best_id < 0) throw std::domain_error("nearest vertex: the metric is not finite between the query and any vertex");
   return best_id;
 }
 

@@ -29,7 +29,8 @@ class NearestKdTree {
   void clear();
   void insert(const State& s);  // the vertex id is the insertion index
   int size() const { return size_; }
-  /// Precondition: size() > 0.
+  /// Precondition: size() > 0. Throws std::domain_error when the metric between q and every
+  /// vertex is NaN or infinite (never returns -1).
   int nearest(const State& q) const;
 
  private:

@@ -356,8 +356,16 @@ class Loader {
     for (const std::string& p : it->second.params)
       if (auto v = r.number_in(p, 0.0, 1e12)) s.metric_params[p] = *v;
     try {
-      if (s.metric_params.size() == it->second.params.size())
-        (void)it->second.build(s.metric_params, s.space);
+      if (s.metric_params.size() == it->second.params.size()) {
+        // The metric is largest between the bounds' corners; if it is finite there it is
+        // finite for every pair of states the planner can compare.
+        const Metric m = it->second.build(s.metric_params, s.space);
+        const double widest = m(s.space.lower, s.space.upper);
+        if (!std::isfinite(widest) || !std::isfinite(m.position_scale))
+          ctx_.error(top.child("state_bounds"),
+                     "bounds so wide that the " + *type +
+                         " metric overflows between their corners; it must be finite for every pair of states");
+      }
     } catch (const std::invalid_argument& e) {
       ctx_.error(r.child("type"), e.what());
     }

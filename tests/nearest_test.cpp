@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <stdexcept>
 
 #include "test_support.h"
 #include "core/nearest.h"
@@ -108,6 +110,18 @@ TEST(NearestKdTree, AngleWrapsAcrossPi) {
   for (int i = 0; i < 64; ++i) index.insert({0.5, 0.5, -3.0 + i * 0.09});  // -3.0 .. 2.67
   index.insert({0.5, 0.5, -3.14});
   EXPECT_EQ(index.nearest({0.5, 0.5, 3.14}), 64);
+}
+
+TEST(NearestKdTree, NonFiniteQueryIsAnErrorNotVertexMinusOne) {
+  // A NaN or infinite query makes every distance non-finite; the index must not answer -1,
+  // which the planner would use as a vertex id.
+  const Metric m = metric(0.8, 0.2);
+  NearestKdTree index(m, 200);
+  for (int i = 0; i < 130; ++i) index.insert({0.01 * i, 0.005 * i, 0.0});  // more than one leaf
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(index.nearest({nan, 0.5, 0.0}), std::domain_error);
+  EXPECT_THROW(index.nearest({inf, 0.5, 0.0}), std::domain_error);
+  EXPECT_EQ(index.nearest({0.0, 0.0, 0.0}), 0);
 }
 
 }  // namespace
