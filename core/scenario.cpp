@@ -20,6 +20,14 @@ constexpr long long kMaxIterations = 100'000'000;
 
 std::string num(double v) { return Json(v).dump(); }
 
+bool is_safe_name(const std::string& name) {
+  if (name.empty() || name == "." || name == "..") return false;
+  for (char c : name)
+    if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '.' || c == '-'))
+      return false;
+  return true;
+}
+
 // Reads {"x_m": v, ...}: exactly the model's coordinates, each a finite number.
 std::optional<State> read_state(ObjectReader& parent, const std::string& key,
                                 const std::vector<std::string>& names) {
@@ -60,7 +68,14 @@ class Loader {
     if (!top.ok()) return std::nullopt;
     Scenario s;
     s.file = ctx_.file();
-    if (auto v = top.string("name")) s.name = *v;
+    if (auto v = top.string("name")) {
+      // The name becomes a file name (distributions/NAME.json) and a CSV field, unquoted.
+      if (is_safe_name(*v))
+        s.name = *v;
+      else
+        ctx_.error(top.child("name"), "name " + Json(*v).dump() +
+                                          " may hold only letters, digits, '_', '.' and '-' (it names files and CSV fields)");
+    }
     if (auto v = top.string("description", false)) s.description = *v;
     read_world(top, s);
     read_robot(top, s);
