@@ -320,7 +320,7 @@ Distribution load_distribution_file(const std::string& path, const Scenario& exp
   if (in.bad()) throw std::runtime_error(path + ": cannot read the distribution file");
   Diagnostics diags;
   auto j = parse_json(text.str(), path, diags);
-  if (!j) {
+  if (!j || !diags.empty()) {  // duplicate keys come with a parsed value
     FileErrors errors(path);
     errors.add(diags);
     errors.throw_if_any();

@@ -1,6 +1,7 @@
 #include "core/json_reader.h"
 
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 namespace rrtbench {
@@ -42,6 +43,9 @@ struct Frame {
   std::set<std::string> keys;
 };
 
+// Thrown from the parser's callback to stop at the first container nested too deep.
+struct TooDeep {};
+
 }  // namespace
 
 std::optional<Json> parse_json(const std::string& text, const std::string& file,
@@ -57,6 +61,13 @@ std::optional<Json> parse_json(const std::string& text, const std::string& file,
     switch (event) {
       case Json::parse_event_t::object_start:
       case Json::parse_event_t::array_start: {
+        if (frames.size() >= kMaxJsonDepth) {
+          out.push_back({file, container_pointer(),
+                         "nested deeper than " + std::to_string(kMaxJsonDepth) +
+                             " levels (no rrtbench file needs more; the limit keeps a hostile file "
+                             "from exhausting the stack)"});
+          throw TooDeep{};
+        }
         Frame f;
         f.is_array = event == Json::parse_event_t::array_start;
         f.segment_pointer = container_pointer();
@@ -101,6 +112,7 @@ std::optional<Json> parse_json(const std::string& text, const std::string& file,
   };
   try {
     return Json::parse(text, callback);
+  } catch (const TooDeep&) {
   } catch (const Json::parse_error& e) {
     // e.byte is 1-based; turn it into a line and column for people.
     std::size_t line = 1, col = 1;
@@ -120,6 +132,18 @@ std::optional<Json> parse_json(const std::string& text, const std::string& file,
                    explanation(e.what(), false) + " (numbers must be finite doubles)"});
   }
   return std::nullopt;
+}
+
+Json parse_json_or_throw(const std::string& text, const std::string& file) {
+  Diagnostics diags;
+  auto j = parse_json(text, file, diags);
+  if (diags.empty() && j) return std::move(*j);
+  std::string message;
+  for (const Diagnostic& d : diags) {
+    if (!message.empty()) message += '\n';
+    message += d.str();
+  }
+  throw std::runtime_error(message.empty() ? file + ": not JSON" : message);
 }
 
 std::optional<double> JsonContext::number(const Json& j, const std::string& pointer) const {

@@ -22,8 +22,17 @@ std::string json_pointer_child(const std::string& parent, std::size_t index);
 /// "an object", "an array", "a string", ...: for messages saying what was found instead.
 const char* json_type_name(const Json& j);
 
-/// Parses text; syntax errors, number overflow and duplicate keys become diagnostics.
+/// The deepest nesting of arrays and objects any input file may have; a valid rrtbench file
+/// needs fewer than 10 levels.
+inline constexpr std::size_t kMaxJsonDepth = 64;
+
+/// Parses text; syntax errors, number overflow, duplicate keys and nesting deeper than
+/// kMaxJsonDepth become diagnostics. A result with diagnostics (duplicate keys) is still returned.
 std::optional<Json> parse_json(const std::string& text, const std::string& file, Diagnostics& out);
+
+/// parse_json for callers without their own diagnostics: any diagnostic is a std::runtime_error
+/// listing them all.
+Json parse_json_or_throw(const std::string& text, const std::string& file);
 
 class JsonContext {
  public:

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/json_reader.h"
 #include "runner/csv.h"
 #include "runner/paper_files.h"
 #include "runner/tables.h"
@@ -20,8 +21,6 @@ std::string fixed4(double v) {
   std::snprintf(buf, sizeof buf, "%.4f", v);
   return buf;
 }
-
-
 
 }  // namespace
 
@@ -48,8 +47,8 @@ std::string collection_csv(const std::string& table1_path, const std::vector<std
     text << in.rdbuf();
     std::vector<std::string> f;
     std::string name;
+    const nlohmann::json d = parse_json_or_throw(text.str(), path);
     try {
-      const nlohmann::json d = nlohmann::json::parse(text.str());
       name = d.at("scenario").get<std::string>();
       const nlohmann::json& c = d.at("collection");
       const auto wilson = c.at("success_wilson95").get<std::vector<double>>();

@@ -1,7 +1,10 @@
 #include "runner/manifest.h"
 
+#include <cstdio>
 #include <fstream>
+#include <iterator>
 
+#include "core/json_reader.h"
 #include "core/run_metrics/run_metric.h"
 #include "core/world.h"
 #include "runner/atomic_file.h"
@@ -24,10 +27,16 @@ void write_manifest(const std::string& dir, const ManifestInputs& in, bool resum
                               {"compiler", __VERSION__}};
   double earlier_wall = 0.0;
   if (resumed) {
-    std::ifstream f(dir + "/manifest.json");
-    const Json previous = Json::parse(f, nullptr, /*allow_exceptions=*/false);
-    if (previous.is_object() && previous.contains("wall_time_s") && previous["wall_time_s"].is_number())
-      earlier_wall = previous["wall_time_s"].get<double>();
+    // An earlier invocation's manifest adds its wall time; one that is unreadable only loses that.
+    const std::string file = dir + "/manifest.json";
+    std::ifstream f(file, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(f)), {});
+    Diagnostics diags;
+    const auto previous = parse_json(text, file, diags);
+    if (previous && previous->is_object() && previous->contains("wall_time_s") && (*previous)["wall_time_s"].is_number())
+      earlier_wall = (*previous)["wall_time_s"].get<double>();
+    else if (!text.empty())
+      std::fprintf(stderr, "warning: %s: no earlier wall_time_s, so wall_time_s counts this invocation only\n", file.c_str());
   }
   const double total_wall = earlier_wall + in.wall_s;
   manifest["runs"] = in.runs;

@@ -45,8 +45,8 @@ struct DistributionFile {
 
 DistributionFile read_distribution(const fs::path& path) {
   DistributionFile d{path.string(), path.filename().string(), "", slurp(path.string()), {}};
+  d.json = parse_json_or_throw(d.bytes, d.path);
   try {
-    d.json = nlohmann::json::parse(d.bytes);
     if (!d.json.is_object() || !d.json.contains("format") || d.json["format"] != kDistributionFormat)
       throw std::runtime_error(std::string("not a distribution file (no \"format\": \"") +
                                kDistributionFormat + "\")");
