@@ -451,7 +451,7 @@ TEST(DistributionFile, MissingAndMalformedFiles) {
     load_distribution_file(missing, f.scenario);
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_CONTAINS(e.what(), missing + ": cannot open the distribution file: No such file or directory");
+    EXPECT_CONTAINS(e.what(), missing + ": cannot open file: No such file or directory");
   }
   const std::string bad = scratch.path("malformed.json");
   write_text(bad, "{\"format\": \"rrtbench-distribution/1\",\n \"m\": 3,,}");
@@ -508,6 +508,27 @@ TEST(DiscreteDraw, RejectsEmptyAndUnsortedInput) {
   EXPECT_THROW(DiscreteDraw::from_sparse(10, outside, DrawMethod::kAlias), std::invalid_argument);
   const std::vector<std::uint64_t> none;
   EXPECT_THROW(AliasTable{none}, std::invalid_argument);
+}
+
+TEST(DiscreteDraw, RejectionRefusesAHistogramThatWouldTakeMinutesPerRun) {
+  // 1000 joint bins per coordinate in 3-D: 10^9 cells, a thousand of them non-empty, so about
+  // 10^6 proposals per draw. Alias draws the same distribution in O(1) and is still allowed.
+  std::vector<DiscreteDraw::Entry> sparse;
+  for (std::uint64_t k = 0; k < 1000; ++k) sparse.push_back({k * 999'983, 1});
+  try {
+    (void)DiscreteDraw::from_sparse(1'000'000'000, sparse, DrawMethod::kRejection);
+    FAIL() << "accepted 10^6 expected proposals per draw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("1e+06 proposals per sample"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("alias"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW((void)DiscreteDraw::from_sparse(1'000'000'000, sparse, DrawMethod::kAlias));
+  // Either side of the limit of 10^5: 11 and 9 non-empty cells of 10^6.
+  std::vector<DiscreteDraw::Entry> few;
+  for (std::uint64_t k = 0; k < 11; ++k) few.push_back({k * 1000, 1});
+  EXPECT_NO_THROW((void)DiscreteDraw::from_sparse(1'000'000, few, DrawMethod::kRejection));
+  few.resize(9);
+  EXPECT_THROW((void)DiscreteDraw::from_sparse(1'000'000, few, DrawMethod::kRejection), std::invalid_argument);
 }
 
 TEST(DiscreteDraw, SingleNonEmptyBinIsAlwaysDrawn) {

@@ -1,5 +1,6 @@
 #include "core/samplers/discrete_draw.h"
 
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -107,6 +108,15 @@ void DiscreteDraw::finish(DrawMethod method) {
     max_weight_ = std::max(max_weight_, w);
   }
   if (method_ == DrawMethod::kAlias) alias_ = AliasTable(weight_);
+  if (method_ == DrawMethod::kRejection && 1.0 / acceptance_probability() > kMaxExpectedProposals) {
+    char expected[32];
+    std::snprintf(expected, sizeof expected, "%.3g", 1.0 / acceptance_probability());
+    throw std::invalid_argument(std::string("rejection drawing would take ") + expected +
+                                " proposals per sample on average (" + std::to_string(index_.size()) +
+                                " non-empty of " + std::to_string(domain_) + " cells; the limit is " +
+                                std::to_string(kMaxExpectedProposals) +
+                                "); draw with alias (the same distribution, O(1)) or use fewer joint bins");
+  }
 }
 
 double DiscreteDraw::acceptance_probability() const {

@@ -75,10 +75,17 @@ class AliasTable {
 /// kRejection (the paper): propose an index uniformly among ALL `domain` indices, empty ones
 /// too; accept with probability w / w_max (accept iff uniform_below(w_max) < w; a proposal with
 /// w = 0 is rejected without that second draw, which changes nothing in distribution); repeat.
-/// Each draw costs on average domain * w_max / sum(w) proposals (acceptance sum / (domain w_max)).
+/// Each draw costs on average domain * w_max / sum(w) proposals (acceptance sum / (domain w_max)),
+/// and kRejection is refused (std::invalid_argument) when that exceeds kMaxExpectedProposals.
 /// kAlias: an AliasTable over the non-empty entries only, O(1) whatever the domain.
 class DiscreteDraw {
  public:
+  /// kRejection refuses a histogram whose expected proposals per draw (1 / acceptance) exceed
+  /// this (about 3 ms per draw): the paper's histograms need 10-80, a 6-D joint histogram of 10
+  /// bins per coordinate about 5 * 10^4, while 1000 joint bins per coordinate in 3-D need ~10^6
+  /// and would hang a run for many minutes.
+  static constexpr long long kMaxExpectedProposals = 100'000;
+
   struct Entry {
     std::uint64_t index = 0;
     std::uint64_t weight = 0;
