@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -11,6 +12,7 @@
 #include "core/planning/planner_registry.h"
 #include "core/samplers/sampler_registry.h"
 #include "core/seeding.h"
+#include "core/text_file.h"
 
 namespace rrtbench::cli {
 
@@ -24,14 +26,12 @@ ExperimentPlan load_experiment_plan(const std::string& path) {
     }
     throw std::runtime_error(msg);
   };
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diags.push_back({path, "", "cannot open file"});
+  auto file = read_text_file(path);
+  if (auto* e = std::get_if<TextFileError>(&file)) {
+    diags.push_back({path, "", e->message});
     fail();
   }
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  const std::string text = buf.str();
+  const std::string& text = std::get<std::string>(file);
   auto root = parse_json(text, path, diags);
   if (!root) fail();
   ExperimentPlan plan;
@@ -75,6 +75,7 @@ ExperimentPlan load_experiment_plan(const std::string& path) {
   const auto& samplers = builtin_samplers();
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
   std::set<int> seen;
+  std::map<std::string, std::pair<int, std::string>> scenario_names;  // name -> (task, file)
   if (const Json* tasks = top.get("tasks")) {
     if (!tasks->is_array() || tasks->empty()) {
       ctx.error(top.child("tasks"), "expected a non-empty array of tasks");
@@ -97,6 +98,19 @@ ExperimentPlan load_experiment_plan(const std::string& path) {
             ctx.error(t.child("scenario"), "scenario does not load: " + d.str());
           scenario_loaded = load.scenario.has_value();
           if (scenario_loaded) pt.scenario = std::move(*load.scenario);
+          // A run's identity starts with its scenario's name: two tasks of one name would count
+          // each other's runs.
+          if (scenario_loaded) {
+            const auto [other, inserted] = scenario_names.emplace(pt.scenario.name, std::pair{pt.task, pt.scenario_file});
+            if (!inserted) {
+              const auto& [other_task, other_file] = other->second;
+              ctx.error(t.child("scenario"),
+                        other_file == pt.scenario_file
+                            ? pt.scenario_file + " is already task " + std::to_string(other_task)
+                            : "scenario name \"" + pt.scenario.name + "\" is also the name of " + other_file +
+                                  " (task " + std::to_string(other_task) + "); runs are identified by name");
+            }
+          }
         }
         if (const Json* s = t.get("samplers")) {
           if (!s->is_array() || s->empty()) {
@@ -114,6 +128,8 @@ ExperimentPlan load_experiment_plan(const std::string& path) {
                 for (const auto& [n, spec] : samplers) known += (known.empty() ? "" : ", ") + n;
                 ctx.error(sp, "unknown sampler \"" + name + "\" (known: " + known + ")");
               }
+              if (std::find(pt.samplers.begin(), pt.samplers.end(), name) != pt.samplers.end())
+                ctx.error(sp, "sampler " + name + " appears twice");
               pt.samplers.push_back(name);
             }
           }
