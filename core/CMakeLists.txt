@@ -9,6 +9,7 @@ add_library(rrtbench_core
   record.cpp
   scenario.cpp
   stats.cpp
+  text_file.cpp
   world.cpp
   models/dynamic_bicycle.cpp
   models/kinematic_car.cpp

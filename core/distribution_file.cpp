@@ -1,14 +1,11 @@
 #include "core/distribution_file.h"
 
 #include "core/hashing.h"
+#include "core/text_file.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -309,17 +306,10 @@ Distribution distribution_from_json(const Json& j, const std::string& file,
 }
 
 Distribution load_distribution_file(const std::string& path, const Scenario& expected) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw std::runtime_error(path + ": is a directory, not a distribution file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw std::runtime_error(path + ": cannot open the distribution file: " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();  // sets text's failbit on an empty file, which parse_json then reports
-  if (in.bad()) throw std::runtime_error(path + ": cannot read the distribution file");
+  auto text = read_text_file(path);
+  if (auto* e = std::get_if<TextFileError>(&text)) throw std::runtime_error(path + ": " + e->message);
   Diagnostics diags;
-  auto j = parse_json(text.str(), path, diags);
+  auto j = parse_json(std::get<std::string>(text), path, diags);
   if (!j || !diags.empty()) {  // duplicate keys come with a parsed value
     FileErrors errors(path);
     errors.add(diags);

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "core/hashing.h"
+#include "core/text_file.h"
 #include "core/planning/planner_registry.h"
 
 namespace rrtbench {
@@ -546,16 +547,13 @@ ScenarioLoad load_scenario_text(const std::string& text, const std::string& file
 }
 
 ScenarioLoad load_scenario_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::error_code ec;
-  if (!in || std::filesystem::is_directory(path, ec)) {
+  auto text = read_text_file(path);
+  if (auto* e = std::get_if<TextFileError>(&text)) {
     ScenarioLoad out;
-    out.diagnostics.push_back({path, "", "cannot open file"});
+    out.diagnostics.push_back({path, "", e->message});
     return out;
   }
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  return load_scenario_text(buf.str(), path);
+  return load_scenario_text(std::get<std::string>(text), path);
 }
 
 ScenarioSetup build_setup(const Scenario& s) {

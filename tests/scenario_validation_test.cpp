@@ -311,13 +311,13 @@ TEST(ValidateCommand, NonexistentFileCannotBeOpened) {
   ASSERT_FALSE(fs::exists(missing));
   const CliResult r = run_validate({missing});
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, missing + ": /: cannot open file\n");
+  EXPECT_EQ(r.err, missing + ": /: cannot open file: No such file or directory\n");
 }
 
 TEST(ValidateCommand, DirectoryCannotBeOpened) {
   const CliResult r = run_validate({kBadDir.string()});
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, kBadDir.string() + ": /: cannot open file\n");
+  EXPECT_EQ(r.err, kBadDir.string() + ": /: is a directory, not a file\n");
 }
 
 // ---------------------------------------------------------------------------------------------
