@@ -46,6 +46,8 @@ long long parse_integer(const std::string& text, const std::string& what, long l
                         long long hi) {
   long long v = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec == std::errc::result_out_of_range && end == text.data() + text.size())
+    throw UsageError(what + ": " + text + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   if (ec != std::errc() || end != text.data() + text.size() || text.empty())
     throw UsageError(what + ": \"" + text + "\" is not an integer");
   if (v < lo || v > hi)

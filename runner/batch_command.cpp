@@ -10,6 +10,7 @@
 #include "runner/args.h"
 #include "runner/atomic_file.h"
 #include "runner/commands.h"
+#include "runner/experiment.h"
 #include "runner/parallel.h"
 #include "runner/plan_request.h"
 #include "runner/sampler_choice.h"
@@ -44,6 +45,9 @@ int batch_command(const std::vector<std::string>& argv) {
     scenario.planner.max_iterations = static_cast<int>(parse_integer(*m, "--max-iterations", 0, 100'000'000));
   if (auto q = args.get("queries"))
     scenario.random_queries.count = static_cast<int>(parse_integer(*q, "--queries", 1, 1'000'000));
+  if (static_cast<long long>(scenario.random_queries.count) * trials > kMaxPlanRuns)
+    throw UsageError("--queries x --trials: " + std::to_string(static_cast<long long>(scenario.random_queries.count) * trials) +
+                     " runs, more than one batch holds (" + std::to_string(kMaxPlanRuns) + ")");
   const ScenarioSetup setup = build_setup(scenario);
   const Problem problem = setup.problem(scenario);
   const std::vector<State> starts = random_query_starts(scenario, setup);

@@ -6,6 +6,13 @@
 
 namespace rrtbench::cli {
 
+long double run_count(const ExperimentPlan& plan) {
+  long double n = 0;
+  for (const PlanTask& task : plan.tasks)
+    n += static_cast<long double>(plan.planners.size()) * task.samplers.size() * task.queries * plan.trials;
+  return n;
+}
+
 std::vector<PlannedRun> expand_plan(const ExperimentPlan& plan) {
   std::vector<PlannedRun> runs;
   for (int t = 0; t < static_cast<int>(plan.tasks.size()); ++t) {

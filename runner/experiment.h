@@ -18,6 +18,13 @@ struct PlannedRun {
   std::uint64_t seed = 0;
 };
 
+/// The most runs one plan may expand to: every run is held in memory (about 200 bytes planned,
+/// more once done), and 10^7 is far beyond any study here.
+inline constexpr long long kMaxPlanRuns = 10'000'000;
+
+/// How many runs expand_plan would make, without making them (long double: no overflow).
+long double run_count(const ExperimentPlan& plan);
+
 /// Tasks in plan order, then planners, samplers, queries, trials.
 std::vector<PlannedRun> expand_plan(const ExperimentPlan& plan);
 

@@ -4,6 +4,7 @@
 // that is interrupted (Ctrl-C, kill) resumes where it stopped; the outputs (runs.csv and the
 // tables) are written whole at the end, in a fixed order, so they do not depend on threads,
 // shards or interruptions.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -43,6 +44,8 @@ std::vector<int> parse_task_list(const std::string& text) {
   std::vector<int> out;
   for (double v : parse_double_list(text, "--tasks")) {
     if (v != static_cast<int>(v) || v < 1) throw UsageError("--tasks: expected task numbers like 1,3");
+    if (std::find(out.begin(), out.end(), static_cast<int>(v)) != out.end())
+      throw UsageError("--tasks: task " + std::to_string(static_cast<int>(v)) + " is listed twice");
     out.push_back(static_cast<int>(v));
   }
   return out;
@@ -84,6 +87,15 @@ Options parse_options(const std::vector<std::string>& argv) {
   o.max_runs = parse_integer(args.get("max-runs").value_or("-1"), "--max-runs", -1, std::numeric_limits<int>::max());
   o.paper_dir = args.get("paper").value_or("results/paper");
   o.out = args.get("out").value_or("results/latest");
+  try {
+    check_paper_files(o.paper_dir);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(std::string("--paper: ") + e.what());
+  }
+  const long double runs = run_count(o.plan);
+  if (runs > kMaxPlanRuns)
+    throw UsageError(o.plan.file + ": " + std::to_string(static_cast<double>(runs)) + " runs, more than one reproduce holds (" +
+                     std::to_string(kMaxPlanRuns) + "); use fewer trials or queries, or split the plan");
   return o;
 }
 

@@ -74,6 +74,14 @@ bool cell_less(const RunKey& a, const RunKey& b) {
   return a.sampler < b.sampler;
 }
 
+void check_paper_files(const std::string& paper_dir) {
+  (void)read_paper_tables(paper_dir);
+  (void)read_claims(paper_dir + "/claims.csv");
+  const std::string transfer_file = paper_dir + "/transfer_claims.csv";
+  if (std::filesystem::exists(transfer_file)) (void)read_claims(transfer_file);
+  (void)collection_csv(paper_dir + "/table1.csv", {});
+}
+
 void write_tables(const std::vector<RunRow>& rows, const std::string& paper_dir,
                   const std::vector<std::string>& distribution_files, const std::string& out_dir) {
   check_query_starts(rows);

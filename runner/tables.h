@@ -52,6 +52,10 @@ std::string comparison_csv(const std::vector<PaperCell>& paper, const std::vecto
 /// Table 1 beside the collections described by the distribution files.
 std::string collection_csv(const std::string& table1_path, const std::vector<std::string>& files);
 
+/// Reads every paper file write_tables needs from paper_dir and throws std::runtime_error
+/// naming the first bad one, so a bad --paper is found before the runs, not after them.
+void check_paper_files(const std::string& paper_dir);
+
 /// Writes the files above into out_dir (which must exist), reading the paper's files from
 /// paper_dir and Table 1's "ours" from the distribution files. Everything is computed before
 /// the first file is written.
