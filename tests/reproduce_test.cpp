@@ -207,12 +207,25 @@ TEST_F(Reproduce, BadPlansFailBeforeAnyRun) {
   struct Case {
     std::string from, to, message;
   };
+  {  // task 3's scenario under task 2's name
+    std::string t3 = read(kSource + "/scenarios/task3.json");
+    t3.replace(t3.find("\"task3\""), 7, "\"task2\"");
+    std::ofstream(root_ / "named_task2.json") << t3;
+  }
   for (const Case& c : {Case{R"("uniform", "goal-bias", "custom"]},)", R"("uniform", "gaussian", "custom"]},)", "unknown sampler \"gaussian\""},
                         Case{R"("../task3.json")", R"("../task9.json")", "cannot open file"},
                         Case{R"("trials": 10)", R"("trials": 0)", "/trials: must be in [1, 1000000]"},
                         Case{R"("trials": 10)", R"("trials": 10, "planners": ["rrt", "prm"])", "/planners/1: unknown planner \"prm\""},
                         Case{R"("trials": 10)", R"("trials": 10, "planners": ["rrt", "rrt"])", "/planners/1: planner rrt appears twice"},
-                        Case{R"("trials": 10)", R"("trials": 10, "planners": [])", "/planners: expected a non-empty array"}}) {
+                        Case{R"("trials": 10)", R"("trials": 10, "planners": [])", "/planners: expected a non-empty array"},
+                        // Duplicate run keys: runs counted twice, results depending on interruptions.
+                        Case{R"("samplers": ["uniform", "goal-bias", "custom"]})", R"("samplers": ["uniform", "goal-bias", "uniform"]})",
+                             "/tasks/0/samplers/2: sampler uniform appears twice"},
+                        Case{R"("../task3.json")", R"("../task2.json")", "/tasks/2/scenario: " + kSource + "/scenarios/task2.json is already task 2"},
+                        Case{R"("../task3.json")", "\"" + (root_ / "named_task2.json").string() + "\"",
+                             "scenario name \"task2\" is also the name of " + kSource + "/scenarios/task2.json (task 2)"},
+                        // 1.8 * 10^8 runs: std::bad_alloc (after the collection) before.
+                        Case{R"("trials": 10)", R"("trials": 1000000)", "runs, more than one reproduce holds"}}) {
     const fs::path plan = plan_with(c.from, c.to);
     const Result r = sh(kExe + " reproduce --plan " + plan.string() + " --out " + (root_ / "bad").string());
     EXPECT_EQ(r.status, 2) << c.to;
@@ -222,6 +235,17 @@ TEST_F(Reproduce, BadPlansFailBeforeAnyRun) {
   }
   const Result t = sh(run("t", "--trials 0"));
   EXPECT_EQ(t.status, 2);
+  // Bad options are found before anything is written: --tasks 1,1 moved task 1 twice (map::at,
+  // a corrupt run_config.json), a bad --paper was read only after every run.
+  for (const auto& [extra, message] : {std::pair{std::string("--tasks 2,2"), std::string("--tasks: task 2 is listed twice")},
+                                       std::pair{"--paper " + (root_ / "no_paper").string(), std::string("--paper: ")}}) {
+    const Result r = sh(kExe + " reproduce --plan " + kSource + "/scenarios/experiments/paper.json --trials 1 --out " +
+                        (root_ / "early").string() + " " + (extra.rfind("--tasks", 0) == 0 ? "" : "--tasks 2 ") + extra);
+    EXPECT_EQ(r.status, 2) << extra;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(root_ / "early" / "run_config.json")) << extra;
+    EXPECT_FALSE(fs::exists(root_ / "early" / "runs.journal.csv")) << extra;
+  }
   const Result s = sh(run("s", "--shard 3/2"));
   EXPECT_EQ(s.status, 2);
 }
