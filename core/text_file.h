@@ -1,7 +1,7 @@
 #pragma once
 // Reads an input file whole, or says why not in words a user can act on: the path is a
-// directory, does not exist, cannot be read (with the system's reason), or is larger than
-// any input rrtbench reads (so a hostile file cannot exhaust memory).
+// directory, a device or pipe, does not exist, cannot be read (with the system's reason), or
+// is larger than any input rrtbench reads (so a hostile file cannot exhaust memory).
 #include <cstddef>
 #include <string>
 #include <variant>

@@ -117,6 +117,20 @@ TEST_F(HostileInput, ADirectoryWhereAFileBelongsIsNamedAsADirectory) {
   }
 }
 
+TEST_F(HostileInput, ADeviceOrPipeWhereAFileBelongsIsRefusedWithoutReadingIt) {
+  // /dev/zero was read without end; a FIFO blocked the open.
+  const fs::path fifo = root_ / "fifo.json";
+  ASSERT_EQ(run_shell("mkfifo " + fifo.string()).status, 0);
+  for (const std::string& path : {std::string("/dev/zero"), fifo.string()})
+    for (const std::string& args : {"validate " + path, "reproduce --plan " + path + " --out " + (root_ / "out").string(),
+                                    "plan --scenario " + kTask1 + " --sampler custom --distribution " + path}) {
+      const auto r = run_shell("timeout 20 " + std::string(RRTBENCH_EXE) + " " + args);
+      EXPECT_TRUE(r.status == 1 || r.status == 2) << args << ": exit " << r.status;
+      EXPECT_NE(r.err.find(path + ": "), std::string::npos) << r.err;
+      EXPECT_NE(r.err.find("is not a regular file"), std::string::npos) << args << "\n" << r.err;
+    }
+}
+
 TEST_F(HostileInput, RejectionDrawingThatWouldHangIsRefusedBeforeTheRun) {
   // 1000 joint bins per coordinate (within the documented range): 10^9 cells, so about 10^6
   // proposals per draw; the run took minutes with no word.
