@@ -3,13 +3,17 @@
 # silent when everything is there; uses sudo only when not root.
 #   --with-ompl  also OMPL 1.5 for rrtbench-ompl (the side-by-side comparison), with the Boost
 #                libraries its CMake config links by path without depending on them.
+#   --with-fuzz  also clang 14 and its libFuzzer runtime (libclang_rt.fuzzer-x86_64.a, shipped by
+#                libclang-rt-14-dev) for `make fuzz` (tests/fuzz/).
 set -euo pipefail
 
 with_ompl=0
+with_fuzz=0
 for arg in "$@"; do
   case "$arg" in
     --with-ompl) with_ompl=1 ;;
-    *) echo "install-deps: unknown option $arg (known: --with-ompl)" >&2; exit 2 ;;
+    --with-fuzz) with_fuzz=1 ;;
+    *) echo "install-deps: unknown option $arg (known: --with-ompl, --with-fuzz)" >&2; exit 2 ;;
   esac
 done
 
@@ -20,6 +24,9 @@ packages+=(python3-matplotlib python3-numpy)
 packages+=(bsdextrautils)
 if [[ $with_ompl -eq 1 ]]; then
   packages+=(libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev)
+fi
+if [[ $with_fuzz -eq 1 ]]; then
+  packages+=(clang-14 libclang-rt-14-dev)
 fi
 
 missing=()
