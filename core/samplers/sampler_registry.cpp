@@ -49,7 +49,10 @@ DrawMethod draw_of(const SamplerInputs& in) {
 Json SamplerSpec::resolve_params(const Json& given) const {
   if (!given.is_object()) throw std::invalid_argument("sampler " + name + ": parameters must be an object");
   Json out = Json::object();
-  for (const auto& [key, value] : given.items()) {
+  for (const auto& item : given.items()) {
+    // (not a structured binding: clang 14, which builds the fuzz targets, cannot capture one)
+    const std::string& key = item.key();
+    const Json& value = item.value();
     const auto p = std::find_if(params.begin(), params.end(), [&](const SamplerParam& q) { return q.name == key; });
     if (p == params.end())
       throw std::invalid_argument("sampler " + name + " takes no parameter " + key);
