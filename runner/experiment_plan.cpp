@@ -14,24 +14,30 @@
 
 namespace rrtbench::cli {
 
-ExperimentPlan load_experiment_plan(const std::string& path) {
-  Diagnostics diags;
-  auto fail = [&]() {
-    std::string msg;
-    for (std::size_t i = 0; i < diags.size(); ++i) {
-      if (i) msg += '\n';
-      msg += diags[i].str();
-    }
-    throw std::runtime_error(msg);
-  };
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diags.push_back({path, "", "cannot open file"});
-    fail();
+namespace {
+
+[[noreturn]] void throw_diagnostics(const Diagnostics& diags) {
+  std::string msg;
+  for (std::size_t i = 0; i < diags.size(); ++i) {
+    if (i) msg += '\n';
+    msg += diags[i].str();
   }
+  throw std::runtime_error(msg);
+}
+
+}  // namespace
+
+ExperimentPlan load_experiment_plan(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw_diagnostics({{path, "", "cannot open file"}});
   std::ostringstream buf;
   buf << in.rdbuf();
-  const std::string text = buf.str();
+  return load_experiment_plan_text(buf.str(), path);
+}
+
+ExperimentPlan load_experiment_plan_text(const std::string& text, const std::string& path) {
+  Diagnostics diags;
+  auto fail = [&]() { throw_diagnostics(diags); };
   auto root = parse_json(text, path, diags);
   if (!root) fail();
   ExperimentPlan plan;

@@ -34,5 +34,8 @@ struct ExperimentPlan {
 /// unknown planners or samplers, a planner whose parameters a task's scenario lacks, scenarios
 /// that do not load, trials or queries <= 0, repeated tasks.
 ExperimentPlan load_experiment_plan(const std::string& path);
+/// The same for the plan's text; `path` names it in messages and is where its scenario paths are
+/// resolved from (the file need not exist).
+ExperimentPlan load_experiment_plan_text(const std::string& text, const std::string& path);
 
 }  // namespace rrtbench::cli
