@@ -12,11 +12,23 @@ option(RRTBENCH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(RRTBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RRTBENCH_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(RRTBENCH_OMPL "Build rrtbench-ompl (OMPL's control::RRT on our scenarios) when OMPL is installed" ON)
+option(RRTBENCH_BUILD_FUZZ "Build the libFuzzer targets in tests/fuzz/ (clang only; `make fuzz`)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(RRTBENCH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+# libFuzzer: every library instrumented for coverage (fuzzer-no-link) and checked by ASan and UBSan
+# (an undefined-behaviour report aborts, so it is a finding); the targets link libFuzzer's main.
+if(RRTBENCH_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "RRTBENCH_BUILD_FUZZ needs clang with libFuzzer "
+                        "(scripts/install-deps.sh --with-fuzz; configure with CXX=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)  # for rrtbench itself, built here too
 endif()
 
 # Dependencies: Debian packages only, found through their CMake configs.
@@ -26,6 +38,9 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(runner)
+if(RRTBENCH_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 # OMPL is an optional peer (scripts/install-deps.sh --with-ompl). Debian's omplConfig.cmake
 # lists Boost libraries by absolute path without checking them, so a missing Boost -dev package

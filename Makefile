@@ -150,4 +150,20 @@ asan: deps
 	@cd build-asan && ASAN_OPTIONS=fast_unwind_on_malloc=0 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp ctest --output-on-failure -j $(JOBS) -LE "long|regression"
 
 clean:
-	@rm -rf $(BUILD) build-asan
+	@rm -rf $(BUILD) build-asan $(FUZZ_BUILD)
+
+# libFuzzer targets (tests/fuzz/) built with clang 14 in build-fuzz/ (-fsanitize=fuzzer,address,
+# undefined) and run one after the other for FUZZ_S seconds each by scripts/fuzz.sh, which fails
+# on any finding and names the target and the file holding the input; the working corpora stay in
+# build-fuzz/corpus/TARGET. Needs clang 14 (scripts/install-deps.sh --with-fuzz installs it).
+FUZZ_S ?= 60
+FUZZ_BUILD ?= build-fuzz
+FUZZ_TARGETS ?= scenario_fuzz distribution_fuzz experiment_plan_fuzz csv_fuzz plan_fuzz
+.PHONY: fuzz fuzz-build
+fuzz-build:
+	@bash scripts/install-deps.sh --with-fuzz
+	@CC=clang-14 CXX=clang++-14 cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRRTBENCH_BUILD_FUZZ=ON \
+	  -DRRTBENCH_BUILD_TESTS=OFF -DRRTBENCH_BUILD_BENCH=OFF -DRRTBENCH_OMPL=OFF >/dev/null
+	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target $(FUZZ_TARGETS)
+fuzz: fuzz-build
+	@bash scripts/fuzz.sh $(FUZZ_BUILD) $(FUZZ_S) $(FUZZ_TARGETS)

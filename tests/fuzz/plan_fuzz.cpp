@@ -1,0 +1,63 @@
+// libFuzzer target: `describe` and `plan` on a scenario that loads, with a tiny budget. The input
+// is a scenario's text; when it loads, the iteration budget is cut to kMaxIterations and the
+// random queries to kMaxQueries (so one input stays quick), then what `describe` computes
+// (build_setup, the footprints, the random-query starts) and one plan per planner the scenario
+// can run (runner/plan_command.cpp: uniform sampler, seed 1), with its run metrics, record and
+// tree CSV. No scenario that validates may crash or hang the planner.
+#include <algorithm>
+
+#include "core/planning/planner_registry.h"
+#include "core/record.h"
+#include "core/run_metrics/run_metric.h"
+#include "core/samplers/sampler.h"
+#include "core/samplers/sampler_registry.h"
+#include "core/scenario.h"
+#include "runner/tree_csv.h"
+#include "tests/fuzz/fuzz_support.h"
+
+namespace {
+
+constexpr int kMaxIterations = 50;
+constexpr int kMaxQueries = 3;
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace rrtbench;
+  ScenarioLoad load = load_scenario_text(fuzz::input_text(data, size), "fuzz.json");
+  if (!load.scenario) return 0;
+  Scenario s = std::move(*load.scenario);
+  s.planner.max_iterations = std::min(s.planner.max_iterations, kMaxIterations);
+  s.random_queries.count = std::min(s.random_queries.count, kMaxQueries);
+  fuzz::expect_input_errors_only([&] {
+    const ScenarioSetup setup = build_setup(s);
+    // describe
+    for (const State& x : {s.start, s.goal}) (void)setup.world->footprint_corners(x[0], x[1], x[2]);
+    (void)state_to_json(s.space, s.start).dump();
+    fuzz::expect_input_errors_only([&] {
+      for (const State& x : random_query_starts(s, setup))
+        (void)setup.world->footprint_corners(x[0], x[1], x[2]);
+    });
+    // plan
+    const Problem problem = setup.problem(s);
+    SamplerInputs inputs;
+    inputs.space = &s.space;
+    inputs.goal = s.goal;
+    inputs.goal_bias = s.planner.goal_bias;
+    const std::unique_ptr<Sampler> sampler = sampler_spec("uniform").make(inputs);
+    for (const auto& [name, spec] : builtin_planners()) {
+      const auto section = s.planner.sections.find(name);
+      if (spec.needs_section && section == s.planner.sections.end()) continue;
+      const std::unique_ptr<Planner> planner =
+          spec.build(problem, section == s.planner.sections.end() ? nullptr : &section->second);
+      Rng rng(1);
+      RunRecord record;
+      record.planner = name;
+      record.outcome = planner->plan(problem.start, *sampler, rng);
+      record.metrics = compute_run_metrics(problem, planner->tree(), record.outcome);
+      (void)record_to_json(record, s.space).dump();
+      (void)cli::tree_csv(planner->tree(), s.space, record.outcome.path);
+    }
+  });
+  return 0;
+}
