@@ -523,13 +523,20 @@ ScenarioLoad load_scenario_text(const std::string& text, const std::string& file
 }
 
 ScenarioLoad load_scenario_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::error_code ec;
-  if (!in || std::filesystem::is_directory(path, ec)) {
+  auto failed = [&](const std::string& message) {
     ScenarioLoad out;
-    out.diagnostics.push_back({path, "", "cannot open file"});
+    out.diagnostics.push_back({path, "", message});
     return out;
-  }
+  };
+  // Checked before opening: a device or pipe (a plan naming /dev/zero or a FIFO) would be read
+  // without end, or block the open, before any check could run.
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
+      !std::filesystem::is_directory(status))
+    return failed("not a regular file (a device or pipe cannot be a scenario)");
+  std::ifstream in(path, std::ios::binary);
+  if (!in || std::filesystem::is_directory(status)) return failed("cannot open file");
   std::ostringstream buf;
   buf << in.rdbuf();
   return load_scenario_text(buf.str(), path);
