@@ -49,9 +49,13 @@ class ProcessTempDir {
   ProcessTempDir(const ProcessTempDir&) = delete;
   ProcessTempDir& operator=(const ProcessTempDir&) = delete;
 
-  /// Writes `text` to NAME in the directory and returns its path.
+  /// Writes `text` to NAME in the directory and returns its path. The old file is removed first,
+  /// not truncated: on ext4 truncating a file that is then rewritten forces it to disk
+  /// (auto_da_alloc), which made every input cost a disk write.
   std::string write(const std::string& name, const std::string& text) const {
     const std::string p = (path_ / name).string();
+    std::error_code ec;
+    std::filesystem::remove(p, ec);
     std::ofstream out(p, std::ios::binary | std::ios::trunc);
     out << text;
     out.close();
