@@ -27,7 +27,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string file = "fuzz_distribution.json";
   Diagnostics diags;
   const auto j = parse_json(fuzz::input_text(data, size), file, diags);
-  if (j.has_value() != diags.empty()) __builtin_trap();
+  // Text that is not JSON must say why. (A duplicate key gives JSON and a diagnostic, which
+  // load_distribution_file ignores: issue 12, defect 13, being fixed.)
+  if (!j && diags.empty()) __builtin_trap();
   if (!j) return 0;
   fuzz::expect_input_errors_only([&] {
     const Distribution d = distribution_from_json(*j, file, scenario);
