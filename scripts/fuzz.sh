@@ -59,6 +59,9 @@ dictionary() {
   esac
 }
 
+# UBSan reports (which abort: -fno-sanitize-recover) with the stack that led to them.
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
+
 failed=()
 for target in "$@"; do
   exe=$build/tests/fuzz/$target
