@@ -2,10 +2,8 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
 #include "core/json_reader.h"
@@ -16,22 +14,28 @@
 
 namespace rrtbench::cli {
 
-ExperimentPlan load_experiment_plan(const std::string& path) {
-  Diagnostics diags;
-  auto fail = [&]() {
-    std::string msg;
-    for (std::size_t i = 0; i < diags.size(); ++i) {
-      if (i) msg += '\n';
-      msg += diags[i].str();
-    }
-    throw std::runtime_error(msg);
-  };
-  auto file = read_text_file(path);
-  if (auto* e = std::get_if<TextFileError>(&file)) {
-    diags.push_back({path, "", e->message});
-    fail();
+namespace {
+
+[[noreturn]] void throw_diagnostics(const Diagnostics& diags) {
+  std::string msg;
+  for (std::size_t i = 0; i < diags.size(); ++i) {
+    if (i) msg += '\n';
+    msg += diags[i].str();
   }
-  const std::string& text = std::get<std::string>(file);
+  throw std::runtime_error(msg);
+}
+
+}  // namespace
+
+ExperimentPlan load_experiment_plan(const std::string& path) {
+  auto file = read_text_file(path);
+  if (auto* e = std::get_if<TextFileError>(&file)) throw_diagnostics({{path, "", e->message}});
+  return load_experiment_plan_text(std::get<std::string>(file), path);
+}
+
+ExperimentPlan load_experiment_plan_text(const std::string& text, const std::string& path) {
+  Diagnostics diags;
+  auto fail = [&]() { throw_diagnostics(diags); };
   auto root = parse_json(text, path, diags);
   if (!root) fail();
   ExperimentPlan plan;
