@@ -26,6 +26,8 @@ Args::Args(const std::vector<std::string>& argv, const std::vector<std::string>&
       if (i + 1 >= argv.size()) throw UsageError("option --" + name + " needs a value");
       value = argv[++i];
     }
+    // No option takes "" (a path above all: --out "" once wrote into / and the working directory).
+    if (value.empty()) throw UsageError("option --" + name + " needs a non-empty value");
     if (!values_.emplace(name, value).second) throw UsageError("option --" + name + " given twice");
   }
 }

@@ -1,5 +1,6 @@
 #pragma once
-// Command-line flags: "--name value" pairs, each allowed once, unknown flags rejected.
+// Command-line flags: "--name value" pairs, each allowed once, unknown flags and empty values
+// rejected.
 #include <map>
 #include <optional>
 #include <stdexcept>
