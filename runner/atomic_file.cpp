@@ -3,6 +3,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fcntl.h>
+#include <filesystem>
 #include <stdexcept>
 #include <unistd.h>
 
@@ -24,6 +26,15 @@ void write_file_atomically(const std::string& path, const std::string& contents)
     std::remove(tmp.c_str());
     throw std::runtime_error(path + ": cannot rename into place: " + std::strerror(err));
   }
+  // The rename is durable only once the directory is on disk too (as SQLite and git do); until
+  // then a power loss may bring back the old file, never a partial one.
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  const std::string dir = parent.empty() ? std::string(".") : parent.string();
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  const bool synced = fd >= 0 && ::fsync(fd) == 0;
+  const int err = errno;
+  if (fd >= 0) ::close(fd);
+  if (!synced) throw std::runtime_error(dir + ": cannot sync the directory after writing " + path + ": " + std::strerror(err));
 }
 
 }  // namespace rrtbench::cli

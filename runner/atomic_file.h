@@ -1,6 +1,7 @@
 #pragma once
-// Output files are written whole or not at all: into a temporary beside the target, then
-// renamed over it.
+// Output files are written whole or not at all: into a temporary beside the target, synced to
+// disk, then renamed over it, and the directory synced, so neither a kill nor a power loss
+// leaves a partial file.
 #include <string>
 
 namespace rrtbench::cli {

@@ -1,7 +1,6 @@
 #pragma once
 // DIR/runs.journal.csv: every finished run of an unfinished reproduce, one runs.csv line each
 // (no header), appended as runs complete so an interrupted run resumes where it stopped.
-#include <cstdio>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -10,9 +9,10 @@
 
 namespace rrtbench::cli {
 
-/// The journal's complete lines; a cut-off last line (a kill mid-write) is dropped from the file
-/// so appending starts on a line of its own. Throws std::runtime_error naming the file for a
-/// line that does not parse. A missing file has no runs.
+/// The journal's complete lines (LF or CRLF). A cut-off last line (a kill or a full disk
+/// mid-write) is dropped from the file so appending starts on a line of its own. Throws
+/// std::runtime_error naming the file and line, with how to recover, for a line that does not
+/// parse, and for a path that cannot be read (a directory, say). A missing file has no runs.
 std::vector<RunRow> read_journal(const std::string& path);
 
 class Journal {
@@ -22,11 +22,15 @@ class Journal {
   ~Journal();
   Journal(const Journal&) = delete;
   Journal& operator=(const Journal&) = delete;
-  /// Appends one row and flushes it; safe to call from several threads.
+  /// Appends one row in a single write; safe to call from several threads. Throws
+  /// std::runtime_error (the disk is full, say) saying that rerunning resumes; after a failure
+  /// every later call throws too, so a torn row stays the journal's last line.
   void append(const RunRow& row);
 
  private:
-  std::FILE* file_ = nullptr;
+  std::string path_;
+  int fd_ = -1;
+  bool failed_ = false;
   std::mutex mutex_;
 };
 

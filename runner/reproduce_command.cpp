@@ -8,7 +8,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 
@@ -25,6 +24,7 @@
 #include "runner/parallel.h"
 #include "runner/progress.h"
 #include "runner/tables.h"
+#include "runner/text_file.h"
 
 namespace rrtbench::cli {
 namespace {
@@ -163,11 +163,7 @@ int reproduce_command(const std::vector<std::string>& argv) {
   const fs::path config_file = o.out / "run_config.json";
   const fs::path journal_file = o.out / "runs.journal.csv";
   const fs::path runs_file = o.out / "runs.csv";
-  std::string previous;
-  {
-    std::ifstream in(config_file);
-    previous.assign(std::istreambuf_iterator<char>(in), {});
-  }
+  const std::string previous = fs::exists(config_file) ? read_text_file(config_file.string()) : "";
   const bool same_config = previous == config.dump(2) + "\n";
   if (!same_config) {
     if (fs::exists(journal_file))
@@ -191,13 +187,18 @@ int reproduce_command(const std::vector<std::string>& argv) {
   {
     std::set<RunKey> wanted;
     for (const PlannedRun& r : mine) wanted.insert(r.key);
-    auto keep = [&](RunRow row, const fs::path& from) {
-      if (!wanted.count(row.key)) throw UsageError(from.string() + ": run " + row.key.text() + " is not in this plan");
-      done[row.key] = std::move(row);
+    // Row i of runs.csv is on line i + 2 (after the header), of the journal on line i + 1.
+    auto keep = [&](std::vector<RunRow> rows, const fs::path& from, int first_line) {
+      for (std::size_t i = 0; i < rows.size(); ++i) {
+        if (!wanted.count(rows[i].key))
+          throw UsageError(from.string() + ": line " + std::to_string(first_line + static_cast<int>(i)) + ": run " +
+                           rows[i].key.text() + " is not in this plan; remove " + from.string() +
+                           " to redo its runs, or use another --out");
+        done[rows[i].key] = std::move(rows[i]);
+      }
     };
-    if (same_config && fs::exists(runs_file))
-      for (RunRow& row : read_runs_csv(runs_file.string())) keep(std::move(row), runs_file);
-    for (RunRow& row : read_journal(journal_file.string())) keep(std::move(row), journal_file);
+    if (same_config && fs::exists(runs_file)) keep(read_runs_csv(runs_file.string()), runs_file, 2);
+    keep(read_journal(journal_file.string()), journal_file, 1);
   }
   std::vector<PlannedRun> pending;
   for (const PlannedRun& r : mine)

@@ -1,10 +1,11 @@
 #include "runner/runs_csv.h"
 
 #include <charconv>
-#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "runner/csv.h"
+#include "runner/text_file.h"
 
 namespace rrtbench::cli {
 namespace {
@@ -105,15 +106,17 @@ RunRow parse_csv_line(const std::string& line, const std::string& where) {
 }
 
 std::vector<RunRow> read_runs_csv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open file");
+  std::istringstream in(read_text_file(path));
   std::string line;
-  if (!std::getline(in, line) || line + "\n" != runs_csv_header())
+  if (std::getline(in, line) && !line.empty() && line.back() == '\r') line.pop_back();  // CRLF, as read_csv accepts
+  if (!in || line + "\n" != runs_csv_header())
     throw std::runtime_error(path + ": line 1: not this version's runs.csv header (expected " +
                              runs_csv_header().substr(0, runs_csv_header().size() - 1) + ")");
   std::vector<RunRow> rows;
-  for (int n = 2; std::getline(in, line); ++n)
+  for (int n = 2; std::getline(in, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     rows.push_back(parse_csv_line(line, path + ": line " + std::to_string(n)));
+  }
   return rows;
 }
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -22,7 +23,23 @@ using Result = rrtbench::testing::ShellRun;
 
 Result sh(const std::string& cmd) { return rrtbench::testing::run_shell(cmd); }
 
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
 void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+// runs.csv with its last column (time_s) cut from every line.
+std::string runs_without_time(const fs::path& dir) {
+  std::ifstream in(dir / "runs.csv");
+  std::string out;
+  for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
+// The text up to and including its last line break: the complete lines.
+std::string complete_lines(const std::string& text) { return text.substr(0, text.rfind('\n') + 1); }
 
 class ResultsDirectory : public ::testing::Test {
  protected:
@@ -42,8 +59,103 @@ class ResultsDirectory : public ::testing::Test {
     return kExe + " reproduce --plan " + (root_ / "plan.json").string() + " --paper " + kSource +
            "/results/paper --jobs 1 --out " + (root_ / dir).string() + " " + extra;
   }
+  // The same command with writes beyond one 512-byte block (1024 in some shells) failing with
+  // EFBIG, as on a nearly full disk: run_config.json fits, the journal's rows do not.
+  std::string limited(const std::string& cmd) const { return "trap '' XFSZ; ulimit -f 1; " + cmd; }
   fs::path root_;
 };
+
+TEST_F(ResultsDirectory, AJournalWithACutOffLastLineKeepsEveryCompleteLine) {
+  ASSERT_EQ(sh(run("whole")).status, 0);
+  ASSERT_EQ(sh(run("torn", "--max-runs 5")).status, 3);
+  const fs::path journal = root_ / "torn" / "runs.journal.csv";
+  const std::string lines = read(journal);
+  ASSERT_EQ(std::count(lines.begin(), lines.end(), '\n'), 5);
+  write(journal, lines + lines.substr(0, 100));  // a kill mid-write
+  const Result r = sh(run("torn"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("3 runs in"), std::string::npos) << r.err;  // the 5 complete lines kept
+  EXPECT_EQ(runs_without_time(root_ / "torn"), runs_without_time(root_ / "whole"));
+}
+
+// The repair of a cut-off journal must never leave it shorter than its complete lines, even when
+// it fails midway (here: a file size limit; in life: a kill or a full disk). A rewrite in place
+// truncates first and loses every finished run.
+TEST_F(ResultsDirectory, AJournalRepairThatFailsMidwayLeavesTheJournalAsItWas) {
+  ASSERT_EQ(sh(run("whole")).status, 0);
+  ASSERT_EQ(sh(run("torn", "--max-runs 6")).status, 3);
+  const fs::path journal = root_ / "torn" / "runs.journal.csv";
+  const std::string torn = read(journal) + "task1,base,rrt,unif";
+  ASSERT_GT(torn.size(), 1024u);
+  write(journal, torn);
+  const Result r = sh(limited(run("torn")));
+  EXPECT_NE(r.status, 0);
+  const std::string after = read(journal);
+  EXPECT_GE(after.size(), complete_lines(torn).size()) << r.err;
+  EXPECT_EQ(after.substr(0, complete_lines(torn).size()), complete_lines(torn));
+  const Result resumed = sh(run("torn"));
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(runs_without_time(root_ / "torn"), runs_without_time(root_ / "whole"));
+}
+
+TEST_F(ResultsDirectory, AFailedJournalWriteStopsSayingSoAndARerunResumesExactly) {
+  ASSERT_EQ(sh(run("whole")).status, 0);
+  const Result full = sh(limited(run("full")));
+  EXPECT_EQ(full.status, 2);
+  EXPECT_NE(full.err.find("runs.journal.csv: cannot record a finished run: File too large"), std::string::npos)
+      << full.err;
+  EXPECT_NE(full.err.find("run the same command again to resume"), std::string::npos) << full.err;
+  EXPECT_FALSE(fs::exists(root_ / "full" / "runs.csv"));
+  const Result resumed = sh(run("full"));
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(runs_without_time(root_ / "full"), runs_without_time(root_ / "whole"));
+}
+
+TEST_F(ResultsDirectory, AJournalWithCrlfLinesResumes) {
+  ASSERT_EQ(sh(run("whole")).status, 0);
+  ASSERT_EQ(sh(run("crlf", "--max-runs 3")).status, 3);
+  const fs::path journal = root_ / "crlf" / "runs.journal.csv";
+  std::string crlf;
+  for (char c : read(journal)) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  write(journal, crlf);
+  const Result r = sh(run("crlf"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("5 runs in"), std::string::npos) << r.err;
+  EXPECT_EQ(runs_without_time(root_ / "crlf"), runs_without_time(root_ / "whole"));
+}
+
+TEST_F(ResultsDirectory, ADamagedJournalNamesItsLineAndHowToRecover) {
+  ASSERT_EQ(sh(run("bad", "--max-runs 3")).status, 3);
+  const fs::path journal = root_ / "bad" / "runs.journal.csv";
+  std::string text = read(journal);
+  const std::size_t second = text.find('\n') + 1;
+  text.replace(second, text.find(',', second) - second, "task9");  // a run of no plan
+  write(journal, text);
+  const Result r = sh(run("bad"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(journal.string() + ": line 2: run task9 "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("remove " + journal.string()), std::string::npos) << r.err;
+  write(journal, "task1,base,rrt,uniform,0\n");  // a line cut short, then completed by hand
+  const Result cut = sh(run("bad"));
+  EXPECT_EQ(cut.status, 2);
+  EXPECT_NE(cut.err.find(journal.string() + ": line 1: expected "), std::string::npos) << cut.err;
+  EXPECT_NE(cut.err.find("remove " + journal.string()), std::string::npos) << cut.err;
+}
+
+TEST_F(ResultsDirectory, AJournalOrRunConfigThatIsADirectoryIsSaidToBeOne) {
+  ASSERT_EQ(sh(run("d", "--max-runs 1")).status, 3);
+  fs::remove(root_ / "d" / "runs.journal.csv");
+  fs::create_directory(root_ / "d" / "runs.journal.csv");
+  const Result j = sh(run("d"));
+  EXPECT_EQ(j.status, 2);
+  EXPECT_NE(j.err.find("runs.journal.csv: is a directory"), std::string::npos) << j.err;
+  EXPECT_EQ(j.err.find("underflow"), std::string::npos) << j.err;
+  fs::create_directories(root_ / "c" / "run_config.json");
+  const Result c = sh(run("c"));
+  EXPECT_EQ(c.status, 2);
+  EXPECT_NE(c.err.find("run_config.json: is a directory"), std::string::npos) << c.err;
+  EXPECT_EQ(c.err.find("underflow"), std::string::npos) << c.err;
+}
 
 TEST_F(ResultsDirectory, AnEmptyPathIsAUsageErrorNamingTheOptionAndWritesNothing) {
   const fs::path cwd = root_ / "cwd";
