@@ -5,6 +5,7 @@ add_library(rrtbench_cli STATIC
   claims.cpp
   collection_table.cpp
   csv.cpp
+  dir_lock.cpp
   collect_command.cpp
   collection.cpp
   command_table.cpp

@@ -1,6 +1,7 @@
 // rrtbench collect: Algorithm 1. Runs the scenario's construction queries x tests with U-PDF
 // (in parallel; results keyed by (query, test), so the file does not depend on --jobs), keeps
 // X_path of every successful run, and writes S with its histograms as a distribution file.
+#include <filesystem>
 #include <iostream>
 
 #include "core/distribution_file.h"
@@ -10,6 +11,7 @@
 #include "runner/atomic_file.h"
 #include "runner/commands.h"
 #include "runner/collection.h"
+#include "runner/dir_lock.h"
 #include "runner/parallel.h"
 #include "runner/scenario_arg.h"
 
@@ -25,6 +27,8 @@ int collect_command(const std::vector<std::string>& argv) {
   const int jobs = static_cast<int>(
       parse_integer(args.get("jobs").value_or(std::to_string(default_jobs())), "--jobs", 1, 1024));
 
+  // The directory the file goes to, locked before the collection's minutes of work, not after.
+  const DirLock lock(std::filesystem::path(out).parent_path().string());
   const CollectionOutcome c = run_collection(scenario, base, jobs);
   write_file_atomically(out, distribution_to_json(c.distribution, c.info).dump() + "\n");
   const Interval rate = wilson_interval(c.successes, c.runs);

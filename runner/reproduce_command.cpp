@@ -18,6 +18,7 @@
 #include "runner/atomic_file.h"
 #include "runner/collection.h"
 #include "runner/commands.h"
+#include "runner/dir_lock.h"
 #include "runner/experiment.h"
 #include "runner/journal.h"
 #include "runner/manifest.h"
@@ -158,6 +159,7 @@ int reproduce_command(const std::vector<std::string>& argv) {
   const Options o = parse_options(argv);
   const ExperimentPlan& plan = o.plan;
   fs::create_directories(o.out / "distributions");
+  const DirLock lock(o.out.string());  // held to the end: one writer of the directory at a time
 
   const OrderedJson config = run_config_json(plan, o.shard, o.shards);
   const fs::path config_file = o.out / "run_config.json";

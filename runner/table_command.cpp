@@ -18,6 +18,7 @@
 #include "runner/args.h"
 #include "runner/atomic_file.h"
 #include "runner/commands.h"
+#include "runner/dir_lock.h"
 #include "runner/manifest.h"
 #include "runner/runs_csv.h"
 #include "runner/tables.h"
@@ -118,6 +119,7 @@ int table_command(const std::vector<std::string>& argv) {
 
   // Output. A distribution already in OUT/distributions that no input holds would be stale.
   fs::create_directories(out);
+  const DirLock lock(out);  // held to the end: one writer of the directory at a time
   const fs::path out_dist = fs::path(out) / "distributions";
   if (fs::is_directory(out_dist)) {
     std::set<std::string> names;

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <string>
 
+#include "runner/dir_lock.h"
 #include "shell_run.h"
 
 namespace {
@@ -155,6 +156,40 @@ TEST_F(ResultsDirectory, AJournalOrRunConfigThatIsADirectoryIsSaidToBeOne) {
   EXPECT_EQ(c.status, 2);
   EXPECT_NE(c.err.find("run_config.json: is a directory"), std::string::npos) << c.err;
   EXPECT_EQ(c.err.find("underflow"), std::string::npos) << c.err;
+}
+
+TEST_F(ResultsDirectory, ASecondProcessOnTheDirectoryFailsNamingTheHolder) {
+  const fs::path dir = root_ / "locked";
+  fs::create_directories(dir);
+  const std::string pid = "pid " + std::to_string(::getpid());
+  {
+    const rrtbench::cli::DirLock held(dir.string());
+    const Result r = sh(run("locked"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find(dir.string() + " is in use by another rrtbench (" + pid), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "run_config.json"));
+    const Result c = sh(kExe + " collect --scenario " + (root_ / "scenario.json").string() + " --out " +
+                        (dir / "d.json").string());
+    EXPECT_EQ(c.status, 2);
+    EXPECT_NE(c.err.find(pid), std::string::npos) << c.err;
+    EXPECT_FALSE(fs::exists(dir / "d.json"));
+  }
+  // Released when its holder ends, even by kill -9.
+  const Result after = sh(run("locked"));
+  EXPECT_EQ(after.status, 0) << after.err;
+  sh("timeout -s KILL 0.05 " + run("killed"));
+  EXPECT_EQ(sh(run("killed")).status, 0);
+}
+
+TEST_F(ResultsDirectory, TableOutIsLockedToo) {
+  ASSERT_EQ(sh(run("whole")).status, 0);
+  const fs::path out = root_ / "merged";
+  fs::create_directories(out);
+  const rrtbench::cli::DirLock held(out.string());
+  const Result t = sh(kExe + " table " + (root_ / "whole").string() + " --out " + out.string());
+  EXPECT_EQ(t.status, 2);
+  EXPECT_NE(t.err.find("pid " + std::to_string(::getpid())), std::string::npos) << t.err;
+  EXPECT_FALSE(fs::exists(out / "runs.csv"));
 }
 
 TEST_F(ResultsDirectory, AnEmptyPathIsAUsageErrorNamingTheOptionAndWritesNothing) {

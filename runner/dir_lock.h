@@ -1,0 +1,24 @@
+#pragma once
+// One rrtbench at a time writes a results directory: an exclusive flock(2) on DIR/.rrtbench.lock,
+// held for the object's lifetime, the holder's pid written in the file for the message another
+// process gets. The kernel drops the lock when the process ends, even by kill -9, so a stale
+// lock file never blocks a later run; the file itself is left in place (removing it would let two
+// processes lock two different files of the same name).
+#include <string>
+
+namespace rrtbench::cli {
+
+class DirLock {
+ public:
+  /// Takes the lock without waiting. Throws std::runtime_error naming the directory and the
+  /// holder's pid when another process holds it, or when the lock file cannot be created.
+  explicit DirLock(const std::string& dir);
+  ~DirLock();
+  DirLock(const DirLock&) = delete;
+  DirLock& operator=(const DirLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+}  // namespace rrtbench::cli
