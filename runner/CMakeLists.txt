@@ -20,6 +20,7 @@ add_library(rrtbench_cli STATIC
   plan_request.cpp
   provenance.cpp
   reproduce_command.cpp
+  run_outputs.cpp
   runs_csv.cpp
   sampler_choice.cpp
   table_command.cpp

@@ -59,4 +59,39 @@ OrderedJson run_config_json(const ExperimentPlan& plan, int shard, int shards) {
   return config;
 }
 
+namespace {
+
+std::string value_at(const Json& j, const std::string& pointer) {
+  const Json::json_pointer p(pointer);
+  return j.contains(p) ? j.at(p).dump() : "absent";
+}
+
+std::vector<std::string> differing_fields(const Json& a, const Json& b) {
+  std::vector<std::string> fields;
+  for (const Json& op : Json::diff(a, b)) fields.push_back(op.at("path").get<std::string>());
+  return fields;
+}
+
+}  // namespace
+
+std::string run_config_difference(const Json& a, const Json& b) {
+  const std::vector<std::string> fields = differing_fields(a, b);
+  std::string text;
+  for (std::size_t i = 0; i < fields.size() && i < 3; ++i)
+    text += (i ? ", " : "") + (fields[i].empty() ? "the whole configuration" : fields[i].substr(1)) + " (" + value_at(a, fields[i]) + " vs " + value_at(b, fields[i]) + ")";
+  if (fields.size() > 3) text += " and " + std::to_string(fields.size() - 3) + " more";
+  return text;
+}
+
+std::vector<std::string> edited_scenarios(const Json& was, const Json& now) {
+  const std::string suffix = "/scenario_hash";
+  std::vector<std::string> files;
+  for (const std::string& f : differing_fields(was, now)) {
+    if (f.size() <= suffix.size() || f.compare(f.size() - suffix.size(), suffix.size(), suffix) != 0) return {};
+    const Json::json_pointer file(f.substr(0, f.size() - suffix.size()) + "/scenario");
+    files.push_back(now.contains(file) && now.at(file).is_string() ? now.at(file).get<std::string>() : f);
+  }
+  return files;
+}
+
 }  // namespace rrtbench::cli

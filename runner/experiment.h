@@ -3,6 +3,7 @@
 // trial) in a fixed order, each with its seed; a shard is every N-th of them. The order and
 // the seeds depend on the plan only, never on threads, shards or interruptions.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "runner/experiment_plan.h"
@@ -33,5 +34,13 @@ std::vector<PlannedRun> shard_of(const std::vector<PlannedRun>& runs, int shard,
 
 /// What a directory is a run of: a rerun resumes only the same configuration.
 OrderedJson run_config_json(const ExperimentPlan& plan, int shard, int shards);
+
+/// Where two run configurations differ, for messages: "base_seed (1 vs 2), tasks/0/queries
+/// (2 vs 3)", at most three fields; empty when they are equal.
+std::string run_config_difference(const Json& a, const Json& b);
+
+/// The scenario files whose contents differ between two configurations that differ in nothing
+/// else (the scenario was edited); empty otherwise.
+std::vector<std::string> edited_scenarios(const Json& was, const Json& now);
 
 }  // namespace rrtbench::cli

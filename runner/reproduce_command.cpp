@@ -24,6 +24,7 @@
 #include "runner/manifest.h"
 #include "runner/parallel.h"
 #include "runner/progress.h"
+#include "runner/run_outputs.h"
 #include "runner/tables.h"
 #include "runner/text_file.h"
 
@@ -152,6 +153,27 @@ std::vector<std::vector<SamplerInputs>> sampler_inputs(const ExperimentPlan& pla
   return inputs;
 }
 
+// Why `out` cannot resume: its journal is of the configuration in `previous` (run_config.json's
+// text), not of `now`; and what can be done about it.
+std::string unfinished_run_message(const fs::path& out, const std::string& previous, const OrderedJson& now) {
+  const std::string journal = (out / "runs.journal.csv").string();
+  const std::string ways = "remove " + journal + " to start over (its finished runs are redone), or use another --out";
+  const Json was = Json::parse(previous, nullptr, /*allow_exceptions=*/false);
+  const Json is = Json::parse(now.dump());
+  if (was.is_discarded())
+    return out.string() + " holds an unfinished run whose run_config.json is missing or not JSON; " + ways;
+  const std::vector<std::string> edited = edited_scenarios(was, is);
+  if (!edited.empty()) {
+    std::string files;
+    for (const std::string& f : edited) files += (files.empty() ? "" : ", ") + f;
+    return out.string() + " holds an unfinished run of this plan begun before " + files +
+           " changed (its scenario_hash in run_config.json differs), so rerunning cannot finish it: restore " +
+           files + " as it was to finish it, or " + ways;
+  }
+  return out.string() + " holds an unfinished run of another configuration (run_config.json differs in " +
+         run_config_difference(was, is) + ", as recorded vs now); rerun that command to finish it, or " + ways;
+}
+
 }  // namespace
 
 int reproduce_command(const std::vector<std::string>& argv) {
@@ -168,14 +190,12 @@ int reproduce_command(const std::vector<std::string>& argv) {
   const std::string previous = fs::exists(config_file) ? read_text_file(config_file.string()) : "";
   const bool same_config = previous == config.dump(2) + "\n";
   if (!same_config) {
-    if (fs::exists(journal_file))
-      throw UsageError(o.out.string() + " holds an unfinished run of another configuration (" + config_file.string() +
-                       "); rerun that command to finish it, or use another --out");
-    if (fs::exists(runs_file))
-      std::fprintf(stderr, "replacing the results of another configuration in %s\n", o.out.c_str());
-    // Distributions of another configuration may be for other scenario contents.
-    for (const auto& e : fs::directory_iterator(o.out / "distributions"))
-      if (e.path().extension() == ".json") fs::remove(e.path());
+    if (fs::exists(journal_file)) throw UsageError(unfinished_run_message(o.out, previous, config));
+    // Another configuration's outputs go before its run_config.json is replaced, runs.csv first
+    // (runner/run_outputs.h): a kill at any moment leaves them complete beside their own
+    // configuration, or incomplete and unused, never beside the new one.
+    if (remove_run_outputs(o.out.string()))
+      std::fprintf(stderr, "removed the results of another configuration from %s\n", o.out.c_str());
   }
   write_file_atomically(config_file.string(), config.dump(2) + "\n");
 

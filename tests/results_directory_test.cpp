@@ -192,6 +192,40 @@ TEST_F(ResultsDirectory, TableOutIsLockedToo) {
   EXPECT_FALSE(fs::exists(out / "runs.csv"));
 }
 
+TEST_F(ResultsDirectory, ANewConfigurationLeavesNoOldOutputsBesideIt) {
+  ASSERT_EQ(sh(run("d")).status, 0);
+  fs::create_directories(root_ / "d" / "figures");
+  write(root_ / "d" / "figures" / "metrics_task1.png", "png");
+  write(root_ / "d" / "REPORT.md", "# old\n");
+  // Another seed, stopped as soon as its run_config.json is written (as a kill would).
+  const Result b = sh(run("d", "--seed 2 --max-runs 0"));
+  ASSERT_EQ(b.status, 3) << b.err;
+  EXPECT_NE(read(root_ / "d" / "run_config.json").find("\"base_seed\": 2"), std::string::npos);
+  for (const char* f : {"runs.csv", "table.csv", "comparison.csv", "claims.csv", "collection.csv", "manifest.json",
+                        "metrics.json", "REPORT.md", "figures"})
+    EXPECT_FALSE(fs::exists(root_ / "d" / f)) << f << " of seed 1 beside seed 2's run_config.json";
+  const Result t = sh(kExe + " table " + (root_ / "d").string() + " --out " + (root_ / "t").string());
+  EXPECT_EQ(t.status, 2);
+  EXPECT_FALSE(fs::exists(root_ / "t" / "runs.csv"));
+}
+
+TEST_F(ResultsDirectory, AScenarioEditedBetweenAKillAndTheResumeIsNamedWithAFixThatWorks) {
+  ASSERT_EQ(sh(run("d", "--max-runs 2")).status, 3);
+  const fs::path scenario = root_ / "scenario.json";
+  std::string text = read(scenario);
+  text.replace(text.find("\"max_iterations\": 10000"), 23, "\"max_iterations\": 9000");
+  write(scenario, text);
+  const Result r = sh(run("d"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("begun before " + scenario.string() + " changed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("restore " + scenario.string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("remove " + (root_ / "d" / "runs.journal.csv").string()), std::string::npos) << r.err;
+  // Another seed is another configuration: the field is named.
+  const Result s = sh(run("d", "--seed 3"));
+  EXPECT_EQ(s.status, 2);
+  EXPECT_NE(s.err.find("base_seed (1 vs 3)"), std::string::npos) << s.err;
+}
+
 TEST_F(ResultsDirectory, AnEmptyPathIsAUsageErrorNamingTheOptionAndWritesNothing) {
   const fs::path cwd = root_ / "cwd";
   fs::create_directories(cwd);

@@ -1,0 +1,15 @@
+#pragma once
+// The outputs of a results directory: what `reproduce` and `table` write there (runs.csv, the
+// tables of runner/tables.h, manifest.json, metrics.json, distributions/*.json) and what
+// `make figures` adds (figures/, REPORT.md). Not outputs: run_config.json, the journal and the
+// lock file, which say what the directory is a run of and who writes it.
+#include <string>
+
+namespace rrtbench::cli {
+
+/// Removes DIR's outputs, runs.csv first: from that moment no command takes the directory as a
+/// finished result, so a kill partway leaves an incomplete set that `table` refuses and a rerun
+/// does not reuse, never a mix. Returns whether there was anything to remove.
+bool remove_run_outputs(const std::string& dir);
+
+}  // namespace rrtbench::cli
