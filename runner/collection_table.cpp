@@ -22,6 +22,24 @@ std::string fixed4(double v) {
   return buf;
 }
 
+// The member of a distribution file at `pointer` ("/collection/tests"), of the type `is` checks,
+// or what is missing in words (nlohmann's at() says "[json.exception.out_of_range.403]").
+const nlohmann::json& member(const nlohmann::json& d, const std::string& pointer,
+                             bool (nlohmann::json::*is)() const noexcept, const char* expected) {
+  const nlohmann::json::json_pointer p(pointer);
+  if (!d.contains(p)) throw std::runtime_error(pointer + ": missing (every distribution rrtbench collect writes has it)");
+  if (!(d.at(p).*is)()) throw std::runtime_error(pointer + ": expected " + expected);
+  return d.at(p);
+}
+
+long long integer_at(const nlohmann::json& d, const std::string& pointer) {
+  return member(d, pointer, &nlohmann::json::is_number_integer, "an integer").get<long long>();
+}
+
+double number_at(const nlohmann::json& d, const std::string& pointer) {
+  return member(d, pointer, &nlohmann::json::is_number, "a number").get<double>();
+}
+
 }  // namespace
 
 std::string collection_csv(const std::string& table1_path, const std::vector<std::string>& files) {
@@ -49,10 +67,12 @@ std::string collection_csv(const std::string& table1_path, const std::vector<std
     std::string name;
     const nlohmann::json d = parse_json_or_throw(text.str(), path);
     try {
-      name = d.at("scenario").get<std::string>();
-      const nlohmann::json& c = d.at("collection");
-      const auto wilson = c.at("success_wilson95").get<std::vector<double>>();
-      if (wilson.size() != 2) throw std::runtime_error("collection.success_wilson95 is not [low, high]");
+      if (!d.is_object()) throw std::runtime_error("not a JSON object");
+      name = member(d, "/scenario", &nlohmann::json::is_string, "a string").get<std::string>();
+      if (member(d, "/collection/success_wilson95", &nlohmann::json::is_array, "[low, high]").size() != 2)
+        throw std::runtime_error("/collection/success_wilson95: expected [low, high]");
+      const std::vector<double> wilson = {number_at(d, "/collection/success_wilson95/0"),
+                                          number_at(d, "/collection/success_wilson95/1")};
       // "taskN" is paper task N; another scenario gets a row without the paper's figures.
       const int number = paper_task_number(name);
       const bool digits = number > 0;
@@ -65,16 +85,16 @@ std::string collection_csv(const std::string& table1_path, const std::vector<std
         paper_m = p->second.second;
       }
       f = {digits ? std::to_string(number) : name,
-           std::to_string(c.at("construction_queries").get<long long>()),
-           std::to_string(c.at("tests").get<long long>()),
-           std::to_string(c.at("successes").get<long long>()),
-           std::to_string(c.at("runs").get<long long>()),
-           fixed4(c.at("success_rate").get<double>()),
+           std::to_string(integer_at(d, "/collection/construction_queries")),
+           std::to_string(integer_at(d, "/collection/tests")),
+           std::to_string(integer_at(d, "/collection/successes")),
+           std::to_string(integer_at(d, "/collection/runs")),
+           fixed4(number_at(d, "/collection/success_rate")),
            fixed4(wilson[0]),
            fixed4(wilson[1]),
            paper_rate,
            paper_in_ci,
-           std::to_string(d.at("m").get<long long>()),
+           std::to_string(integer_at(d, "/m")),
            paper_m};
     } catch (const nlohmann::json::exception& e) {
       throw std::runtime_error(path + ": not a distribution file: " + e.what());

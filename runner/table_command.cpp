@@ -1,15 +1,15 @@
 // rrtbench table DIR1 [DIR2 ...] --out DIR [--paper results/paper]: merges the runs.csv and
 // distributions/*.json of one or more experiment directories (shards of one experiment, or a
 // single directory) into DIR -- runs.csv in run order, the distributions -- and writes the
-// aggregated tables beside the paper's (runner/tables.h) there.
+// aggregated tables beside the paper's (runner/tables.h) there. Several directories must be
+// exactly the shards 1..N of one configuration (their run_config.json, runner/experiment.h).
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 #include <tuple>
 
@@ -19,22 +19,16 @@
 #include "runner/atomic_file.h"
 #include "runner/commands.h"
 #include "runner/dir_lock.h"
+#include "runner/experiment.h"
 #include "runner/manifest.h"
 #include "runner/runs_csv.h"
 #include "runner/tables.h"
+#include "runner/text_file.h"
 
 namespace rrtbench::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open file");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 struct DistributionFile {
   std::string path;   // where it was read
@@ -45,19 +39,99 @@ struct DistributionFile {
 };
 
 DistributionFile read_distribution(const fs::path& path) {
-  DistributionFile d{path.string(), path.filename().string(), "", slurp(path.string()), {}};
+  DistributionFile d{path.string(), path.filename().string(), "", read_text_file(path.string()), {}};
   d.json = parse_json_or_throw(d.bytes, d.path);
   try {
     if (!d.json.is_object() || !d.json.contains("format") || d.json["format"] != kDistributionFormat)
       throw std::runtime_error(std::string("not a distribution file (no \"format\": \"") +
                                kDistributionFormat + "\")");
-    d.task = d.json.at("scenario").get<std::string>();
+    if (!d.json.contains("scenario") || !d.json["scenario"].is_string())
+      throw std::runtime_error("no \"scenario\" string naming the scenario it was collected for");
+    d.task = d.json["scenario"].get<std::string>();
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(d.path + ": not a distribution file: " + e.what());
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(d.path + ": " + e.what());
   }
   return d;
+}
+
+// An input directory: its runs.csv and, when it has one, its run_config.json.
+struct Input {
+  std::string dir;
+  std::optional<Json> config;
+};
+
+Input read_input(const std::string& dir) {
+  if (!fs::is_directory(dir)) throw std::runtime_error(dir + ": not a directory");
+  const fs::path d(dir);
+  if (!fs::exists(d / "runs.csv") && fs::exists(d / "runs.journal.csv"))
+    throw std::runtime_error(dir + ": an unfinished run (runs.journal.csv, no runs.csv yet); rerun its reproduce "
+                             "command to finish it");
+  Input in{dir, std::nullopt};
+  const fs::path file = d / "run_config.json";
+  if (!fs::exists(file)) return in;
+  Json config = Json::parse(read_text_file(file.string()), nullptr, /*allow_exceptions=*/false);
+  if (!config.is_object() || !config.contains("shard") || !config["shard"].is_string())
+    throw std::runtime_error(file.string() + ": not a run configuration (a JSON object with \"shard\": \"K/N\")");
+  in.config = std::move(config);
+  return in;
+}
+
+// K and N of a configuration's "shard": "K/N".
+std::pair<int, int> shard_number(const Input& in) {
+  const std::string text = (*in.config)["shard"].get<std::string>();
+  const std::string where = (fs::path(in.dir) / "run_config.json").string() + ": shard";
+  const auto slash = text.find('/');
+  if (slash == std::string::npos) throw std::runtime_error(where + ": \"" + text + "\" is not K/N");
+  const int n = static_cast<int>(parse_integer(text.substr(slash + 1), where, 1, 1'000'000));
+  return {static_cast<int>(parse_integer(text.substr(0, slash), where, 1, n)), n};
+}
+
+// The inputs are exactly the shards 1..N of one configuration. One directory without
+// run_config.json (written before there was one, or by hand) is taken alone, as there is nothing
+// to check it against; among several, nothing would say they are parts of one experiment.
+void check_shards(const std::vector<Input>& inputs) {
+  for (const Input& in : inputs)
+    if (!in.config && inputs.size() > 1)
+      throw std::runtime_error(in.dir + ": no run_config.json, so nothing says which shard of which configuration "
+                               "it holds; table merges several directories only when each is a shard written by "
+                               "rrtbench reproduce --shard K/N");
+  if (!inputs.front().config) return;
+  Json first = *inputs.front().config;
+  first.erase("shard");
+  const int n = shard_number(inputs.front()).second;
+  std::map<int, std::string> shards;  // K -> its directory
+  for (const Input& in : inputs) {
+    Json config = *in.config;
+    config.erase("shard");
+    if (config != first)
+      throw std::runtime_error(inputs.front().dir + " and " + in.dir + " are not shards of one configuration: " +
+                               "their run_config.json differ in " + run_config_difference(first, config));
+    const auto [k, shard_count] = shard_number(in);
+    if (shard_count != n)
+      throw std::runtime_error(inputs.front().dir + " is one of " + std::to_string(n) + " shards, " + in.dir +
+                               " one of " + std::to_string(shard_count));
+    const auto [it, inserted] = shards.emplace(k, in.dir);
+    if (!inserted)
+      throw std::runtime_error("shard " + std::to_string(k) + "/" + std::to_string(n) + " is given twice: " +
+                               it->second + " and " + in.dir);
+  }
+  std::string missing;
+  int count = 0;
+  for (int k = 1; k <= n; ++k)
+    if (!shards.count(k)) missing += (count++ ? ", " : "") + std::to_string(k) + "/" + std::to_string(n);
+  if (count > 0)
+    throw std::runtime_error(std::string(count > 1 ? "shards " : "shard ") + missing +
+                             " of this configuration not given: the merge would lack their runs");
+}
+
+// The timing metrics' columns, which differ between two runs of the same thing.
+std::string timing_columns() {
+  std::string out;
+  for (const RunMetricSpec& m : run_metrics())
+    if (m.timing) out += (out.empty() ? "" : ", ") + m.column;
+  return out;
 }
 
 }  // namespace
@@ -68,20 +142,33 @@ int table_command(const std::vector<std::string>& argv) {
   const std::string out = args.required("out");
   const std::string paper = args.get("paper").value_or("results/paper");
   const std::vector<std::string>& dirs = args.positional();
+  std::vector<Input> directories;
+  for (const std::string& dir : dirs) directories.push_back(read_input(dir));
+  check_shards(directories);
+  for (const std::string& dir : dirs)
+    if (fs::exists(out) && fs::equivalent(out, dir))
+      throw std::runtime_error("--out " + out + " is also an input (" + dir +
+                               "): the merge would overwrite what it reads; write it to another directory");
+  if (fs::exists(fs::path(out) / "run_config.json"))
+    throw std::runtime_error("--out " + out + " holds a reproduce run (run_config.json): a merge there would sit "
+                             "beside another run's configuration; write it to a directory of its own");
 
   // Runs: every run key exactly once over all directories.
   std::map<RunKey, std::pair<RunRow, std::string>> runs;  // key -> (row, the file it came from)
   for (const std::string& dir : dirs) {
-    if (!fs::is_directory(dir)) throw std::runtime_error(dir + ": not a directory");
     const std::string file = (fs::path(dir) / "runs.csv").string();
     for (RunRow& row : read_runs_csv(file)) {
       const RunKey key = row.key;
       const auto [it, inserted] = runs.emplace(key, std::pair{row, file});
       if (inserted) continue;
-      const bool identical = to_csv_line(it->second.first) == to_csv_line(row);
-      throw std::runtime_error(
-          row.key.text() + " appears twice: in " + it->second.second + " and in " + file +
-          (identical ? " (identical rows: do the shards overlap?)" : " (with different results)"));
+      const RunRow& first = it->second.first;
+      const std::string how =
+          to_csv_line(first) == to_csv_line(row)                           ? "identical rows: do the shards overlap?"
+          : to_csv_line_without_time(first) == to_csv_line_without_time(row) ? "the rows differ only in the timing columns (" + timing_columns() +
+                                                                                 "): the same run done twice; do the shards overlap?"
+                                                                           : "with different results";
+      throw std::runtime_error(row.key.text() + " appears twice: in " + it->second.second + " and in " + file + " (" +
+                               how + ")");
     }
   }
   std::vector<RunRow> rows;

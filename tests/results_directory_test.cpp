@@ -206,6 +206,7 @@ TEST_F(ResultsDirectory, ANewConfigurationLeavesNoOldOutputsBesideIt) {
     EXPECT_FALSE(fs::exists(root_ / "d" / f)) << f << " of seed 1 beside seed 2's run_config.json";
   const Result t = sh(kExe + " table " + (root_ / "d").string() + " --out " + (root_ / "t").string());
   EXPECT_EQ(t.status, 2);
+  EXPECT_NE(t.err.find("unfinished run"), std::string::npos) << t.err;
   EXPECT_FALSE(fs::exists(root_ / "t" / "runs.csv"));
 }
 

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -138,6 +140,14 @@ std::string write_runs(const fs::path& dir, std::vector<RunRow> rows, bool sorte
   for (const RunRow& r : rows) csv += to_csv_line(r);
   std::ofstream(dir / "runs.csv", std::ios::binary) << csv;
   return csv;
+}
+
+// DIR/run_config.json as reproduce writes it for shard K/N (the fields table compares).
+void write_config(const fs::path& dir, const std::string& shard, int seed = 1) {
+  fs::create_directories(dir);
+  std::ofstream(dir / "run_config.json", std::ios::binary)
+      << "{\n  \"plan\": \"p.json\",\n  \"base_seed\": " << seed << ",\n  \"trials\": 3,\n  \"shard\": \"" << shard
+      << "\"\n}\n";
 }
 
 using CliRun = rrtbench::testing::ShellRun;
@@ -464,6 +474,8 @@ TEST(TableCommand, MergedShardsGiveTheTablesOfTheUnsplitRunsByteForByte) {
   copy_distribution(work.path / "a", 1);
   copy_distribution(work.path / "b", 1);  // in both shards, identical
   copy_distribution(work.path / "b", 4);
+  write_config(work.path / "a", "1/2");
+  write_config(work.path / "b", "2/2");
 
   const std::string paper = " --paper " + paper_dir();
   const CliRun f = run_exe("table " + (work.path / "full").string() + " --out " + (work.path / "out_full").string() + paper);
@@ -485,11 +497,13 @@ TEST(TableCommand, MergedShardsGiveTheTablesOfTheUnsplitRunsByteForByte) {
   const auto collection = parse_csv(read_text(work.path / "out_merged" / "collection.csv"));
   ASSERT_EQ(collection.size(), 2u);
   EXPECT_EQ(collection[1].at("task"), "4");
-  // Re-aggregating the output in place changes nothing.
-  const std::string before = read_text(work.path / "out_merged" / "claims.csv");
-  const CliRun again = run_exe("table " + (work.path / "out_merged").string() + " --out " + (work.path / "out_merged").string() + paper);
+  // The merge taken alone again gives the same; written over itself, it is refused.
+  const CliRun again = run_exe("table " + (work.path / "out_merged").string() + " --out " + (work.path / "again").string() + paper);
   ASSERT_EQ(again.status, 0) << again.err;
-  EXPECT_EQ(read_text(work.path / "out_merged" / "claims.csv"), before);
+  EXPECT_EQ(read_text(work.path / "again" / "claims.csv"), read_text(work.path / "out_merged" / "claims.csv"));
+  const CliRun in_place = run_exe("table " + (work.path / "out_merged").string() + " --out " + (work.path / "out_merged/").string() + paper);
+  EXPECT_EQ(in_place.status, 2);
+  EXPECT_NE(in_place.err.find("is also an input"), std::string::npos) << in_place.err;
   EXPECT_EQ(read_text(work.path / "out_merged" / "runs.csv"), full_csv);
 }
 
@@ -499,6 +513,8 @@ TEST(TableCommand, ARunInTwoShardsIsAnErrorNamingItsKey) {
   const std::vector<RunRow> a(all.begin(), all.begin() + 10), b(all.begin() + 9, all.end());  // row 9 in both
   write_runs(work.path / "a", a);
   write_runs(work.path / "b", b);
+  write_config(work.path / "a", "1/2");
+  write_config(work.path / "b", "2/2");
   const std::string out = (work.path / "out").string();
   const CliRun r = run_exe("table " + (work.path / "a").string() + " " + (work.path / "b").string() + " --out " + out);
   EXPECT_EQ(r.status, 2);
@@ -510,10 +526,21 @@ TEST(TableCommand, ARunInTwoShardsIsAnErrorNamingItsKey) {
   std::vector<RunRow> c = {all[9]};
   c[0].metrics[static_cast<std::size_t>(run_metric_index("tree_vertices"))] += 1;
   write_runs(work.path / "c", c);
+  write_config(work.path / "c", "2/2");
   const CliRun r2 = run_exe("table " + (work.path / "a").string() + " " + (work.path / "c").string() + " --out " + out);
   EXPECT_EQ(r2.status, 2);
   EXPECT_NE(r2.err.find(key), std::string::npos) << r2.err;
   EXPECT_NE(r2.err.find("different results"), std::string::npos) << r2.err;
+  EXPECT_FALSE(fs::exists(out));
+  // The same run with another time only: the same run done twice, and said so.
+  c = {all[9]};
+  c[0].metrics[static_cast<std::size_t>(run_metric_index("time_s"))] += 1;
+  write_runs(work.path / "c", c);
+  const CliRun r3 = run_exe("table " + (work.path / "a").string() + " " + (work.path / "c").string() + " --out " + out);
+  EXPECT_EQ(r3.status, 2);
+  EXPECT_NE(r3.err.find(key), std::string::npos) << r3.err;
+  EXPECT_NE(r3.err.find("the rows differ only in the timing columns (time_s): the same run done twice"), std::string::npos)
+      << r3.err;
   EXPECT_FALSE(fs::exists(out));
 }
 
@@ -524,6 +551,8 @@ TEST(TableCommand, DistributionsThatDifferForOneTaskAreAnError) {
   write_runs(work.path / "b", {all.begin() + 10, all.end()});
   copy_distribution(work.path / "a", 1);
   copy_distribution(work.path / "b", 1);
+  write_config(work.path / "a", "1/2");
+  write_config(work.path / "b", "2/2");
   std::string text = read_text(work.path / "b" / "distributions" / "task1.json");
   const auto at = text.find("\"base_seed\":1,");
   ASSERT_NE(at, std::string::npos);
@@ -535,6 +564,71 @@ TEST(TableCommand, DistributionsThatDifferForOneTaskAreAnError) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("the distributions for task1 differ"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
+}
+
+// A missing shard, a shard twice, shards of another configuration, a directory that says
+// nothing of what it holds among several: each named, nothing written.
+TEST(TableCommand, TheInputsMustBeExactlyTheShardsOfOneConfiguration) {
+  TempDir work("shards");
+  const std::vector<RunRow> all = experiment();
+  std::vector<std::vector<RunRow>> shard(3);
+  for (std::size_t i = 0; i < all.size(); ++i) shard[i % 3].push_back(all[i]);
+  for (int k = 1; k <= 3; ++k) {
+    write_runs(work.path / ("s" + std::to_string(k)), shard[k - 1]);
+    write_config(work.path / ("s" + std::to_string(k)), std::to_string(k) + "/3");
+  }
+  write_runs(work.path / "seed2", shard[2]);
+  write_config(work.path / "seed2", "3/3", 2);
+  write_runs(work.path / "copy1", shard[0]);
+  write_config(work.path / "copy1", "1/3");
+  write_runs(work.path / "bare", shard[2]);
+  auto dir = [&](const char* name) { return " " + (work.path / name).string(); };
+  const std::string out = (work.path / "out").string();
+  struct Case {
+    std::string inputs, message;
+  };
+  for (const Case& c : {Case{dir("s1") + dir("s2"), "shard 3/3 of this configuration not given"},
+                        Case{dir("s2"), "shards 1/3, 3/3 of this configuration not given"},
+                        Case{dir("s1") + dir("copy1") + dir("s2") + dir("s3"), "shard 1/3 is given twice: "},
+                        Case{dir("s1") + dir("s2") + dir("seed2"), "are not shards of one configuration: their "
+                                                                    "run_config.json differ in base_seed (1 vs 2)"},
+                        Case{dir("s1") + dir("s2") + dir("bare"), "/bare: no run_config.json"},
+                        Case{dir("s1") + dir("s2") + dir("s3") + " --out" + dir("s2"), "is also an input"}}) {
+    const CliRun r = run_exe("table" + c.inputs + (c.inputs.find("--out") == std::string::npos ? " --out " + out : ""));
+    EXPECT_EQ(r.status, 2) << c.inputs;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.inputs << "\nstderr: " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << c.inputs;
+  }
+  EXPECT_FALSE(fs::exists(work.path / "s2" / "table.csv"));
+  const CliRun all3 = run_exe("table" + dir("s3") + dir("s1") + dir("s2") + " --out " + out + " --paper " + paper_dir());
+  ASSERT_EQ(all3.status, 0) << all3.err;
+  EXPECT_NE(all3.out.find("\"runs\":" + std::to_string(all.size())), std::string::npos) << all3.out;
+  // A single directory without run_config.json (older results) is taken alone.
+  const CliRun bare = run_exe("table" + dir("bare") + " --out " + (work.path / "out_bare").string() + " --paper " + paper_dir());
+  EXPECT_EQ(bare.status, 0) << bare.err;
+}
+
+// A distribution without a field the tables need is named in words, not as a JSON library error.
+TEST(TableCommand, ADistributionLackingAFieldSaysWhich) {
+  TempDir work("field");
+  write_runs(work.path / "a", experiment());
+  copy_distribution(work.path / "a", 1);
+  const fs::path file = work.path / "a" / "distributions" / "task1.json";
+  nlohmann::json d = nlohmann::json::parse(read_text(file));
+  d.erase("m");
+  std::ofstream(file, std::ios::binary) << d.dump();
+  const CliRun r = run_exe("table " + (work.path / "a").string() + " --out " + (work.path / "out").string() +
+                           " --paper " + paper_dir());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("task1.json: /m: missing"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("json.exception"), std::string::npos) << r.err;
+  d.erase("scenario");
+  std::ofstream(file, std::ios::binary) << d.dump();
+  const CliRun s = run_exe("table " + (work.path / "a").string() + " --out " + (work.path / "out").string() +
+                           " --paper " + paper_dir());
+  EXPECT_EQ(s.status, 2);
+  EXPECT_NE(s.err.find("no \"scenario\""), std::string::npos) << s.err;
+  EXPECT_EQ(s.err.find("json.exception"), std::string::npos) << s.err;
 }
 
 TEST(TableCommand, UsageAndInputErrorsExitTwo) {
