@@ -93,6 +93,10 @@ os.makedirs(out_dir, exist_ok=True)
 for f in os.listdir(out_dir):
     os.remove(os.path.join(out_dir, f))
 dist = os.path.join(out_dir, "task2.json")
+
+def written():  # what is in out_dir but collect's lock file, which it keeps there (runner/dir_lock.h)
+    return sorted(f for f in os.listdir(out_dir) if f != ".rrtbench.lock")
+
 r = subprocess.run([exe, "collect", "--scenario", scenario, "--out", dist], capture_output=True, text=True)
 assert r.returncode == 0, f"collect exited {r.returncode}: {r.stderr}"
 print("collect:", r.stdout.strip())
@@ -115,13 +119,13 @@ for name, extra in (("task2.png", []), ("task2_joint.png", ["--joint"])):
     assert r.returncode == 0, f"plot_distribution.py {' '.join(extra)} exited {r.returncode}"
     check(out)
     expected.append(name)
-    assert sorted(os.listdir(out_dir)) == sorted(expected), f"left behind: {os.listdir(out_dir)}"
+    assert written() == sorted(expected), f"left behind: {written()}"
 bad_out = os.path.join(out_dir, "bad.png")
 for args, message in (([scenario, bad_out], "/format"),
                       (["--rrtbench", exe, "--scenario", other, dist, bad_out], "not for")):
     r = subprocess.run([sys.executable, script, *args], capture_output=True, text=True)
     assert r.returncode == 2 and message in r.stderr, f"{args}: exit {r.returncode}: {r.stderr}"
-    assert sorted(os.listdir(out_dir)) == sorted(expected), f"bad input wrote: {os.listdir(out_dir)}"
+    assert written() == sorted(expected), f"bad input wrote: {written()}"
 ]=])
 if(EXISTS /usr/bin/python3)
   add_test(NAME plot_distribution_task2
