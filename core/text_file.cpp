@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 namespace rrtbench {
 
@@ -27,6 +28,12 @@ std::variant<std::string, TextFileError> read_text_file(const std::string& path)
   text << in.rdbuf();  // sets text's failbit on an empty file, which is not a read error
   if (in.bad()) return TextFileError{std::string("cannot read file: ") + std::strerror(errno)};
   return text.str();
+}
+
+std::string read_text_file_or_throw(const std::string& path) {
+  auto text = read_text_file(path);
+  if (auto* e = std::get_if<TextFileError>(&text)) throw std::runtime_error(path + ": " + e->message);
+  return std::move(std::get<std::string>(text));
 }
 
 }  // namespace rrtbench

@@ -19,4 +19,7 @@ struct TextFileError {
 /// The file's bytes, or why they cannot be had.
 std::variant<std::string, TextFileError> read_text_file(const std::string& path);
 
+/// read_text_file for callers that stop at the first problem: std::runtime_error "PATH: why".
+std::string read_text_file_or_throw(const std::string& path);
+
 }  // namespace rrtbench

@@ -26,7 +26,6 @@ add_library(rrtbench_cli STATIC
   table_command.cpp
   table_csv.cpp
   tables.cpp
-  text_file.cpp
   tree_csv.cpp
   validate_command.cpp
 )

@@ -8,14 +8,14 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/text_file.h"
 #include "runner/atomic_file.h"
-#include "runner/text_file.h"
 
 namespace rrtbench::cli {
 
 std::vector<RunRow> read_journal(const std::string& path) {
   if (!std::filesystem::exists(path)) return {};
-  const std::string text = read_text_file(path);
+  const std::string text = read_text_file_or_throw(path);
   std::vector<RunRow> rows;
   std::size_t begin = 0;
   int line = 1;

@@ -9,11 +9,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "core/distribution_file.h"
+#include "core/json_reader.h"
 #include "core/planning/planner_registry.h"
 #include "core/samplers/sampler_registry.h"
+#include "core/text_file.h"
 #include "runner/args.h"
 #include "runner/atomic_file.h"
 #include "runner/collection.h"
@@ -26,7 +29,6 @@
 #include "runner/progress.h"
 #include "runner/run_outputs.h"
 #include "runner/tables.h"
-#include "runner/text_file.h"
 
 namespace rrtbench::cli {
 namespace {
@@ -158,11 +160,12 @@ std::vector<std::vector<SamplerInputs>> sampler_inputs(const ExperimentPlan& pla
 std::string unfinished_run_message(const fs::path& out, const std::string& previous, const OrderedJson& now) {
   const std::string journal = (out / "runs.journal.csv").string();
   const std::string ways = "remove " + journal + " to start over (its finished runs are redone), or use another --out";
-  const Json was = Json::parse(previous, nullptr, /*allow_exceptions=*/false);
-  const Json is = Json::parse(now.dump());
-  if (was.is_discarded())
+  Diagnostics problems;  // any: the recorded configuration cannot be compared
+  const std::optional<Json> was = parse_json(previous, (out / "run_config.json").string(), problems);
+  if (!was || !problems.empty())
     return out.string() + " holds an unfinished run whose run_config.json is missing or not JSON; " + ways;
-  const std::vector<std::string> edited = edited_scenarios(was, is);
+  const Json is = Json::parse(now.dump());
+  const std::vector<std::string> edited = edited_scenarios(*was, is);
   if (!edited.empty()) {
     std::string files;
     for (const std::string& f : edited) files += (files.empty() ? "" : ", ") + f;
@@ -171,7 +174,7 @@ std::string unfinished_run_message(const fs::path& out, const std::string& previ
            files + " as it was to finish it, or " + ways;
   }
   return out.string() + " holds an unfinished run of another configuration (run_config.json differs in " +
-         run_config_difference(was, is) + ", as recorded vs now); rerun that command to finish it, or " + ways;
+         run_config_difference(*was, is) + ", as recorded vs now); rerun that command to finish it, or " + ways;
 }
 
 }  // namespace
@@ -187,7 +190,7 @@ int reproduce_command(const std::vector<std::string>& argv) {
   const fs::path config_file = o.out / "run_config.json";
   const fs::path journal_file = o.out / "runs.journal.csv";
   const fs::path runs_file = o.out / "runs.csv";
-  const std::string previous = fs::exists(config_file) ? read_text_file(config_file.string()) : "";
+  const std::string previous = fs::exists(config_file) ? read_text_file_or_throw(config_file.string()) : "";
   const bool same_config = previous == config.dump(2) + "\n";
   if (!same_config) {
     if (fs::exists(journal_file)) throw UsageError(unfinished_run_message(o.out, previous, config));

@@ -4,8 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/text_file.h"
 #include "runner/csv.h"
-#include "runner/text_file.h"
 
 namespace rrtbench::cli {
 namespace {
@@ -106,7 +106,7 @@ RunRow parse_csv_line(const std::string& line, const std::string& where) {
 }
 
 std::vector<RunRow> read_runs_csv(const std::string& path) {
-  std::istringstream in(read_text_file(path));
+  std::istringstream in(read_text_file_or_throw(path));
   std::string line;
   if (std::getline(in, line) && !line.empty() && line.back() == '\r') line.pop_back();  // CRLF, as read_csv accepts
   if (!in || line + "\n" != runs_csv_header())

@@ -15,6 +15,7 @@
 
 #include "core/distribution_file.h"
 #include "core/json_reader.h"
+#include "core/text_file.h"
 #include "runner/args.h"
 #include "runner/atomic_file.h"
 #include "runner/commands.h"
@@ -23,7 +24,6 @@
 #include "runner/manifest.h"
 #include "runner/runs_csv.h"
 #include "runner/tables.h"
-#include "runner/text_file.h"
 
 namespace rrtbench::cli {
 namespace {
@@ -39,7 +39,7 @@ struct DistributionFile {
 };
 
 DistributionFile read_distribution(const fs::path& path) {
-  DistributionFile d{path.string(), path.filename().string(), "", read_text_file(path.string()), {}};
+  DistributionFile d{path.string(), path.filename().string(), "", read_text_file_or_throw(path.string()), {}};
   d.json = parse_json_or_throw(d.bytes, d.path);
   try {
     if (!d.json.is_object() || !d.json.contains("format") || d.json["format"] != kDistributionFormat)
@@ -71,7 +71,7 @@ Input read_input(const std::string& dir) {
   Input in{dir, std::nullopt};
   const fs::path file = d / "run_config.json";
   if (!fs::exists(file)) return in;
-  Json config = Json::parse(read_text_file(file.string()), nullptr, /*allow_exceptions=*/false);
+  Json config = parse_json_or_throw(read_text_file_or_throw(file.string()), file.string());
   if (!config.is_object() || !config.contains("shard") || !config["shard"].is_string())
     throw std::runtime_error(file.string() + ": not a run configuration (a JSON object with \"shard\": \"K/N\")");
   in.config = std::move(config);
