@@ -66,6 +66,7 @@ TEST_F(HostileInput, DeeplyNestedFilesAreRefusedAtTheirPointerWithoutExhaustingS
   for (const char* shard : {"a", "b"}) {
     write(root_ / shard / "distributions" / "task1.json", deep);
     write(root_ / shard / "runs.csv", header);
+    write(root_ / shard / "run_config.json", std::string(R"({"shard": ")") + (shard[0] == 'a' ? "1" : "2") + "/2\"}\n");
   }
   const auto table = run_rrtbench("table " + (root_ / "a").string() + " " + (root_ / "b").string() + " --out " +
                                   (root_ / "merged").string() + " --paper " + kPaper);
