@@ -25,7 +25,14 @@ shift 2
 # Seed inputs that are not whole files of the repository, made under BUILD_DIR/seeds/.
 seeds=$build/seeds
 rm -rf "$seeds"
-mkdir -p "$seeds/distribution_fuzz" "$seeds/csv_fuzz"
+mkdir -p "$seeds/distribution_fuzz" "$seeds/csv_fuzz" "$seeds/plan_fuzz"
+# Merge patches plan_fuzz applies to a committed scenario (tests/fuzz/plan_fuzz.cpp).
+for patch in '{"planner": {"step_s": 0.05}}' '{"planner": {"goal_bias": 1.0}}' \
+             '{"metric": {"position_weight": 0, "heading_weight": 1}}' '{"world": {"obstacles": []}}' \
+             '{"planner": {"goal_tolerance": {"x_m": 2, "y_m": 2}}}' '{"random_queries": {"count": 3}}'; do
+  n=$((${n:-0} + 1))
+  printf '%s' "$patch" > "$seeds/plan_fuzz/patch$n.json"
+done
 # A collected distribution for task 1 (the scenario distribution_fuzz reads against), and the same
 # without its 20-run list, so that mutations of the parts that are checked are cheaper.
 cp results/distributions/task1.json "$seeds/distribution_fuzz/task1.json"
@@ -45,7 +52,7 @@ done
 corpora() {  # the committed inputs each target starts from
   case "$1" in
     scenario_fuzz) echo tests/data/bad tests/data/good scenarios ;;
-    plan_fuzz) echo tests/data/good scenarios tests/data/bad ;;
+    plan_fuzz) echo "$seeds/plan_fuzz" tests/data/good scenarios tests/data/bad ;;
     distribution_fuzz) echo "$seeds/distribution_fuzz" ;;
     experiment_plan_fuzz) echo scenarios/experiments ;;
     csv_fuzz) echo "$seeds/csv_fuzz" ;;

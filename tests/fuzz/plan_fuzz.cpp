@@ -1,11 +1,17 @@
 // libFuzzer target: `describe` and `plan` on a scenario that loads, with a tiny budget. The input
-// is a scenario's text; when it loads, the iteration budget is cut to kMaxIterations and the
+// is a scenario's text, or a JSON merge patch (RFC 7396, any object without "model") applied to
+// one of the committed scenarios (tasks 1-5, chosen by the input's size), so that most inputs
+// are scenarios that validate and reach the planner; when it loads, the iteration budget is cut to kMaxIterations and the
 // random queries to kMaxQueries (so one input stays quick), then what `describe` computes
 // (build_setup, the footprints, the random-query starts) and one plan per planner the scenario
 // can run (runner/plan_command.cpp: uniform sampler, seed 1), with its run metrics, record and
 // tree CSV. No scenario that validates may crash or hang the planner.
 #include <algorithm>
+#include <fstream>
+#include <string>
+#include <vector>
 
+#include "core/json_reader.h"
 #include "core/planning/planner_registry.h"
 #include "core/record.h"
 #include "core/run_metrics/run_metric.h"
@@ -20,11 +26,34 @@ namespace {
 constexpr int kMaxIterations = 50;
 constexpr int kMaxQueries = 3;
 
+// The committed scenarios as JSON, read once.
+const std::vector<rrtbench::Json>& committed_scenarios() {
+  static const std::vector<rrtbench::Json> scenarios = [] {
+    std::vector<rrtbench::Json> out;
+    for (int task = 1; task <= 5; ++task) {
+      std::ifstream in(rrtbench::fuzz::kSourceDir / "scenarios" / ("task" + std::to_string(task) + ".json"));
+      out.push_back(rrtbench::Json::parse(in));
+    }
+    return out;
+  }();
+  return scenarios;
+}
+
+// The scenario text the input stands for: itself, or a committed scenario patched by it.
+std::string scenario_text(const std::string& input) {
+  rrtbench::Diagnostics diags;
+  const auto patch = rrtbench::parse_json(input, "fuzz.json", diags);
+  if (!patch || !diags.empty() || !patch->is_object() || patch->contains("model")) return input;
+  rrtbench::Json base = committed_scenarios()[input.size() % committed_scenarios().size()];
+  base.merge_patch(*patch);
+  return base.dump();
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace rrtbench;
-  ScenarioLoad load = load_scenario_text(fuzz::input_text(data, size), "fuzz.json");
+  ScenarioLoad load = load_scenario_text(scenario_text(fuzz::input_text(data, size)), "fuzz.json");
   if (!load.scenario) return 0;
   Scenario s = std::move(*load.scenario);
   s.planner.max_iterations = std::min(s.planner.max_iterations, kMaxIterations);
