@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <stdexcept>
 
 #include "core/planning/planner_registry.h"
 #include "core/samplers/uniform_sampler.h"
@@ -68,6 +69,32 @@ TEST(Planner, PlanRefusesAStartItCannotPlanFrom) {
     EXPECT_TRUE(r.success) << name;
     EXPECT_EQ(r.iterations, 0) << name;
     EXPECT_EQ(planner->tree().size(), 1) << name;
+  }
+}
+
+// A sampler that has gone wrong: every draw is NaN.
+class NanSampler final : public Sampler {
+ public:
+  State sample(Rng&) override {
+    State x{};
+    x.fill(std::numeric_limits<double>::quiet_NaN());
+    return x;
+  }
+};
+
+TEST(Planner, ASampleAtNoFiniteDistanceIsAnErrorNotVertexMinusOne) {
+  // The nearest-vertex search found no vertex and the planner read tree.state[-1] (a 1-vertex
+  // tree in a Release build, a heap-buffer-overflow under ASan).
+  const Scenario s = load_or_die("scenarios/task1.json");
+  const ScenarioSetup setup = build_setup(s);
+  const Problem p = setup.problem(s);
+  NanSampler sampler;
+  for (const auto& [name, spec] : builtin_planners()) {
+    if (spec.needs_section && !s.planner.sections.count(name)) continue;
+    const auto section = s.planner.sections.find(name);
+    auto planner = spec.build(p, section == s.planner.sections.end() ? nullptr : &section->second);
+    Rng rng(1);
+    EXPECT_THROW((void)planner->plan(s.start, sampler, rng), std::domain_error) << name;
   }
 }
 

@@ -67,6 +67,10 @@ int Sst::best_near(const State& x_rand) const {
       nearest = a.id;
     }
   }
+  // Only a query at no finite distance from any vertex (NaN or inf) leaves neither; the
+  // caller would read tree.state[-1].
+  if (best < 0 && nearest < 0)
+    throw std::domain_error("SST best near: the metric is not finite between the query and any active vertex");
   return best >= 0 ? best : nearest;
 }
 
