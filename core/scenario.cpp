@@ -18,16 +18,19 @@ namespace {
 constexpr int kMaxInputs = 1024;
 constexpr long long kMaxIterations = 100'000'000;
 
-
 std::string num(double v) { return Json(v).dump(); }
 
+}  // namespace
+
 bool is_safe_name(const std::string& name) {
-  if (name.empty() || name == "." || name == "..") return false;
+  if (name.empty() || name.size() > kMaxNameLength || name == "." || name == "..") return false;
   for (char c : name)
     if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '.' || c == '-'))
       return false;
   return true;
 }
+
+namespace {
 
 // Reads {"x_m": v, ...}: exactly the model's coordinates, each a finite number.
 std::optional<State> read_state(ObjectReader& parent, const std::string& key,
@@ -75,7 +78,8 @@ class Loader {
         s.name = *v;
       else
         ctx_.error(top.child("name"), "name " + Json(*v).dump() +
-                                          " may hold only letters, digits, '_', '.' and '-' (it names files and CSV fields)");
+                                          " may hold only letters, digits, '_', '.' and '-', at most " +
+                                          std::to_string(kMaxNameLength) + " of them (it names files and CSV fields)");
     }
     if (auto v = top.string("description", false)) s.description = *v;
     read_world(top, s);
@@ -481,6 +485,10 @@ class Loader {
       s.collection.seed = static_cast<std::uint64_t>(*v);
     if (auto v = r.integer("bins", 1, 1000)) s.collection.bins = static_cast<int>(*v);
     if (auto v = r.integer("joint_bins", 1, 1000)) s.collection.joint_bins = static_cast<int>(*v);
+    const long long runs = static_cast<long long>(s.collection.construction_queries) * s.collection.tests;
+    if (runs > CollectionConfig::kMaxRuns)
+      ctx_.error(top.child("collection"), "construction_queries x tests = " + std::to_string(runs) + " runs, more than " +
+                                              std::to_string(CollectionConfig::kMaxRuns) + " (each is held in memory)");
     r.finish();
   }
 

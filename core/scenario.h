@@ -43,12 +43,18 @@ struct RandomQueryConfig {
 /// queries 1.. start from the random-query distribution drawn with `seed` (not the random
 /// queries' own seed, so the learned distribution never sees the evaluation starts).
 struct CollectionConfig {
+  /// construction_queries * tests at most: every collection run's outcome is held in memory.
+  static constexpr long long kMaxRuns = 1'000'000;
   int construction_queries = 1;
   int tests = 20;
   std::uint64_t seed = 1;
   int bins = 10;        // per dimension, C-PDF (the paper: 10)
   int joint_bins = 10;  // per dimension of the joint histogram, C*-PDF
 };
+
+/// A scenario's name names files and CSV fields: [A-Za-z0-9_.-]{1,64}, not "." or "..".
+inline constexpr std::size_t kMaxNameLength = 64;
+bool is_safe_name(const std::string& name);
 
 struct Scenario {
   std::string name;

@@ -16,7 +16,7 @@ CollectionOutcome run_collection(const Scenario& scenario, std::uint64_t base, i
   const ScenarioSetup setup = build_setup(scenario);
   const std::vector<State> starts = construction_starts(scenario, setup);
   const int tests = scenario.collection.tests;
-  const int runs = static_cast<int>(starts.size()) * tests;
+  const int runs = static_cast<int>(starts.size()) * tests;  // <= CollectionConfig::kMaxRuns (validated)
 
   struct Outcome {
     std::uint64_t seed = 0;

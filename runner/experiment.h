@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/text_file.h"
 #include "runner/experiment_plan.h"
 #include "runner/runs_csv.h"
 
@@ -19,9 +20,12 @@ struct PlannedRun {
   std::uint64_t seed = 0;
 };
 
-/// The most runs one plan may expand to: every run is held in memory (about 200 bytes planned,
-/// more once done), and 10^7 is far beyond any study here.
-inline constexpr long long kMaxPlanRuns = 10'000'000;
+/// The most runs one plan may expand to: every run is held in memory, planned and done (about
+/// 1 kB in all), and its row must keep runs.csv and the journal within what rrtbench reads back.
+/// 10^6 is far beyond any study here (the paper's plan has 1,500 runs).
+inline constexpr long long kMaxPlanRuns = 1'000'000;
+static_assert(kMaxPlanRuns * kMaxRunRowBytes <= kMaxInputFileBytes,
+              "a plan's runs.csv must stay readable by read_text_file");
 
 /// How many runs expand_plan would make, without making them (long double: no overflow).
 long double run_count(const ExperimentPlan& plan);

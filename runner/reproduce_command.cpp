@@ -46,11 +46,13 @@ struct Options {
 
 std::vector<int> parse_task_list(const std::string& text) {
   std::vector<int> out;
-  for (double v : parse_double_list(text, "--tasks")) {
-    if (v != static_cast<int>(v) || v < 1) throw UsageError("--tasks: expected task numbers like 1,3");
-    if (std::find(out.begin(), out.end(), static_cast<int>(v)) != out.end())
-      throw UsageError("--tasks: task " + std::to_string(static_cast<int>(v)) + " is listed twice");
-    out.push_back(static_cast<int>(v));
+  for (std::size_t begin = 0; begin <= text.size();) {
+    const std::size_t comma = std::min(text.find(',', begin), text.size());
+    const int task = static_cast<int>(parse_integer(text.substr(begin, comma - begin), "--tasks", 1, 1000));
+    if (std::find(out.begin(), out.end(), task) != out.end())
+      throw UsageError("--tasks: task " + std::to_string(task) + " is listed twice");
+    out.push_back(task);
+    begin = comma + 1;
   }
   return out;
 }

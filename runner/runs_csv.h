@@ -45,6 +45,11 @@ struct RunRow {
   double metric(std::string_view column) const { return metric_value(metrics, column); }
 };
 
+/// No row is longer (identity names are at most kMaxNameLength, numbers at most 24 characters);
+/// the plan-size limit in runner/experiment.h relies on it to keep runs.csv and the journal
+/// readable (core/text_file.h's kMaxInputFileBytes).
+inline constexpr std::size_t kMaxRunRowBytes = 1024;
+
 std::string runs_csv_header();
 /// One line, with its newline.
 std::string to_csv_line(const RunRow& row);

@@ -3,10 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <set>
 
+#include "core/planning/planner_registry.h"
 #include "core/run_metrics/run_metric.h"
 #include "core/run_metrics/summary.h"
+#include "core/samplers/sampler_registry.h"
+#include "core/scenario.h"
 #include "runner/csv.h"
 #include "runner/runs_csv.h"
 #include "test_support.h"
@@ -135,6 +139,22 @@ TEST(RunsCsv, ColumnsAreTheIdentityTheStartAndEveryRegisteredMetric) {
   const std::string without = cli::to_csv_line_without_time(row);
   EXPECT_EQ(cli::split_csv_line(without, "x").size(), expected.size() - 1);
   EXPECT_THROW((void)cli::parse_csv_line(without, "x"), std::runtime_error);
+}
+
+TEST(RunsCsv, TheLongestPossibleRowFitsTheRowBound) {
+  // Longest names the identity can hold and numbers of the most characters %.17g writes.
+  std::string planner, sampler;
+  for (const auto& [name, spec] : builtin_planners()) planner = name.size() > planner.size() ? name : planner;
+  for (const auto& [name, spec] : builtin_samplers()) sampler = name.size() > sampler.size() ? name : sampler;
+  const double widest = -1.2345678901234567e-300;
+  State start;
+  start.fill(widest);
+  MetricValues metrics(run_metrics().size(), widest);
+  const cli::RunRow row{cli::RunKey{std::string(kMaxNameLength, 't'), std::string(kMaxNameLength, 'v'), planner, sampler,
+                                    std::numeric_limits<int>::max(), std::numeric_limits<int>::max()},
+                        std::numeric_limits<std::uint64_t>::max(), kMaxStateDim, start, metrics};
+  const std::string line = cli::to_csv_line(row);
+  EXPECT_LE(line.size(), cli::kMaxRunRowBytes) << line;
 }
 
 }  // namespace
