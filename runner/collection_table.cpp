@@ -2,13 +2,12 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <stdexcept>
 
 #include "core/json_reader.h"
+#include "core/text_file.h"
 #include "runner/csv.h"
 #include "runner/paper_files.h"
 #include "runner/tables.h"
@@ -59,13 +58,9 @@ std::string collection_csv(const std::string& table1_path, const std::vector<std
   };
   std::vector<Row> rows;
   for (const std::string& path : files) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw std::runtime_error(path + ": cannot open file");
-    std::stringstream text;
-    text << in.rdbuf();
     std::vector<std::string> f;
     std::string name;
-    const nlohmann::json d = parse_json_or_throw(text.str(), path);
+    const nlohmann::json d = parse_json_or_throw(read_text_file_or_throw(path), path);
     try {
       if (!d.is_object()) throw std::runtime_error("not a JSON object");
       name = member(d, "/scenario", &nlohmann::json::is_string, "a string").get<std::string>();

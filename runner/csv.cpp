@@ -1,8 +1,10 @@
 #include "runner/csv.h"
 
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 #include <stdexcept>
+
+#include "core/text_file.h"
 
 namespace rrtbench::cli {
 
@@ -51,8 +53,7 @@ std::vector<std::string> split_csv_line(const std::string& line, const std::stri
 }
 
 CsvFile read_csv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open file");
+  std::istringstream in(read_text_file_or_throw(path));
   CsvFile f;
   f.path = path;
   std::string line;

@@ -1,10 +1,10 @@
 #include "runner/manifest.h"
 
 #include <cstdio>
-#include <fstream>
-#include <iterator>
+#include <filesystem>
 
 #include "core/json_reader.h"
+#include "core/text_file.h"
 #include "core/run_metrics/run_metric.h"
 #include "core/world.h"
 #include "runner/atomic_file.h"
@@ -29,14 +29,16 @@ void write_manifest(const std::string& dir, const ManifestInputs& in, bool resum
   if (resumed) {
     // An earlier invocation's manifest adds its wall time; one that is unreadable only loses that.
     const std::string file = dir + "/manifest.json";
-    std::ifstream f(file, std::ios::binary);
-    const std::string text((std::istreambuf_iterator<char>(f)), {});
+    // None when the earlier invocation was killed before its end.
+    const auto text = std::filesystem::exists(file) ? read_text_file(file) : std::variant<std::string, TextFileError>{""};
+    const std::string* content = std::get_if<std::string>(&text);
     Diagnostics diags;
-    const auto previous = parse_json(text, file, diags);
+    const auto previous = content ? parse_json(*content, file, diags) : std::nullopt;
     if (previous && previous->is_object() && previous->contains("wall_time_s") && (*previous)["wall_time_s"].is_number())
       earlier_wall = (*previous)["wall_time_s"].get<double>();
-    else if (!text.empty())
-      std::fprintf(stderr, "warning: %s: no earlier wall_time_s, so wall_time_s counts this invocation only\n", file.c_str());
+    else if (!content || !content->empty())
+      std::fprintf(stderr, "warning: %s: no earlier wall_time_s (%s), so wall_time_s counts this invocation only\n",
+                   file.c_str(), content ? "not in the file" : std::get<TextFileError>(text).message.c_str());
   }
   const double total_wall = earlier_wall + in.wall_s;
   manifest["runs"] = in.runs;

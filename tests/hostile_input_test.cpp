@@ -118,6 +118,25 @@ TEST_F(HostileInput, ADirectoryWhereAFileBelongsIsNamedAsADirectory) {
   }
 }
 
+TEST_F(HostileInput, APaperTableThatIsADirectoryOrAPipeIsNamedBeforeAnyRun) {
+  // read_csv said "empty file" for a directory and blocked on a FIFO.
+  for (const char* kind : {"directory", "fifo"}) {
+    const fs::path paper = root_ / (std::string("paper_") + kind);
+    fs::create_directories(paper);
+    for (const auto& e : fs::directory_iterator(kPaper)) fs::copy(e.path(), paper / e.path().filename());
+    fs::remove(paper / "table2.csv");
+    if (std::string(kind) == "directory")
+      fs::create_directories(paper / "table2.csv");
+    else
+      ASSERT_EQ(run_shell("mkfifo " + (paper / "table2.csv").string()).status, 0);
+    const auto r = run_shell("timeout 20 " + std::string(RRTBENCH_EXE) + " reproduce --tasks 2 --trials 1 --out " +
+                             (root_ / "out").string() + " --paper " + paper.string());
+    EXPECT_EQ(r.status, 2) << kind;
+    EXPECT_NE(r.err.find((paper / "table2.csv").string() + ": is "), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(root_ / "out" / "run_config.json")) << kind;
+  }
+}
+
 TEST_F(HostileInput, ADeviceOrPipeWhereAFileBelongsIsRefusedWithoutReadingIt) {
   // /dev/zero was read without end; a FIFO blocked the open.
   const fs::path fifo = root_ / "fifo.json";
