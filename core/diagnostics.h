@@ -14,4 +14,15 @@ struct Diagnostic {
 
 using Diagnostics = std::vector<Diagnostic>;
 
+/// Every diagnostic's str(), one per line (no final line break): the text of the error a
+/// command stops with.
+inline std::string diagnostics_text(const Diagnostics& diags) {
+  std::string text;
+  for (const Diagnostic& d : diags) {
+    if (!text.empty()) text += '\n';
+    text += d.str();
+  }
+  return text;
+}
+
 }  // namespace rrtbench

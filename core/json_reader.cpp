@@ -138,12 +138,7 @@ Json parse_json_or_throw(const std::string& text, const std::string& file) {
   Diagnostics diags;
   auto j = parse_json(text, file, diags);
   if (diags.empty() && j) return std::move(*j);
-  std::string message;
-  for (const Diagnostic& d : diags) {
-    if (!message.empty()) message += '\n';
-    message += d.str();
-  }
-  throw std::runtime_error(message.empty() ? file + ": not JSON" : message);
+  throw std::runtime_error(diags.empty() ? file + ": not JSON" : diagnostics_text(diags));
 }
 
 std::optional<double> JsonContext::number(const Json& j, const std::string& pointer) const {

@@ -16,14 +16,7 @@ namespace rrtbench::cli {
 
 namespace {
 
-[[noreturn]] void throw_diagnostics(const Diagnostics& diags) {
-  std::string msg;
-  for (std::size_t i = 0; i < diags.size(); ++i) {
-    if (i) msg += '\n';
-    msg += diags[i].str();
-  }
-  throw std::runtime_error(msg);
-}
+[[noreturn]] void throw_diagnostics(const Diagnostics& diags) { throw std::runtime_error(diagnostics_text(diags)); }
 
 }  // namespace
 

@@ -1,6 +1,5 @@
 #pragma once
 // Loading the --scenario file of a command: every diagnostic becomes the usage error's text.
-#include <sstream>
 #include <string>
 
 #include "core/scenario.h"
@@ -11,10 +10,7 @@ namespace rrtbench::cli {
 inline Scenario load_scenario_or_throw(const std::string& file) {
   ScenarioLoad load = load_scenario_file(file);
   if (load.scenario) return std::move(*load.scenario);
-  std::ostringstream msg;
-  for (std::size_t i = 0; i < load.diagnostics.size(); ++i)
-    msg << (i ? "\n" : "") << load.diagnostics[i].str();
-  throw UsageError(msg.str());
+  throw UsageError(diagnostics_text(load.diagnostics));
 }
 
 }  // namespace rrtbench::cli
