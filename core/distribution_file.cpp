@@ -305,18 +305,20 @@ Distribution distribution_from_json(const Json& j, const std::string& file,
   return d;
 }
 
-Distribution load_distribution_file(const std::string& path, const Scenario& expected) {
-  auto text = read_text_file(path);
-  if (auto* e = std::get_if<TextFileError>(&text)) throw std::runtime_error(path + ": " + e->message);
+Distribution distribution_from_text(const std::string& text, const std::string& file, const Scenario& expected) {
   Diagnostics diags;
-  auto j = parse_json(std::get<std::string>(text), path, diags);
+  auto j = parse_json(text, file, diags);
   if (!j || !diags.empty()) {  // duplicate keys come with a parsed value
-    FileErrors errors(path);
+    FileErrors errors(file);
     errors.add(diags);
     errors.throw_if_any();
-    throw std::runtime_error(path + ": not JSON");
+    throw std::runtime_error(file + ": not JSON");
   }
-  return distribution_from_json(*j, path, expected);
+  return distribution_from_json(*j, file, expected);
+}
+
+Distribution load_distribution_file(const std::string& path, const Scenario& expected) {
+  return distribution_from_text(read_text_file_or_throw(path), path, expected);
 }
 
 }  // namespace rrtbench

@@ -19,8 +19,10 @@ OrderedJson distribution_to_json(const Distribution& d);
 /// `collection` is the file's "collection" object.
 Distribution distribution_from_json(const Json& j, const std::string& file,
                                     const Scenario& expected);
-/// Reads `path` and calls distribution_from_json; a missing or unreadable file, or text that
-/// is not JSON, is a std::runtime_error "PATH: ..." too.
+/// Parses `text` (parse_json: syntax, duplicate keys, nesting) and calls distribution_from_json;
+/// text that is not JSON is a std::runtime_error "FILE: ..." too.
+Distribution distribution_from_text(const std::string& text, const std::string& file, const Scenario& expected);
+/// Reads `path` (core/text_file.h) and calls distribution_from_text.
 Distribution load_distribution_file(const std::string& path, const Scenario& expected);
 
 }  // namespace rrtbench

@@ -58,10 +58,7 @@ std::string error_of(const std::string& dir, const fs::path& input) {
     if (dir == "distribution") {
       const ScenarioLoad task1 = load_scenario_file((kSourceDir / "scenarios" / "task1.json").string());
       if (!task1.scenario) throw std::logic_error("scenarios/task1.json does not load");
-      Diagnostics diags;
-      const auto j = parse_json(text, input.string(), diags);
-      if (!j) return diags.empty() ? "not JSON" : diags.front().str();
-      (void)distribution_from_json(*j, input.string(), *task1.scenario);
+      (void)distribution_from_text(text, input.string(), *task1.scenario);
       return "";
     }
     if (dir == "csv") {
