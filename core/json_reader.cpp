@@ -50,6 +50,11 @@ struct TooDeep {};
 
 std::optional<Json> parse_json(const std::string& text, const std::string& file,
                                Diagnostics& out) {
+  if (text.size() > kMaxJsonBytes) {
+    out.push_back({file, "", std::to_string(text.size()) + " bytes, more than any rrtbench JSON file (" +
+                                 std::to_string(kMaxJsonBytes) + ")"});
+    return std::nullopt;
+  }
   std::vector<Frame> frames;
   auto container_pointer = [&]() -> std::string {
     if (frames.empty()) return "";

@@ -26,8 +26,12 @@ const char* json_type_name(const Json& j);
 /// needs fewer than 10 levels.
 inline constexpr std::size_t kMaxJsonDepth = 64;
 
-/// Parses text; syntax errors, number overflow, duplicate keys and nesting deeper than
-/// kMaxJsonDepth become diagnostics. A result with diagnostics (duplicate keys) is still returned.
+/// The largest JSON text parse_json accepts: nlohmann's values take ~10x the text's size, and
+/// the largest rrtbench JSON file (a distribution) is about 100 kB.
+inline constexpr std::size_t kMaxJsonBytes = std::size_t{64} << 20;
+
+/// Parses text; syntax errors, number overflow, duplicate keys, nesting deeper than
+/// kMaxJsonDepth and text longer than kMaxJsonBytes become diagnostics. A result with diagnostics (duplicate keys) is still returned.
 std::optional<Json> parse_json(const std::string& text, const std::string& file, Diagnostics& out);
 
 /// parse_json for callers without their own diagnostics: any diagnostic is a std::runtime_error

@@ -86,6 +86,18 @@ TEST_F(HostileInput, DeeplyNestedFilesAreRefusedAtTheirPointerWithoutExhaustingS
   EXPECT_NE(reproduce.err.find("/tasks/0/0"), std::string::npos) << reproduce.err.substr(0, 400);
 }
 
+TEST_F(HostileInput, JsonLargerThanAnyRrtbenchFileIsRefusedBeforeItIsParsed) {
+  // 100 MB of one long array would take gigabytes as nlohmann values.
+  std::string big = "{\"name\": [";
+  big.reserve(100'000'000);
+  while (big.size() < 100'000'000) big += "0,";
+  big += "0]}";
+  write(root_ / "big.json", big);
+  const auto r = run_rrtbench("validate " + (root_ / "big.json").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("bytes, more than any rrtbench JSON file"), std::string::npos) << r.err;
+}
+
 TEST_F(HostileInput, ADistributionWithADuplicateKeyIsRefusedAsScenariosAre) {
   const fs::path dist = root_ / "task1.json";
   ASSERT_EQ(run_rrtbench("collect --scenario " + kTask1 + " --out " + dist.string()).status, 0);
