@@ -14,12 +14,16 @@ void write_file_atomically(const std::string& path, const std::string& contents)
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
-  const bool written = std::fwrite(contents.data(), 1, contents.size(), f) == contents.size();
-  const bool flushed = std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
-  const bool closed = std::fclose(f) == 0;
-  if (!written || !flushed || !closed) {
+  // The first failure's errno is the reason: what runs after it may fail in its turn or change
+  // errno (fsync's EINVAL after a write's ENOSPC, fclose, remove).
+  int write_error = 0;
+  if (std::fwrite(contents.data(), 1, contents.size(), f) != contents.size() || std::fflush(f) != 0 ||
+      ::fsync(::fileno(f)) != 0)
+    write_error = errno;
+  if (std::fclose(f) != 0 && write_error == 0) write_error = errno;
+  if (write_error != 0) {
     std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": write failed: " + std::strerror(errno));
+    throw std::runtime_error(path + ": write failed: " + std::strerror(write_error));
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const int err = errno;

@@ -145,6 +145,7 @@ rrtbench_test(distribution_test)
 rrtbench_test(tables_test)
 rrtbench_test(reproduce_test)
 rrtbench_test(results_directory_test)
+rrtbench_test(atomic_file_test)
 
 # CI's regression of success rates: the quick plan (every task and sampler, 4 trials a query)
 # against results/baseline/ (`make baseline` regenerates it on purpose). Fails when a success

@@ -1,0 +1,37 @@
+// runner/atomic_file.h: a failed write is reported with the reason of its first failure.
+#include "runner/atomic_file.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The temporary made a link to /dev/full: the write fails with ENOSPC, as on a full disk; the
+// fsync that follows fails too, with EINVAL (a device), which must not become the reason given.
+TEST(AtomicFile, AFullDiskIsReportedAsOneNotAsWhatFailedAfter) {
+  const fs::path dir = fs::temp_directory_path() / ("rrtbench_atomic_file_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path target = dir / "runs.csv";
+  fs::create_symlink("/dev/full", target.string() + ".tmp." + std::to_string(::getpid()));
+  std::string message;
+  try {
+    rrtbench::cli::write_file_atomically(target.string(), std::string(100'000, 'x'));
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find(target.string() + ": write failed: " + std::strerror(ENOSPC)), std::string::npos) << message;
+  EXPECT_FALSE(fs::exists(target));
+  EXPECT_TRUE(fs::is_empty(dir)) << "the temporary is removed";
+  fs::remove_all(dir);
+}
+
+}  // namespace
