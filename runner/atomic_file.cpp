@@ -1,5 +1,7 @@
 #include "runner/atomic_file.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -10,8 +12,14 @@
 
 namespace rrtbench::cli {
 
+namespace {
+
+constexpr const char* kTemporaryMark = ".tmp.";
+
+}  // namespace
+
 void write_file_atomically(const std::string& path, const std::string& contents) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  const std::string tmp = path + kTemporaryMark + std::to_string(::getpid());
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
   // The first failure's errno is the reason: what runs after it may fail in its turn or change
@@ -39,6 +47,16 @@ void write_file_atomically(const std::string& path, const std::string& contents)
   const int err = errno;
   if (fd >= 0) ::close(fd);
   if (!synced) throw std::runtime_error(dir + ": cannot sync the directory after writing " + path + ": " + std::strerror(err));
+}
+
+std::optional<std::string> atomic_write_target(const std::string& file_name) {
+  const std::string mark = kTemporaryMark;
+  const std::size_t at = file_name.rfind(mark);
+  if (at == std::string::npos || at == 0 || at + mark.size() == file_name.size()) return std::nullopt;
+  const bool pid = std::all_of(file_name.begin() + static_cast<std::ptrdiff_t>(at + mark.size()), file_name.end(),
+                               [](unsigned char c) { return std::isdigit(c) != 0; });
+  if (!pid) return std::nullopt;
+  return file_name.substr(0, at);
 }
 
 }  // namespace rrtbench::cli

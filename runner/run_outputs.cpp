@@ -1,20 +1,54 @@
 #include "runner/run_outputs.h"
 
-#include <filesystem>
+#include <algorithm>
+#include <array>
+
+#include "runner/atomic_file.h"
 
 namespace rrtbench::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::array<const char*, 10> kOutputs = {
+    "runs.csv",       "table.csv",     "comparison.csv", "claims.csv", "transfer_claims.csv",
+    "collection.csv", "manifest.json", "metrics.json",   "REPORT.md",  "figures"};
+
+bool is_output_name(const std::string& name) {
+  return std::find(kOutputs.begin(), kOutputs.end(), name) != kOutputs.end();
+}
+
+bool is_distribution_name(const std::string& name) { return fs::path(name).extension() == ".json"; }
+
+// The files of `dir` whose names pass `is_output`, or are temporaries of such names; sorted.
+template <class IsOutput>
+std::vector<fs::path> matching(const fs::path& dir, IsOutput is_output) {
+  std::vector<fs::path> found;
+  if (!fs::is_directory(dir)) return found;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    const auto target = atomic_write_target(name);
+    if ((target && is_output(*target)) || (!target && is_output(name)))
+      found.push_back(e.path());
+  }
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+}  // namespace
+
+std::vector<fs::path> run_outputs(const std::string& dir) {
+  const fs::path d(dir);
+  std::vector<fs::path> found = matching(d, is_output_name);
+  std::stable_partition(found.begin(), found.end(), [](const fs::path& p) { return p.filename() == "runs.csv"; });
+  for (const fs::path& p : matching(d / "distributions", is_distribution_name)) found.push_back(p);
+  return found;
+}
 
 bool remove_run_outputs(const std::string& dir) {
-  namespace fs = std::filesystem;
-  const fs::path d(dir);
-  bool removed = false;
-  for (const char* name : {"runs.csv", "table.csv", "comparison.csv", "claims.csv", "transfer_claims.csv",
-                           "collection.csv", "manifest.json", "metrics.json", "REPORT.md", "figures"})
-    removed = fs::remove_all(d / name) > 0 || removed;
-  if (fs::is_directory(d / "distributions"))
-    for (const auto& e : fs::directory_iterator(d / "distributions"))
-      if (e.path().extension() == ".json") removed = fs::remove(e.path()) || removed;
-  return removed;
+  const std::vector<fs::path> outputs = run_outputs(dir);
+  for (const fs::path& p : outputs) fs::remove_all(p);
+  return !outputs.empty();
 }
 
 }  // namespace rrtbench::cli

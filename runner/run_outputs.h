@@ -1,11 +1,17 @@
 #pragma once
 // The outputs of a results directory: what `reproduce` and `table` write there (runs.csv, the
 // tables of runner/tables.h, manifest.json, metrics.json, distributions/*.json) and what
-// `make figures` adds (figures/, REPORT.md). Not outputs: run_config.json, the journal and the
+// `make figures` adds (figures/, REPORT.md), with the temporaries an atomic write of one of them
+// killed midway left (runner/atomic_file.h). Not outputs: run_config.json, the journal and the
 // lock file, which say what the directory is a run of and who writes it.
+#include <filesystem>
 #include <string>
+#include <vector>
 
 namespace rrtbench::cli {
+
+/// DIR's outputs that exist, runs.csv first.
+std::vector<std::filesystem::path> run_outputs(const std::string& dir);
 
 /// Removes DIR's outputs, runs.csv first: from that moment no command takes the directory as a
 /// finished result, so a kill partway leaves an incomplete set that `table` refuses and a rerun

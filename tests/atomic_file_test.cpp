@@ -1,4 +1,5 @@
-// runner/atomic_file.h: a failed write is reported with the reason of its first failure.
+// runner/atomic_file.h: a failed write is reported with the reason of its first failure; the
+// temporaries a killed write leaves are known by their names.
 #include "runner/atomic_file.h"
 
 #include <gtest/gtest.h>
@@ -32,6 +33,14 @@ TEST(AtomicFile, AFullDiskIsReportedAsOneNotAsWhatFailedAfter) {
   EXPECT_FALSE(fs::exists(target));
   EXPECT_TRUE(fs::is_empty(dir)) << "the temporary is removed";
   fs::remove_all(dir);
+}
+
+TEST(AtomicFile, ATemporaryIsKnownByItsName) {
+  using rrtbench::cli::atomic_write_target;
+  EXPECT_EQ(atomic_write_target("runs.csv.tmp.4242"), "runs.csv");
+  EXPECT_EQ(atomic_write_target("a.tmp.b.json.tmp.7"), "a.tmp.b.json");
+  for (const char* other : {"runs.csv", "runs.csv.tmp.", "runs.csv.tmp.42x", ".tmp.42", "notes.tmp"})
+    EXPECT_EQ(atomic_write_target(other), std::nullopt) << other;
 }
 
 }  // namespace

@@ -197,6 +197,11 @@ TEST_F(ResultsDirectory, ANewConfigurationLeavesNoOldOutputsBesideIt) {
   fs::create_directories(root_ / "d" / "figures");
   write(root_ / "d" / "figures" / "metrics_task1.png", "png");
   write(root_ / "d" / "REPORT.md", "# old\n");
+  // What atomic writes killed midway leave (runner/atomic_file.h), and a file that is no output.
+  fs::create_directories(root_ / "d" / "distributions");
+  write(root_ / "d" / "table.csv.tmp.4242", "task");
+  write(root_ / "d" / "distributions" / "task1.json.tmp.4242", "{");
+  write(root_ / "d" / "notes.txt", "mine\n");
   // Another seed, stopped as soon as its run_config.json is written (as a kill would).
   const Result b = sh(run("d", "--seed 2 --max-runs 0"));
   ASSERT_EQ(b.status, 3) << b.err;
@@ -204,6 +209,9 @@ TEST_F(ResultsDirectory, ANewConfigurationLeavesNoOldOutputsBesideIt) {
   for (const char* f : {"runs.csv", "table.csv", "comparison.csv", "claims.csv", "collection.csv", "manifest.json",
                         "metrics.json", "REPORT.md", "figures"})
     EXPECT_FALSE(fs::exists(root_ / "d" / f)) << f << " of seed 1 beside seed 2's run_config.json";
+  EXPECT_FALSE(fs::exists(root_ / "d" / "table.csv.tmp.4242"));
+  EXPECT_FALSE(fs::exists(root_ / "d" / "distributions" / "task1.json.tmp.4242"));
+  EXPECT_EQ(read(root_ / "d" / "notes.txt"), "mine\n");
   const Result t = sh(kExe + " table " + (root_ / "d").string() + " --out " + (root_ / "t").string());
   EXPECT_EQ(t.status, 2);
   EXPECT_NE(t.err.find("unfinished run"), std::string::npos) << t.err;
