@@ -177,13 +177,27 @@ std::string unfinished_run_message(const fs::path& out, const std::string& previ
          run_config_difference(*was, is) + ", as recorded vs now); rerun that command to finish it, or " + ways;
 }
 
+// Refuses `out` when it holds outputs (runner/run_outputs.h), named in the message (the first
+// ten of them).
+void check_no_outputs(const fs::path& out) {
+  const std::vector<fs::path> found = run_outputs(out.string());
+  if (found.empty()) return;
+  constexpr std::size_t kNamed = 10;
+  std::string names;
+  for (std::size_t i = 0; i < found.size() && i < kNamed; ++i)
+    names += (i ? ", " : "") + found[i].lexically_relative(out).generic_string();
+  if (found.size() > kNamed) names += " and " + std::to_string(found.size() - kNamed) + " more";
+  throw std::runtime_error(out.string() + " holds " + names +
+                           " but no run_config.json: not a reproduce directory; use another --out or remove them");
+}
+
 }  // namespace
 
 int reproduce_command(const std::vector<std::string>& argv) {
   const auto wall_start = std::chrono::steady_clock::now();
   const Options o = parse_options(argv);
   const ExperimentPlan& plan = o.plan;
-  fs::create_directories(o.out / "distributions");
+  fs::create_directories(o.out);
   const DirLock lock(o.out.string());  // held to the end: one writer of the directory at a time
 
   const OrderedJson config = run_config_json(plan, o.shard, o.shards);
@@ -194,6 +208,10 @@ int reproduce_command(const std::vector<std::string>& argv) {
   const bool same_config = previous == config.dump(2) + "\n";
   if (!same_config) {
     if (fs::exists(journal_file)) throw UsageError(unfinished_run_message(o.out, previous, config));
+    // Outputs are removed only as another configuration's, which its run_config.json says they
+    // are; without one they may be anything (a paper's files, a draft's figures, a `table`
+    // merge), and they are not ours to remove.
+    if (!fs::exists(config_file)) check_no_outputs(o.out);
     // Another configuration's outputs go before its run_config.json is replaced, runs.csv first
     // (runner/run_outputs.h): a kill at any moment leaves them complete beside their own
     // configuration, or incomplete and unused, never beside the new one.
@@ -201,6 +219,7 @@ int reproduce_command(const std::vector<std::string>& argv) {
       std::fprintf(stderr, "removed the results of another configuration from %s\n", o.out.c_str());
   }
   write_file_atomically(config_file.string(), config.dump(2) + "\n");
+  fs::create_directories(o.out / "distributions");
 
   std::vector<std::string> distribution_files;
   const std::vector<TaskState> tasks = prepare_tasks(o, &distribution_files);

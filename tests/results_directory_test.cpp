@@ -218,6 +218,43 @@ TEST_F(ResultsDirectory, ANewConfigurationLeavesNoOldOutputsBesideIt) {
   EXPECT_FALSE(fs::exists(root_ / "t" / "runs.csv"));
 }
 
+// Outputs without a run_config.json are no reproduce run's to replace: a paper's files, a draft
+// with its figures, a `table` merge. Refused, naming them; nothing removed.
+TEST_F(ResultsDirectory, OutputsWithoutARunConfigAreRefusedNotRemoved) {
+  const fs::path draft = root_ / "draft";
+  fs::create_directories(draft / "figures");
+  fs::create_directories(draft / "distributions");
+  write(draft / "claims.csv", "id\n");
+  write(draft / "figures" / "fig1.png", "png");
+  write(draft / "distributions" / "task1.json", "{}");
+  const Result r = sh(run("draft"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(draft.string() + " holds claims.csv, figures, distributions/task1.json but no run_config.json"),
+            std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("not a reproduce directory; use another --out or remove them"), std::string::npos) << r.err;
+  EXPECT_EQ(read(draft / "claims.csv"), "id\n");
+  EXPECT_TRUE(fs::exists(draft / "figures" / "fig1.png"));
+  EXPECT_TRUE(fs::exists(draft / "distributions" / "task1.json"));
+  EXPECT_FALSE(fs::exists(draft / "run_config.json"));
+
+  ASSERT_EQ(sh(run("whole")).status, 0);
+  const fs::path merged = root_ / "merged";
+  const Result t = sh(kExe + " table " + (root_ / "whole").string() + " --out " + merged.string());
+  ASSERT_EQ(t.status, 0) << t.err;
+  const std::string runs = read(merged / "runs.csv");
+  const Result m = sh(run("merged", "--seed 2"));
+  EXPECT_EQ(m.status, 2);
+  EXPECT_NE(m.err.find("not a reproduce directory"), std::string::npos) << m.err;
+  EXPECT_EQ(read(merged / "runs.csv"), runs);
+
+  // Files that are no outputs are no obstacle.
+  fs::create_directories(root_ / "mine");
+  write(root_ / "mine" / "notes.txt", "mine\n");
+  const Result n = sh(run("mine"));
+  EXPECT_EQ(n.status, 0) << n.err;
+  EXPECT_EQ(read(root_ / "mine" / "notes.txt"), "mine\n");
+}
+
 TEST_F(ResultsDirectory, AScenarioEditedBetweenAKillAndTheResumeIsNamedWithAFixThatWorks) {
   ASSERT_EQ(sh(run("d", "--max-runs 2")).status, 3);
   const fs::path scenario = root_ / "scenario.json";
