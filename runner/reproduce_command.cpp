@@ -96,6 +96,7 @@ Options parse_options(const std::vector<std::string>& argv) {
   } catch (const std::runtime_error& e) {
     throw UsageError(std::string("--paper: ") + e.what());
   }
+  check_out_is_not_paper(o.out.string(), o.paper_dir);
   const long double runs = run_count(o.plan);
   if (runs > kMaxPlanRuns)
     throw UsageError(o.plan.file + ": " + std::to_string(static_cast<double>(runs)) + " runs, more than one reproduce holds (" +

@@ -142,6 +142,7 @@ int table_command(const std::vector<std::string>& argv) {
   const std::string out = args.required("out");
   const std::string paper = args.get("paper").value_or("results/paper");
   const std::vector<std::string>& dirs = args.positional();
+  check_out_is_not_paper(out, paper);
   std::vector<Input> directories;
   for (const std::string& dir : dirs) directories.push_back(read_input(dir));
   check_shards(directories);

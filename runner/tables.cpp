@@ -82,6 +82,13 @@ void check_paper_files(const std::string& paper_dir) {
   (void)collection_csv(paper_dir + "/table1.csv", {});
 }
 
+void check_out_is_not_paper(const std::string& out_dir, const std::string& paper_dir) {
+  std::error_code ignored;  // a directory that does not exist yet is not the paper's
+  if (std::filesystem::equivalent(out_dir, paper_dir, ignored))
+    throw std::runtime_error("--out " + out_dir + " is the --paper directory (" + paper_dir +
+                             "): the tables would replace the paper's claims.csv; use another --out");
+}
+
 void write_tables(const std::vector<RunRow>& rows, const std::string& paper_dir,
                   const std::vector<std::string>& distribution_files, const std::string& out_dir) {
   check_query_starts(rows);

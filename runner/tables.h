@@ -56,6 +56,10 @@ std::string collection_csv(const std::string& table1_path, const std::vector<std
 /// naming the first bad one, so a bad --paper is found before the runs, not after them.
 void check_paper_files(const std::string& paper_dir);
 
+/// Throws std::runtime_error when out_dir is paper_dir, under any spelling of either: the tables
+/// would replace the paper's claims.csv and transfer_claims.csv with ours.
+void check_out_is_not_paper(const std::string& out_dir, const std::string& paper_dir);
+
 /// Writes the files above into out_dir (which must exist), reading the paper's files from
 /// paper_dir and Table 1's "ours" from the distribution files. Everything is computed before
 /// the first file is written.

@@ -255,6 +255,26 @@ TEST_F(ResultsDirectory, OutputsWithoutARunConfigAreRefusedNotRemoved) {
   EXPECT_EQ(read(root_ / "mine" / "notes.txt"), "mine\n");
 }
 
+// The tables written over the paper's own files would replace its claims.csv with ours and
+// remove its transfer_claims.csv. A copy of the paper's directory, named another way for --out.
+TEST_F(ResultsDirectory, OutEqualToPaperIsRefused) {
+  ASSERT_EQ(sh(run("whole")).status, 0);
+  const fs::path paper = root_ / "paper";
+  fs::copy(kSource + "/results/paper", paper);
+  const std::string claims = read(paper / "claims.csv"), transfer = read(paper / "transfer_claims.csv");
+  const std::string same = (root_ / "." / "paper").string() + "/";
+  const Result t = sh(kExe + " table " + (root_ / "whole").string() + " --paper " + paper.string() + " --out " + same);
+  EXPECT_EQ(t.status, 2);
+  EXPECT_NE(t.err.find("--out " + same + " is the --paper directory"), std::string::npos) << t.err;
+  const Result r = sh(kExe + " reproduce --plan " + (root_ / "plan.json").string() + " --paper " + paper.string() +
+                      " --out " + same);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--out " + same + " is the --paper directory"), std::string::npos) << r.err;
+  EXPECT_TRUE(read(paper / "claims.csv") == claims);
+  EXPECT_TRUE(read(paper / "transfer_claims.csv") == transfer);
+  EXPECT_FALSE(fs::exists(paper / "runs.csv"));
+}
+
 TEST_F(ResultsDirectory, AScenarioEditedBetweenAKillAndTheResumeIsNamedWithAFixThatWorks) {
   ASSERT_EQ(sh(run("d", "--max-runs 2")).status, 3);
   const fs::path scenario = root_ / "scenario.json";
