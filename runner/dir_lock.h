@@ -1,9 +1,10 @@
 #pragma once
 // One rrtbench at a time writes a results directory: an exclusive flock(2) on DIR/.rrtbench.lock,
-// held for the object's lifetime, the holder's pid written in the file for the message another
-// process gets. The kernel drops the lock when the process ends, even by kill -9, so a stale
-// lock file never blocks a later run; the file itself is left in place (removing it would let two
-// processes lock two different files of the same name).
+// held for the object's lifetime, the holder's pid@hostname written in the file for the message
+// another process gets. The kernel drops the lock when the process ends, even by kill -9, so a
+// stale lock file never blocks a later run; the file itself is left in place (removing it would
+// let two processes lock two different files of the same name). On a filesystem without flock
+// (some Lustre and NFS mounts) there is no lock: a warning says so and the run goes on.
 #include <string>
 
 namespace rrtbench::cli {
@@ -11,7 +12,8 @@ namespace rrtbench::cli {
 class DirLock {
  public:
   /// Takes the lock without waiting. Throws std::runtime_error naming the directory and the
-  /// holder's pid when another process holds it, or when the lock file cannot be created.
+  /// holder's pid@hostname when another process holds it, or when the lock file cannot be
+  /// created or locked; warns on stderr, and holds nothing, when the filesystem has no locks.
   explicit DirLock(const std::string& dir);
   ~DirLock();
   DirLock(const DirLock&) = delete;

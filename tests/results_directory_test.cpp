@@ -6,6 +6,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -161,7 +163,10 @@ TEST_F(ResultsDirectory, AJournalOrRunConfigThatIsADirectoryIsSaidToBeOne) {
 TEST_F(ResultsDirectory, ASecondProcessOnTheDirectoryFailsNamingTheHolder) {
   const fs::path dir = root_ / "locked";
   fs::create_directories(dir);
-  const std::string pid = "pid " + std::to_string(::getpid());
+  // pid@hostname: on a cluster the holder may be on another node, where its pid alone means nothing.
+  char host[256] = {};
+  ASSERT_EQ(::gethostname(host, sizeof host - 1), 0);
+  const std::string pid = "pid " + std::to_string(::getpid()) + "@" + host;
   {
     const rrtbench::cli::DirLock held(dir.string());
     const Result r = sh(run("locked"));
@@ -179,6 +184,30 @@ TEST_F(ResultsDirectory, ASecondProcessOnTheDirectoryFailsNamingTheHolder) {
   EXPECT_EQ(after.status, 0) << after.err;
   sh("timeout -s KILL 0.05 " + run("killed"));
   EXPECT_EQ(sh(run("killed")).status, 0);
+}
+
+// Lustre without flock says ENOSYS, some NFS ENOLCK, other filesystems EOPNOTSUPP: there the run
+// goes on without the lock, saying so. Any other failure to lock stays an error. The errors are
+// injected by strace (skipped without it).
+TEST_F(ResultsDirectory, AFilesystemWithoutLocksIsAWarningNotAnError) {
+  if (sh("strace -qq -o /dev/null -e trace=flock -e inject=flock:error=ENOSYS true").status != 0)
+    GTEST_SKIP() << "no strace that can inject errors";
+  auto with_flock_error = [&](const char* error, const std::string& dir) {
+    return sh(std::string("strace -f -qq -o /dev/null -e trace=flock -e inject=flock:error=") + error + " " + run(dir));
+  };
+  for (const auto& [name, code] : {std::pair{"ENOSYS", ENOSYS}, std::pair{"ENOLCK", ENOLCK}, std::pair{"EOPNOTSUPP", EOPNOTSUPP}}) {
+    const Result r = with_flock_error(name, name);
+    EXPECT_EQ(r.status, 0) << name << ": " << r.err;
+    EXPECT_NE(r.err.find((root_ / name).string() + ": the filesystem does not support locks (" + std::strerror(code) +
+                         "); another rrtbench writing this directory would not be stopped"),
+              std::string::npos)
+        << name << ": " << r.err;
+    EXPECT_TRUE(fs::exists(root_ / name / "runs.csv")) << name;
+  }
+  const Result io = with_flock_error("EIO", "eio");
+  EXPECT_EQ(io.status, 2) << io.err;
+  EXPECT_NE(io.err.find("cannot lock: " + std::string(std::strerror(EIO))), std::string::npos) << io.err;
+  EXPECT_FALSE(fs::exists(root_ / "eio" / "run_config.json"));
 }
 
 TEST_F(ResultsDirectory, TableOutIsLockedToo) {
