@@ -27,7 +27,7 @@ bool locks_unsupported(int err) { return err == ENOSYS || err == ENOLCK || err =
 }  // namespace
 
 DirLock::DirLock(const std::string& dir) {
-  const std::string path = (std::filesystem::path(dir.empty() ? "." : dir) / ".rrtbench.lock").string();
+  const std::string path = (std::filesystem::path(dir.empty() ? "." : dir) / kLockFileName).string();
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error(path + ": cannot create the lock file: " + std::strerror(errno));
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {

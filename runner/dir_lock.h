@@ -9,6 +9,9 @@
 
 namespace rrtbench::cli {
 
+/// The lock file's name in the directory.
+inline constexpr const char* kLockFileName = ".rrtbench.lock";
+
 class DirLock {
  public:
   /// Takes the lock without waiting. Throws std::runtime_error naming the directory and the

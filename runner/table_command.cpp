@@ -134,15 +134,18 @@ std::string timing_columns() {
   return out;
 }
 
-}  // namespace
+// Removes `dir` when the lock file is all it holds. Called with the lock held: a process that
+// opens the lock file meanwhile finds it locked, and one that comes after makes both anew.
+void remove_if_only_the_lock(const fs::path& dir) {
+  std::error_code ignored;  // best effort, on the way out of a failure already reported
+  for (const auto& e : fs::directory_iterator(dir, ignored))
+    if (e.path().filename() != kLockFileName) return;
+  fs::remove(dir / kLockFileName, ignored);
+  fs::remove(dir, ignored);
+}
 
-int table_command(const std::vector<std::string>& argv) {
-  const Args args(argv, {"out", "paper"});
-  if (args.positional().empty()) throw UsageError("table needs at least one experiment directory");
-  const std::string out = args.required("out");
-  const std::string paper = args.get("paper").value_or("results/paper");
-  const std::vector<std::string>& dirs = args.positional();
-  check_out_is_not_paper(out, paper);
+// The merge of `dirs` into `out`, which this process has locked.
+void merge(const std::vector<std::string>& dirs, const std::string& out, const std::string& paper) {
   std::vector<Input> directories;
   for (const std::string& dir : dirs) directories.push_back(read_input(dir));
   check_shards(directories);
@@ -206,8 +209,6 @@ int table_command(const std::vector<std::string>& argv) {
   }
 
   // Output. A distribution already in OUT/distributions that no input holds would be stale.
-  fs::create_directories(out);
-  const DirLock lock(out);  // held to the end: one writer of the directory at a time
   const fs::path out_dist = fs::path(out) / "distributions";
   if (fs::is_directory(out_dist)) {
     std::set<std::string> names;
@@ -236,6 +237,26 @@ int table_command(const std::vector<std::string>& argv) {
   summary["runs"] = rows.size();
   summary["distributions"] = kept.size();
   std::cout << summary.dump() << "\n";
+}
+
+}  // namespace
+
+int table_command(const std::vector<std::string>& argv) {
+  const Args args(argv, {"out", "paper"});
+  if (args.positional().empty()) throw UsageError("table needs at least one experiment directory");
+  const std::string out = args.required("out");
+  const std::string paper = args.get("paper").value_or("results/paper");
+  check_out_is_not_paper(out, paper);
+  // Locked before any check on `out`, so no reproduce can start there between the checks and
+  // the writes; a directory made only for this is removed again when the merge fails.
+  const bool created = fs::create_directories(out);
+  const DirLock lock(out);  // held to the end: one writer of the directory at a time
+  try {
+    merge(args.positional(), out, paper);
+  } catch (...) {
+    if (created) remove_if_only_the_lock(out);
+    throw;
+  }
   return 0;
 }
 

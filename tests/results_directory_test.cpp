@@ -221,6 +221,30 @@ TEST_F(ResultsDirectory, TableOutIsLockedToo) {
   EXPECT_FALSE(fs::exists(out / "runs.csv"));
 }
 
+// The checks on --out are made under its lock: a reproduce that holds the directory (and has
+// written its run_config.json) is reported as the holder, not raced. A directory table created
+// is removed again when it fails.
+TEST_F(ResultsDirectory, TableLocksOutBeforeItsChecksAndRemovesTheDirectoryItCreatedOnFailure) {
+  ASSERT_EQ(sh(run("whole")).status, 0);
+  const fs::path out = root_ / "busy";
+  fs::create_directories(out);
+  write(out / "run_config.json", "{}");
+  {
+    const rrtbench::cli::DirLock held(out.string());
+    const Result t = sh(kExe + " table " + (root_ / "whole").string() + " --out " + out.string());
+    EXPECT_EQ(t.status, 2);
+    EXPECT_NE(t.err.find(out.string() + " is in use by another rrtbench"), std::string::npos) << t.err;
+  }
+  const fs::path fresh = root_ / "fresh";
+  const Result f = sh(kExe + " table " + (root_ / "nope").string() + " --out " + fresh.string());
+  EXPECT_EQ(f.status, 2);
+  EXPECT_FALSE(fs::exists(fresh)) << f.err;
+  fs::create_directories(root_ / "kept");
+  const Result k = sh(kExe + " table " + (root_ / "nope").string() + " --out " + (root_ / "kept").string());
+  EXPECT_EQ(k.status, 2);
+  EXPECT_TRUE(fs::is_directory(root_ / "kept")) << "not created by table: left";
+}
+
 TEST_F(ResultsDirectory, ANewConfigurationLeavesNoOldOutputsBesideIt) {
   ASSERT_EQ(sh(run("d")).status, 0);
   fs::create_directories(root_ / "d" / "figures");
