@@ -178,18 +178,12 @@ std::string unfinished_run_message(const fs::path& out, const std::string& previ
          run_config_difference(*was, is) + ", as recorded vs now); rerun that command to finish it, or " + ways;
 }
 
-// Refuses `out` when it holds outputs (runner/run_outputs.h), named in the message (the first
-// ten of them).
+// Refuses `out` when it holds outputs (runner/run_outputs.h), naming them.
 void check_no_outputs(const fs::path& out) {
   const std::vector<fs::path> found = run_outputs(out.string());
-  if (found.empty()) return;
-  constexpr std::size_t kNamed = 10;
-  std::string names;
-  for (std::size_t i = 0; i < found.size() && i < kNamed; ++i)
-    names += (i ? ", " : "") + found[i].lexically_relative(out).generic_string();
-  if (found.size() > kNamed) names += " and " + std::to_string(found.size() - kNamed) + " more";
-  throw std::runtime_error(out.string() + " holds " + names +
-                           " but no run_config.json: not a reproduce directory; use another --out or remove them");
+  if (!found.empty())
+    throw std::runtime_error(out.string() + " holds " + output_names(out.string(), found) +
+                             " but no run_config.json: not a reproduce directory; use another --out or remove them");
 }
 
 }  // namespace

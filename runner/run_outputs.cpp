@@ -45,6 +45,15 @@ std::vector<fs::path> run_outputs(const std::string& dir) {
   return found;
 }
 
+std::string output_names(const std::string& dir, const std::vector<fs::path>& outputs) {
+  constexpr std::size_t kNamed = 10;
+  std::string names;
+  for (std::size_t i = 0; i < outputs.size() && i < kNamed; ++i)
+    names += (i ? ", " : "") + outputs[i].lexically_relative(dir).generic_string();
+  if (outputs.size() > kNamed) names += " and " + std::to_string(outputs.size() - kNamed) + " more";
+  return names;
+}
+
 bool remove_run_outputs(const std::string& dir) {
   const std::vector<fs::path> outputs = run_outputs(dir);
   for (const fs::path& p : outputs) fs::remove_all(p);

@@ -13,6 +13,10 @@ namespace rrtbench::cli {
 /// DIR's outputs that exist, runs.csv first.
 std::vector<std::filesystem::path> run_outputs(const std::string& dir);
 
+/// `outputs` (of run_outputs(dir)) for a message, by their paths in DIR: the first ten, then
+/// "and K more".
+std::string output_names(const std::string& dir, const std::vector<std::filesystem::path>& outputs);
+
 /// Removes DIR's outputs, runs.csv first: from that moment no command takes the directory as a
 /// finished result, so a kill partway leaves an incomplete set that `table` refuses and a rerun
 /// does not reuse, never a mix. Returns whether there was anything to remove.

@@ -1,15 +1,15 @@
 // rrtbench table DIR1 [DIR2 ...] --out DIR [--paper results/paper]: merges the runs.csv and
 // distributions/*.json of one or more experiment directories (shards of one experiment, or a
 // single directory) into DIR -- runs.csv in run order, the distributions -- and writes the
-// aggregated tables beside the paper's (runner/tables.h) there. Several directories must be
-// exactly the shards 1..N of one configuration (their run_config.json, runner/experiment.h).
+// aggregated tables beside the paper's (runner/tables.h) there, replacing an earlier merge's
+// outputs whole. Several directories must be exactly the shards 1..N of one configuration
+// (their run_config.json, runner/experiment.h).
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <set>
 #include <stdexcept>
 #include <tuple>
 
@@ -22,6 +22,7 @@
 #include "runner/dir_lock.h"
 #include "runner/experiment.h"
 #include "runner/manifest.h"
+#include "runner/run_outputs.h"
 #include "runner/runs_csv.h"
 #include "runner/tables.h"
 
@@ -182,7 +183,6 @@ void merge(const std::vector<std::string>& dirs, const std::string& out, const s
 
   // Distributions: one per task, the same in every directory that has one.
   std::vector<DistributionFile> kept;
-  std::set<std::string> inputs;  // canonical paths of every file read
   for (const std::string& dir : dirs) {
     const fs::path sub = fs::path(dir) / "distributions";
     if (!fs::exists(sub)) continue;
@@ -193,7 +193,6 @@ void merge(const std::vector<std::string>& dirs, const std::string& out, const s
     std::sort(files.begin(), files.end());
     for (const fs::path& p : files) {
       DistributionFile d = read_distribution(p);
-      inputs.insert(fs::weakly_canonical(p).string());
       const auto same_task = std::find_if(kept.begin(), kept.end(), [&](const auto& k) { return k.task == d.task; });
       if (same_task != kept.end()) {
         if (same_task->json != d.json)
@@ -208,28 +207,26 @@ void merge(const std::vector<std::string>& dirs, const std::string& out, const s
     }
   }
 
-  // Output. A distribution already in OUT/distributions that no input holds would be stale.
-  const fs::path out_dist = fs::path(out) / "distributions";
-  if (fs::is_directory(out_dist)) {
-    std::set<std::string> names;
-    for (const auto& d : kept) names.insert(d.name);
-    for (const auto& e : fs::directory_iterator(out_dist))
-      if (e.path().extension() == ".json" && !names.count(e.path().filename().string()) &&
-          !inputs.count(fs::weakly_canonical(e.path()).string()))
-        throw std::runtime_error(e.path().string() +
-                                 " is not among the inputs' distributions; remove it or choose another --out");
-  }
-  // The tables first: they check the runs (paired queries) and read the paper's files, so a
-  // failure leaves nothing new behind.
+  // Output. The earlier merge's outputs go first, runs.csv first, and runs.csv is written last:
+  // as for a reproduce run (runner/run_outputs.h), a directory with a runs.csv is a finished
+  // result, so a kill or a failure at any moment leaves the old merge or an incomplete set that
+  // no command takes for one, never a mix. Outputs beside no runs.csv may be anyone's (a draft's
+  // figures): they are not ours to remove.
+  const std::vector<fs::path> old = run_outputs(out);
+  if (!old.empty() && old.front().filename() != "runs.csv")
+    throw std::runtime_error(out + " holds " + output_names(out, old) +
+                             " but no runs.csv: not a finished merge; use another --out or remove them");
+  remove_run_outputs(out);
   std::vector<std::string> sources;
   for (const DistributionFile& d : kept) sources.push_back(d.path);
   write_tables(rows, paper, sources, out);
   write_metrics_description(out);
+  const fs::path out_dist = fs::path(out) / "distributions";
+  if (!kept.empty()) fs::create_directories(out_dist);
+  for (const DistributionFile& d : kept) write_file_atomically((out_dist / d.name).string(), d.bytes);
   std::string csv = runs_csv_header();
   for (const RunRow& r : rows) csv += to_csv_line(r);
   write_file_atomically((fs::path(out) / "runs.csv").string(), csv);
-  if (!kept.empty()) fs::create_directories(out_dist);
-  for (const DistributionFile& d : kept) write_file_atomically((out_dist / d.name).string(), d.bytes);
 
   OrderedJson summary;
   summary["out"] = out;
@@ -247,6 +244,7 @@ int table_command(const std::vector<std::string>& argv) {
   const std::string out = args.required("out");
   const std::string paper = args.get("paper").value_or("results/paper");
   check_out_is_not_paper(out, paper);
+  check_paper_files(paper);  // before an earlier merge in `out` is removed
   // Locked before any check on `out`, so no reproduce can start there between the checks and
   // the writes; a directory made only for this is removed again when the merge fails.
   const bool created = fs::create_directories(out);

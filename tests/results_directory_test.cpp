@@ -245,6 +245,42 @@ TEST_F(ResultsDirectory, TableLocksOutBeforeItsChecksAndRemovesTheDirectoryItCre
   EXPECT_TRUE(fs::is_directory(root_ / "kept")) << "not created by table: left";
 }
 
+// A merge into the directory of an earlier merge replaces all of its outputs (stale figures and
+// distributions too), runs.csv last: a merge that fails midway leaves no runs.csv, so nothing
+// takes the directory as a finished result. Outputs with no runs.csv may be anyone's: refused.
+TEST_F(ResultsDirectory, TableReplacesAnEarlierMergeWholeAndWritesRunsCsvLast) {
+  ASSERT_EQ(sh(run("whole")).status, 0);
+  fs::create_directories(root_ / "whole" / "distributions");
+  fs::copy_file(kSource + "/results/distributions/task1.json", root_ / "whole" / "distributions" / "task1.json");
+  const std::string table = kExe + " table " + (root_ / "whole").string() + " --out ";
+  const fs::path merged = root_ / "merged";
+  ASSERT_EQ(sh(table + merged.string()).status, 0);
+  fs::create_directories(merged / "figures");
+  write(merged / "figures" / "metrics_task1.png", "png");
+  write(merged / "distributions" / "task9.json", "{}");
+  const Result again = sh(table + merged.string());
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_FALSE(fs::exists(merged / "figures"));
+  EXPECT_FALSE(fs::exists(merged / "distributions" / "task9.json"));
+  EXPECT_TRUE(fs::exists(merged / "distributions" / "task1.json"));
+  EXPECT_EQ(read(merged / "runs.csv"), read(root_ / "whole" / "runs.csv"));
+
+  const fs::path broken = root_ / "broken";
+  fs::create_directories(broken);
+  write(broken / "distributions", "a file where the directory goes");
+  const Result b = sh(table + broken.string());
+  EXPECT_EQ(b.status, 2);
+  EXPECT_FALSE(fs::exists(broken / "runs.csv")) << "runs.csv of a merge that failed";
+
+  const fs::path draft = root_ / "draft";
+  fs::create_directories(draft / "figures");
+  write(draft / "figures" / "fig1.png", "png");
+  const Result d = sh(table + draft.string());
+  EXPECT_EQ(d.status, 2);
+  EXPECT_NE(d.err.find(draft.string() + " holds figures but no runs.csv"), std::string::npos) << d.err;
+  EXPECT_TRUE(fs::exists(draft / "figures" / "fig1.png"));
+}
+
 TEST_F(ResultsDirectory, ANewConfigurationLeavesNoOldOutputsBesideIt) {
   ASSERT_EQ(sh(run("d")).status, 0);
   fs::create_directories(root_ / "d" / "figures");
