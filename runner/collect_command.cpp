@@ -27,8 +27,11 @@ int collect_command(const std::vector<std::string>& argv) {
   const int jobs = static_cast<int>(
       parse_integer(args.get("jobs").value_or(std::to_string(default_jobs())), "--jobs", 1, 1024));
 
-  // The directory the file goes to, locked before the collection's minutes of work, not after.
-  const DirLock lock(std::filesystem::path(out).parent_path().string());
+  // The directory the file goes to, locked before the collection's minutes of work, not after;
+  // but DIR for DIR/distributions/, where `reproduce --out DIR` keeps its distributions under
+  // DIR's lock, so that the two exclude each other.
+  const std::filesystem::path parent = std::filesystem::path(out).parent_path();
+  const DirLock lock((parent.filename() == "distributions" ? parent.parent_path() : parent).string());
   const CollectionOutcome c = run_collection(scenario, base, jobs);
   write_file_atomically(out, distribution_to_json(c.distribution, c.info).dump() + "\n");
   const Interval rate = wilson_interval(c.successes, c.runs);

@@ -178,6 +178,13 @@ TEST_F(ResultsDirectory, ASecondProcessOnTheDirectoryFailsNamingTheHolder) {
     EXPECT_EQ(c.status, 2);
     EXPECT_NE(c.err.find(pid), std::string::npos) << c.err;
     EXPECT_FALSE(fs::exists(dir / "d.json"));
+    // Into DIR/distributions/, where reproduce --out DIR keeps its distributions: DIR's lock.
+    fs::create_directories(dir / "distributions");
+    const Result d = sh(kExe + " collect --scenario " + (root_ / "scenario.json").string() + " --jobs 1 --out " +
+                        (dir / "distributions" / "task1.json").string());
+    EXPECT_EQ(d.status, 2);
+    EXPECT_NE(d.err.find(dir.string() + " is in use by another rrtbench (" + pid), std::string::npos) << d.err;
+    EXPECT_FALSE(fs::exists(dir / "distributions" / "task1.json"));
   }
   // Released when its holder ends, even by kill -9.
   const Result after = sh(run("locked"));
