@@ -89,6 +89,18 @@ std::pair<int, int> shard_number(const Input& in) {
   return {static_cast<int>(parse_integer(text.substr(0, slash), where, 1, n)), n};
 }
 
+// What must agree between the shards of one configuration: all of run_config.json but the shard
+// and the paths of the plan and the scenarios, which differ between checkouts of one tree (their
+// contents are in plan_hash and scenario_hash).
+Json comparable(Json config) {
+  config.erase("shard");
+  config.erase("plan");
+  if (config.contains("tasks") && config["tasks"].is_array())
+    for (Json& task : config["tasks"])
+      if (task.is_object()) task.erase("scenario");
+  return config;
+}
+
 // The inputs are exactly the shards 1..N of one configuration. One directory without
 // run_config.json (written before there was one, or by hand) is taken alone, as there is nothing
 // to check it against; among several, nothing would say they are parts of one experiment.
@@ -99,13 +111,11 @@ void check_shards(const std::vector<Input>& inputs) {
                                "it holds; table merges several directories only when each is a shard written by "
                                "rrtbench reproduce --shard K/N");
   if (!inputs.front().config) return;
-  Json first = *inputs.front().config;
-  first.erase("shard");
+  const Json first = comparable(*inputs.front().config);
   const int n = shard_number(inputs.front()).second;
   std::map<int, std::string> shards;  // K -> its directory
   for (const Input& in : inputs) {
-    Json config = *in.config;
-    config.erase("shard");
+    const Json config = comparable(*in.config);
     if (config != first)
       throw std::runtime_error(inputs.front().dir + " and " + in.dir + " are not shards of one configuration: " +
                                "their run_config.json differ in " + run_config_difference(first, config));
@@ -118,10 +128,14 @@ void check_shards(const std::vector<Input>& inputs) {
       throw std::runtime_error("shard " + std::to_string(k) + "/" + std::to_string(n) + " is given twice: " +
                                it->second + " and " + in.dir);
   }
+  constexpr int kNamed = 10;
   std::string missing;
   int count = 0;
-  for (int k = 1; k <= n; ++k)
-    if (!shards.count(k)) missing += (count++ ? ", " : "") + std::to_string(k) + "/" + std::to_string(n);
+  for (int k = 1; k <= n; ++k) {
+    if (shards.count(k)) continue;
+    if (++count <= kNamed) missing += (count > 1 ? ", " : "") + std::to_string(k) + "/" + std::to_string(n);
+  }
+  if (count > kNamed) missing += " and " + std::to_string(count - kNamed) + " more";
   if (count > 0)
     throw std::runtime_error(std::string(count > 1 ? "shards " : "shard ") + missing +
                              " of this configuration not given: the merge would lack their runs");

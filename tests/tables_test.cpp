@@ -608,6 +608,46 @@ TEST(TableCommand, TheInputsMustBeExactlyTheShardsOfOneConfiguration) {
   EXPECT_EQ(bare.status, 0) << bare.err;
 }
 
+// Shards started from two checkouts (or two mounts of one) name their plan and scenarios by other
+// paths; their contents, in plan_hash and scenario_hash, are what must agree.
+TEST(TableCommand, ShardsAreComparedByContentNotByThePathsTheyWereStartedFrom) {
+  TempDir work("paths");
+  const std::vector<RunRow> all = experiment();
+  auto shard_with = [&](const std::string& name, const std::string& shard, const std::string& checkout,
+                        const std::string& scenario_hash) {
+    const fs::path dir = work.path / name;
+    write_runs(dir, shard == "1/2" ? std::vector<RunRow>(all.begin(), all.begin() + 10)
+                                   : std::vector<RunRow>(all.begin() + 10, all.end()));
+    std::ofstream(dir / "run_config.json", std::ios::binary)
+        << R"({"plan": ")" << checkout << R"(/scenarios/experiments/paper.json", "plan_hash": "ab12", "base_seed": 1, )"
+        << R"("trials": 3, "draw": "alias", "planners": ["rrt"], "shard": ")" << shard << R"(", "tasks": [)"
+        << R"({"task": 1, "scenario": ")" << checkout << R"(/scenarios/task1.json", "scenario_hash": ")" << scenario_hash
+        << R"(", "queries": 4, "samplers": ["uniform"]}]})";
+    return " " + dir.string();
+  };
+  const std::string a = shard_with("a", "1/2", "/home/me/rrtbench", "cd34");
+  const std::string b = shard_with("b", "2/2", "/scratch/me/rrtbench", "cd34");
+  const std::string edited = shard_with("edited", "2/2", "/scratch/me/rrtbench", "ef56");
+  const CliRun r = run_exe("table" + a + b + " --out " + (work.path / "out").string() + " --paper " + paper_dir());
+  EXPECT_EQ(r.status, 0) << r.err;
+  const CliRun e = run_exe("table" + a + edited + " --out " + (work.path / "out_edited").string() + " --paper " + paper_dir());
+  EXPECT_EQ(e.status, 2);
+  EXPECT_NE(e.err.find("differ in tasks/0/scenario_hash (\"cd34\" vs \"ef56\")"), std::string::npos) << e.err;
+}
+
+// A long list of missing shards is cut short in the message.
+TEST(TableCommand, ManyMissingShardsAreCountedNotAllListed) {
+  TempDir work("missing");
+  write_runs(work.path / "s1", experiment());
+  write_config(work.path / "s1", "1/13");
+  const CliRun r = run_exe("table " + (work.path / "s1").string() + " --out " + (work.path / "out").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("shards 2/13, 3/13, 4/13, 5/13, 6/13, 7/13, 8/13, 9/13, 10/13, 11/13 and 2 more of this "
+                       "configuration not given"),
+            std::string::npos)
+      << r.err;
+}
+
 // A distribution without a field the tables need is named in words, not as a JSON library error.
 TEST(TableCommand, ADistributionLackingAFieldSaysWhich) {
   TempDir work("field");
