@@ -212,8 +212,8 @@ int reproduce_command(const std::vector<std::string>& argv) {
     // configuration, or incomplete and unused, never beside the new one.
     if (remove_run_outputs(o.out.string()))
       std::fprintf(stderr, "removed the results of another configuration from %s\n", o.out.c_str());
+    write_file_atomically(config_file.string(), config.dump(2) + "\n");
   }
-  write_file_atomically(config_file.string(), config.dump(2) + "\n");
   fs::create_directories(o.out / "distributions");
 
   std::vector<std::string> distribution_files;

@@ -3,14 +3,17 @@
 // two processes on one directory; a new configuration over old results; an empty --out; a
 // scenario edited between a kill and the resume. Nothing finished is lost, nothing is mixed.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include "runner/dir_lock.h"
 #include "shell_run.h"
@@ -63,8 +66,14 @@ class ResultsDirectory : public ::testing::Test {
            "/results/paper --jobs 1 --out " + (root_ / dir).string() + " " + extra;
   }
   // The same command with writes beyond one 512-byte block (1024 in some shells) failing with
-  // EFBIG, as on a nearly full disk: run_config.json fits, the journal's rows do not.
-  std::string limited(const std::string& cmd) const { return "trap '' XFSZ; ulimit -f 1; " + cmd; }
+  // EFBIG, as on a nearly full disk. The limit binds every write of the process, to whatever
+  // file, so its stderr goes through a pipe to a cat outside the limit (a redirection alone
+  // would cut the messages at 512 bytes); the exit status is kept.
+  std::string limited(const std::string& cmd) const {
+    const std::string status = (root_ / "limited_status").string();
+    return "{ { ( trap '' XFSZ; ulimit -f 1; exec " + cmd + " ) 2>&1 >/dev/null; echo $? >" + status +
+           "; } | cat >&2; exit $(cat " + status + "); }";
+  }
   fs::path root_;
 };
 
@@ -84,6 +93,8 @@ TEST_F(ResultsDirectory, AJournalWithACutOffLastLineKeepsEveryCompleteLine) {
 // The repair of a cut-off journal must never leave it shorter than its complete lines, even when
 // it fails midway (here: a file size limit; in life: a kill or a full disk). A rewrite in place
 // truncates first and loses every finished run.
+// run_config.json is written by the first, unlimited run; the limited resume leaves it as it is,
+// so the repair is the first write that meets the limit, whatever the length of the paths.
 TEST_F(ResultsDirectory, AJournalRepairThatFailsMidwayLeavesTheJournalAsItWas) {
   ASSERT_EQ(sh(run("whole")).status, 0);
   ASSERT_EQ(sh(run("torn", "--max-runs 6")).status, 3);
@@ -91,8 +102,11 @@ TEST_F(ResultsDirectory, AJournalRepairThatFailsMidwayLeavesTheJournalAsItWas) {
   const std::string torn = read(journal) + "task1,base,rrt,unif";
   ASSERT_GT(torn.size(), 1024u);
   write(journal, torn);
+  const std::string config = read(root_ / "torn" / "run_config.json");
   const Result r = sh(limited(run("torn")));
-  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("dropping the journal's cut-off last line"), std::string::npos) << r.err;
+  EXPECT_EQ(read(root_ / "torn" / "run_config.json"), config);
   const std::string after = read(journal);
   EXPECT_GE(after.size(), complete_lines(torn).size()) << r.err;
   EXPECT_EQ(after.substr(0, complete_lines(torn).size()), complete_lines(torn));
@@ -103,6 +117,8 @@ TEST_F(ResultsDirectory, AJournalRepairThatFailsMidwayLeavesTheJournalAsItWas) {
 
 TEST_F(ResultsDirectory, AFailedJournalWriteStopsSayingSoAndARerunResumesExactly) {
   ASSERT_EQ(sh(run("whole")).status, 0);
+  // run_config.json first, unlimited: the limit then meets the journal, whatever the paths' length.
+  ASSERT_EQ(sh(run("full", "--max-runs 0")).status, 3);
   const Result full = sh(limited(run("full")));
   EXPECT_EQ(full.status, 2);
   EXPECT_NE(full.err.find("runs.journal.csv: cannot record a finished run: File too large"), std::string::npos)
@@ -186,11 +202,26 @@ TEST_F(ResultsDirectory, ASecondProcessOnTheDirectoryFailsNamingTheHolder) {
     EXPECT_NE(d.err.find(dir.string() + " is in use by another rrtbench (" + pid), std::string::npos) << d.err;
     EXPECT_FALSE(fs::exists(dir / "distributions" / "task1.json"));
   }
-  // Released when its holder ends, even by kill -9.
+  // Released when its holder ends, even by kill -9: killed once the lock file holds its pid (so
+  // after it took the lock), in the middle of its 200 runs.
   const Result after = sh(run("locked"));
   EXPECT_EQ(after.status, 0) << after.err;
-  sh("timeout -s KILL 0.05 " + run("killed"));
-  EXPECT_EQ(sh(run("killed")).status, 0);
+  const fs::path killed = root_ / "killed";
+  const Result started = sh(run("killed", "--trials 100") + " >/dev/null 2>&1 & echo $!");
+  const pid_t holder = static_cast<pid_t>(std::stol(started.out));
+  const std::string mine = std::to_string(holder) + "@";
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (read(killed / rrtbench::cli::kLockFileName).rfind(mine, 0) != 0 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_EQ(read(killed / rrtbench::cli::kLockFileName).rfind(mine, 0), 0u) << "the lock was not taken in 60 s";
+  ASSERT_EQ(::kill(holder, SIGKILL), 0);
+  while (fs::exists("/proc/" + std::to_string(holder)) && read("/proc/" + std::to_string(holder) + "/stat").find(") Z ") == std::string::npos &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const Result rerun = sh(run("killed", "--trials 100 --max-runs 0"));
+  EXPECT_EQ(rerun.status, 3) << rerun.err;
+  EXPECT_NE(rerun.err.find("stopped after --max-runs 0"), std::string::npos) << rerun.err;
+  EXPECT_FALSE(fs::exists(killed / "runs.csv")) << "killed before its end";
 }
 
 // Lustre without flock says ENOSYS, some NFS ENOLCK, other filesystems EOPNOTSUPP: there the run
