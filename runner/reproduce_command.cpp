@@ -11,6 +11,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <stdexcept>
 
 #include "core/distribution_file.h"
 #include "core/json_reader.h"
@@ -99,8 +100,9 @@ Options parse_options(const std::vector<std::string>& argv) {
   check_out_is_not_paper(o.out.string(), o.paper_dir);
   const long double runs = run_count(o.plan);
   if (runs > kMaxPlanRuns)
-    throw UsageError(o.plan.file + ": " + std::to_string(static_cast<double>(runs)) + " runs, more than one reproduce holds (" +
-                     std::to_string(kMaxPlanRuns) + "); use fewer trials or queries, or split the plan");
+    throw std::runtime_error(o.plan.file + ": " + std::to_string(static_cast<double>(runs)) +
+                             " runs, more than one reproduce holds (" + std::to_string(kMaxPlanRuns) +
+                             "); use fewer trials or queries, or split the plan");
   return o;
 }
 
@@ -202,7 +204,7 @@ int reproduce_command(const std::vector<std::string>& argv) {
   const std::string previous = fs::exists(config_file) ? read_text_file_or_throw(config_file.string()) : "";
   const bool same_config = previous == config.dump(2) + "\n";
   if (!same_config) {
-    if (fs::exists(journal_file)) throw UsageError(unfinished_run_message(o.out, previous, config));
+    if (fs::exists(journal_file)) throw std::runtime_error(unfinished_run_message(o.out, previous, config));
     // Outputs are removed only as another configuration's, which its run_config.json says they
     // are; without one they may be anything (a paper's files, a draft's figures, a `table`
     // merge), and they are not ours to remove.
@@ -230,9 +232,9 @@ int reproduce_command(const std::vector<std::string>& argv) {
     auto keep = [&](std::vector<RunRow> rows, const fs::path& from, int first_line) {
       for (std::size_t i = 0; i < rows.size(); ++i) {
         if (!wanted.count(rows[i].key))
-          throw UsageError(from.string() + ": line " + std::to_string(first_line + static_cast<int>(i)) + ": run " +
-                           rows[i].key.text() + " is not in this plan; remove " + from.string() +
-                           " to redo its runs, or use another --out");
+          throw std::runtime_error(from.string() + ": line " + std::to_string(first_line + static_cast<int>(i)) +
+                                   ": run " + rows[i].key.text() + " is not in this plan; remove " + from.string() +
+                                   " to redo its runs, or use another --out");
         done[rows[i].key] = std::move(rows[i]);
       }
     };

@@ -230,6 +230,9 @@ TEST_F(Reproduce, BadPlansFailBeforeAnyRun) {
     const Result r = sh(kExe + " reproduce --plan " + plan.string() + " --out " + (root_ / "bad").string());
     EXPECT_EQ(r.status, 2) << c.to;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+    if (c.message == "runs, more than one reproduce holds") {  // a plan too big is no usage error
+      EXPECT_EQ(r.err.find("usage:"), std::string::npos) << r.err;
+    }
     EXPECT_FALSE(fs::exists(root_ / "bad" / "runs.journal.csv"));
     EXPECT_FALSE(fs::exists(root_ / "bad" / "runs.csv"));
   }

@@ -153,6 +153,7 @@ TEST_F(ResultsDirectory, ADamagedJournalNamesItsLineAndHowToRecover) {
   const Result r = sh(run("bad"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find(journal.string() + ": line 2: run task9 "), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("usage:"), std::string::npos) << "a damaged journal is no usage error: " << r.err;
   EXPECT_NE(r.err.find("remove " + journal.string()), std::string::npos) << r.err;
   write(journal, "task1,base,rrt,uniform,0\n");  // a line cut short, then completed by hand
   const Result cut = sh(run("bad"));
@@ -411,6 +412,7 @@ TEST_F(ResultsDirectory, AScenarioEditedBetweenAKillAndTheResumeIsNamedWithAFixT
   const Result r = sh(run("d"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("begun before " + scenario.string() + " changed"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("usage:"), std::string::npos) << "an unfinished run is no usage error: " << r.err;
   EXPECT_NE(r.err.find("restore " + scenario.string()), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("remove " + (root_ / "d" / "runs.journal.csv").string()), std::string::npos) << r.err;
   // Another seed is another configuration: the field is named.
