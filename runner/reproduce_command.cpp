@@ -11,6 +11,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <stdexcept>
 
 #include "core/distribution_file.h"
 #include "core/json_reader.h"
@@ -98,10 +99,12 @@ Options parse_options(const std::vector<std::string>& argv) {
   } catch (const std::runtime_error& e) {
     throw UsageError(std::string("--paper: ") + e.what());
   }
+  check_out_is_not_paper(o.out.string(), o.paper_dir);
   const long double runs = run_count(o.plan);
   if (runs > kMaxPlanRuns)
-    throw UsageError(o.plan.file + ": " + std::to_string(static_cast<double>(runs)) + " runs, more than one reproduce holds (" +
-                     std::to_string(kMaxPlanRuns) + "); use fewer trials or queries, or split the plan");
+    throw std::runtime_error(o.plan.file + ": " + std::to_string(static_cast<double>(runs)) +
+                             " runs, more than one reproduce holds (" + std::to_string(kMaxPlanRuns) +
+                             "); use fewer trials or queries, or split the plan");
   return o;
 }
 
@@ -179,13 +182,21 @@ std::string unfinished_run_message(const fs::path& out, const std::string& previ
          run_config_difference(*was, is) + ", as recorded vs now); rerun that command to finish it, or " + ways;
 }
 
+// Refuses `out` when it holds outputs (runner/run_outputs.h), naming them.
+void check_no_outputs(const fs::path& out) {
+  const std::vector<fs::path> found = run_outputs(out.string());
+  if (!found.empty())
+    throw std::runtime_error(out.string() + " holds " + output_names(out.string(), found) +
+                             " but no run_config.json: not a reproduce directory; use another --out or remove them");
+}
+
 }  // namespace
 
 int reproduce_command(const std::vector<std::string>& argv) {
   const auto wall_start = std::chrono::steady_clock::now();
   const Options o = parse_options(argv);
   const ExperimentPlan& plan = o.plan;
-  fs::create_directories(o.out / "distributions");
+  fs::create_directories(o.out);
   const DirLock lock(o.out.string());  // held to the end: one writer of the directory at a time
 
   const OrderedJson config = run_config_json(plan, o.shard, o.shards);
@@ -195,14 +206,19 @@ int reproduce_command(const std::vector<std::string>& argv) {
   const std::string previous = fs::exists(config_file) ? read_text_file_or_throw(config_file.string()) : "";
   const bool same_config = previous == config.dump(2) + "\n";
   if (!same_config) {
-    if (fs::exists(journal_file)) throw UsageError(unfinished_run_message(o.out, previous, config));
+    if (fs::exists(journal_file)) throw std::runtime_error(unfinished_run_message(o.out, previous, config));
+    // Outputs are removed only as another configuration's, which its run_config.json says they
+    // are; without one they may be anything (a paper's files, a draft's figures, a `table`
+    // merge), and they are not ours to remove.
+    if (!fs::exists(config_file)) check_no_outputs(o.out);
     // Another configuration's outputs go before its run_config.json is replaced, runs.csv first
     // (runner/run_outputs.h): a kill at any moment leaves them complete beside their own
     // configuration, or incomplete and unused, never beside the new one.
     if (remove_run_outputs(o.out.string()))
       std::fprintf(stderr, "removed the results of another configuration from %s\n", o.out.c_str());
+    write_file_atomically(config_file.string(), config.dump(2) + "\n");
   }
-  write_file_atomically(config_file.string(), config.dump(2) + "\n");
+  fs::create_directories(o.out / "distributions");
 
   std::vector<std::string> distribution_files;
   const std::vector<TaskState> tasks = prepare_tasks(o, &distribution_files);
@@ -218,9 +234,9 @@ int reproduce_command(const std::vector<std::string>& argv) {
     auto keep = [&](std::vector<RunRow> rows, const fs::path& from, int first_line) {
       for (std::size_t i = 0; i < rows.size(); ++i) {
         if (!wanted.count(rows[i].key))
-          throw UsageError(from.string() + ": line " + std::to_string(first_line + static_cast<int>(i)) + ": run " +
-                           rows[i].key.text() + " is not in this plan; remove " + from.string() +
-                           " to redo its runs, or use another --out");
+          throw std::runtime_error(from.string() + ": line " + std::to_string(first_line + static_cast<int>(i)) +
+                                   ": run " + rows[i].key.text() + " is not in this plan; remove " + from.string() +
+                                   " to redo its runs, or use another --out");
         done[rows[i].key] = std::move(rows[i]);
       }
     };

@@ -1,15 +1,15 @@
 // rrtbench table DIR1 [DIR2 ...] --out DIR [--paper results/paper]: merges the runs.csv and
 // distributions/*.json of one or more experiment directories (shards of one experiment, or a
 // single directory) into DIR -- runs.csv in run order, the distributions -- and writes the
-// aggregated tables beside the paper's (runner/tables.h) there. Several directories must be
-// exactly the shards 1..N of one configuration (their run_config.json, runner/experiment.h).
+// aggregated tables beside the paper's (runner/tables.h) there, replacing an earlier merge's
+// outputs whole. Several directories must be exactly the shards 1..N of one configuration
+// (their run_config.json, runner/experiment.h).
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <set>
 #include <stdexcept>
 #include <tuple>
 
@@ -22,6 +22,7 @@
 #include "runner/dir_lock.h"
 #include "runner/experiment.h"
 #include "runner/manifest.h"
+#include "runner/run_outputs.h"
 #include "runner/runs_csv.h"
 #include "runner/tables.h"
 
@@ -88,6 +89,18 @@ std::pair<int, int> shard_number(const Input& in) {
   return {static_cast<int>(parse_integer(text.substr(0, slash), where, 1, n)), n};
 }
 
+// What must agree between the shards of one configuration: all of run_config.json but the shard
+// and the paths of the plan and the scenarios, which differ between checkouts of one tree (their
+// contents are in plan_hash and scenario_hash).
+Json comparable(Json config) {
+  config.erase("shard");
+  config.erase("plan");
+  if (config.contains("tasks") && config["tasks"].is_array())
+    for (Json& task : config["tasks"])
+      if (task.is_object()) task.erase("scenario");
+  return config;
+}
+
 // The inputs are exactly the shards 1..N of one configuration. One directory without
 // run_config.json (written before there was one, or by hand) is taken alone, as there is nothing
 // to check it against; among several, nothing would say they are parts of one experiment.
@@ -98,13 +111,11 @@ void check_shards(const std::vector<Input>& inputs) {
                                "it holds; table merges several directories only when each is a shard written by "
                                "rrtbench reproduce --shard K/N");
   if (!inputs.front().config) return;
-  Json first = *inputs.front().config;
-  first.erase("shard");
+  const Json first = comparable(*inputs.front().config);
   const int n = shard_number(inputs.front()).second;
   std::map<int, std::string> shards;  // K -> its directory
   for (const Input& in : inputs) {
-    Json config = *in.config;
-    config.erase("shard");
+    const Json config = comparable(*in.config);
     if (config != first)
       throw std::runtime_error(inputs.front().dir + " and " + in.dir + " are not shards of one configuration: " +
                                "their run_config.json differ in " + run_config_difference(first, config));
@@ -117,10 +128,14 @@ void check_shards(const std::vector<Input>& inputs) {
       throw std::runtime_error("shard " + std::to_string(k) + "/" + std::to_string(n) + " is given twice: " +
                                it->second + " and " + in.dir);
   }
+  constexpr int kNamed = 10;
   std::string missing;
   int count = 0;
-  for (int k = 1; k <= n; ++k)
-    if (!shards.count(k)) missing += (count++ ? ", " : "") + std::to_string(k) + "/" + std::to_string(n);
+  for (int k = 1; k <= n; ++k) {
+    if (shards.count(k)) continue;
+    if (++count <= kNamed) missing += (count > 1 ? ", " : "") + std::to_string(k) + "/" + std::to_string(n);
+  }
+  if (count > kNamed) missing += " and " + std::to_string(count - kNamed) + " more";
   if (count > 0)
     throw std::runtime_error(std::string(count > 1 ? "shards " : "shard ") + missing +
                              " of this configuration not given: the merge would lack their runs");
@@ -134,14 +149,18 @@ std::string timing_columns() {
   return out;
 }
 
-}  // namespace
+// Removes `dir` when the lock file is all it holds. Called with the lock held: a process that
+// opens the lock file meanwhile finds it locked, and one that comes after makes both anew.
+void remove_if_only_the_lock(const fs::path& dir) {
+  std::error_code ignored;  // best effort, on the way out of a failure already reported
+  for (const auto& e : fs::directory_iterator(dir, ignored))
+    if (e.path().filename() != kLockFileName) return;
+  fs::remove(dir / kLockFileName, ignored);
+  fs::remove(dir, ignored);
+}
 
-int table_command(const std::vector<std::string>& argv) {
-  const Args args(argv, {"out", "paper"});
-  if (args.positional().empty()) throw UsageError("table needs at least one experiment directory");
-  const std::string out = args.required("out");
-  const std::string paper = args.get("paper").value_or("results/paper");
-  const std::vector<std::string>& dirs = args.positional();
+// The merge of `dirs` into `out`, which this process has locked.
+void merge(const std::vector<std::string>& dirs, const std::string& out, const std::string& paper) {
   std::vector<Input> directories;
   for (const std::string& dir : dirs) directories.push_back(read_input(dir));
   check_shards(directories);
@@ -178,7 +197,6 @@ int table_command(const std::vector<std::string>& argv) {
 
   // Distributions: one per task, the same in every directory that has one.
   std::vector<DistributionFile> kept;
-  std::set<std::string> inputs;  // canonical paths of every file read
   for (const std::string& dir : dirs) {
     const fs::path sub = fs::path(dir) / "distributions";
     if (!fs::exists(sub)) continue;
@@ -189,7 +207,6 @@ int table_command(const std::vector<std::string>& argv) {
     std::sort(files.begin(), files.end());
     for (const fs::path& p : files) {
       DistributionFile d = read_distribution(p);
-      inputs.insert(fs::weakly_canonical(p).string());
       const auto same_task = std::find_if(kept.begin(), kept.end(), [&](const auto& k) { return k.task == d.task; });
       if (same_task != kept.end()) {
         if (same_task->json != d.json)
@@ -204,30 +221,26 @@ int table_command(const std::vector<std::string>& argv) {
     }
   }
 
-  // Output. A distribution already in OUT/distributions that no input holds would be stale.
-  fs::create_directories(out);
-  const DirLock lock(out);  // held to the end: one writer of the directory at a time
-  const fs::path out_dist = fs::path(out) / "distributions";
-  if (fs::is_directory(out_dist)) {
-    std::set<std::string> names;
-    for (const auto& d : kept) names.insert(d.name);
-    for (const auto& e : fs::directory_iterator(out_dist))
-      if (e.path().extension() == ".json" && !names.count(e.path().filename().string()) &&
-          !inputs.count(fs::weakly_canonical(e.path()).string()))
-        throw std::runtime_error(e.path().string() +
-                                 " is not among the inputs' distributions; remove it or choose another --out");
-  }
-  // The tables first: they check the runs (paired queries) and read the paper's files, so a
-  // failure leaves nothing new behind.
+  // Output. The earlier merge's outputs go first, runs.csv first, and runs.csv is written last:
+  // as for a reproduce run (runner/run_outputs.h), a directory with a runs.csv is a finished
+  // result, so a kill or a failure at any moment leaves the old merge or an incomplete set that
+  // no command takes for one, never a mix. Outputs beside no runs.csv may be anyone's (a draft's
+  // figures): they are not ours to remove.
+  const std::vector<fs::path> old = run_outputs(out);
+  if (!old.empty() && old.front().filename() != "runs.csv")
+    throw std::runtime_error(out + " holds " + output_names(out, old) +
+                             " but no runs.csv: not a finished merge; use another --out or remove them");
+  remove_run_outputs(out);
   std::vector<std::string> sources;
   for (const DistributionFile& d : kept) sources.push_back(d.path);
   write_tables(rows, paper, sources, out);
   write_metrics_description(out);
+  const fs::path out_dist = fs::path(out) / "distributions";
+  if (!kept.empty()) fs::create_directories(out_dist);
+  for (const DistributionFile& d : kept) write_file_atomically((out_dist / d.name).string(), d.bytes);
   std::string csv = runs_csv_header();
   for (const RunRow& r : rows) csv += to_csv_line(r);
   write_file_atomically((fs::path(out) / "runs.csv").string(), csv);
-  if (!kept.empty()) fs::create_directories(out_dist);
-  for (const DistributionFile& d : kept) write_file_atomically((out_dist / d.name).string(), d.bytes);
 
   OrderedJson summary;
   summary["out"] = out;
@@ -235,6 +248,27 @@ int table_command(const std::vector<std::string>& argv) {
   summary["runs"] = rows.size();
   summary["distributions"] = kept.size();
   std::cout << summary.dump() << "\n";
+}
+
+}  // namespace
+
+int table_command(const std::vector<std::string>& argv) {
+  const Args args(argv, {"out", "paper"});
+  if (args.positional().empty()) throw UsageError("table needs at least one experiment directory");
+  const std::string out = args.required("out");
+  const std::string paper = args.get("paper").value_or("results/paper");
+  check_out_is_not_paper(out, paper);
+  check_paper_files(paper);  // before an earlier merge in `out` is removed
+  // Locked before any check on `out`, so no reproduce can start there between the checks and
+  // the writes; a directory made only for this is removed again when the merge fails.
+  const bool created = fs::create_directories(out);
+  const DirLock lock(out);  // held to the end: one writer of the directory at a time
+  try {
+    merge(args.positional(), out, paper);
+  } catch (...) {
+    if (created) remove_if_only_the_lock(out);
+    throw;
+  }
   return 0;
 }
 
