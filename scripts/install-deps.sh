@@ -22,6 +22,8 @@ packages=(cmake make g++ libbox2d-dev libeigen3-dev nlohmann-json3-dev libgtest-
 packages+=(python3-matplotlib python3-numpy)
 # `make reproduce` prints the comparison table aligned with column(1).
 packages+=(bsdextrautils)
+# The tests fake a filesystem without flock(2) (Lustre, some NFS) with strace's error injection.
+packages+=(strace)
 if [[ $with_ompl -eq 1 ]]; then
   packages+=(libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev)
 fi
