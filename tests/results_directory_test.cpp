@@ -231,8 +231,10 @@ TEST_F(ResultsDirectory, ASecondProcessOnTheDirectoryFailsNamingTheHolder) {
 TEST_F(ResultsDirectory, AFilesystemWithoutLocksIsAWarningNotAnError) {
   if (sh("strace -qq -o /dev/null -e trace=flock -e inject=flock:error=ENOSYS true").status != 0)
     GTEST_SKIP() << "no strace that can inject errors";
+  // LeakSanitizer cannot run under ptrace: in the sanitizer build the traced run skips it.
   auto with_flock_error = [&](const char* error, const std::string& dir) {
-    return sh(std::string("strace -f -qq -o /dev/null -e trace=flock -e inject=flock:error=") + error + " " + run(dir));
+    return sh(std::string("ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0\" strace -f -qq -o /dev/null "
+                          "-e trace=flock -e inject=flock:error=") + error + " " + run(dir));
   };
   for (const auto& [name, code] : {std::pair{"ENOSYS", ENOSYS}, std::pair{"ENOLCK", ENOLCK}, std::pair{"EOPNOTSUPP", EOPNOTSUPP}}) {
     const Result r = with_flock_error(name, name);
