@@ -33,13 +33,13 @@ for patch in '{"planner": {"step_s": 0.05}}' '{"planner": {"goal_bias": 1.0}}' \
   n=$((${n:-0} + 1))
   printf '%s' "$patch" > "$seeds/plan_fuzz/patch$n.json"
 done
-# A collected distribution for task 1 (the scenario distribution_fuzz reads against), and the same
-# without its 20-run list, so that mutations of the parts that are checked are cheaper.
-cp results/distributions/task1.json "$seeds/distribution_fuzz/task1.json"
+# The seed distribution (tests/fuzz/distribution_fuzz.cpp), and the same without its run list,
+# so that mutations of the parts that are checked are cheaper.
+cp tests/fuzz/distribution_seed.json "$seeds/distribution_fuzz/seed.json"
 /usr/bin/python3 -c 'import json, sys
 d = json.load(open(sys.argv[1])); d["collection"].pop("run_list", None)
 json.dump(d, open(sys.argv[2], "w"), separators=(",", ":"))' \
-  results/distributions/task1.json "$seeds/distribution_fuzz/task1_short.json" 2>/dev/null || true
+  tests/fuzz/distribution_seed.json "$seeds/distribution_fuzz/seed_short.json" 2>/dev/null || true
 # A few lines of runs.csv files: with their header, as a journal (no header), another CSV.
 n=0
 for f in results/*/runs.csv results/*/*/runs.csv results/*/table.csv; do

@@ -56,9 +56,9 @@ std::string error_of(const std::string& dir, const fs::path& input) {
       return "";
     }
     if (dir == "distribution") {
-      const ScenarioLoad task1 = load_scenario_file((kSourceDir / "scenarios" / "task1.json").string());
-      if (!task1.scenario) throw std::logic_error("scenarios/task1.json does not load");
-      (void)distribution_from_text(text, input.string(), *task1.scenario);
+      const ScenarioLoad fixture = load_scenario_file((kSourceDir / "tests" / "fuzz" / "distribution_scenario.json").string());
+      if (!fixture.scenario) throw std::logic_error("tests/fuzz/distribution_scenario.json does not load");
+      (void)distribution_from_text(text, input.string(), *fixture.scenario);
       return "";
     }
     if (dir == "csv") {
