@@ -15,6 +15,11 @@ option(RRTBENCH_OMPL "Build rrtbench-ompl (OMPL's control::RRT on our scenarios)
 option(RRTBENCH_BUILD_FUZZ "Build the libFuzzer targets in tests/fuzz/ (clang only; `make fuzz`)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# No fused multiply-add anywhere, whatever -march a user adds: results must be the same doubles
+# on every machine (the vectorised clones in core/nearest_kdtree.cpp rely on it too).
+# -fno-math-errno changes no value (nothing reads errno), but lets sqrt compile to one
+# instruction, also in vectorised loops.
+add_compile_options(-ffp-contract=off -fno-math-errno)
 if(RRTBENCH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -2,18 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <numbers>
 #include <stdexcept>
 
 namespace rrtbench {
-namespace {
-// Rounding in the bound must never prune a vertex the scan would pick.
-constexpr double kBoundSlack = 1.0 - 1e-12;
-}  // namespace
+long g_kd_leaves=0, g_kd_nodes=0, g_kd_queries=0;
 
 NearestKdTree::NearestKdTree(const Metric& metric, int capacity) : metric_(metric) {
   if (capacity < 1) throw std::invalid_argument("NearestKdTree: capacity must be >= 1");
   for (int k = 0; k < metric_.position_count; ++k) in_position_[metric_.position_dims[k]] = true;
+  for (int i = 0; i < kMaxStateDim; ++i) position_mask_[i] = in_position_[i] ? 1.0 : 0.0;
+  squared_factor_ = metric_.position_factor() * metric_.position_factor();
+  for (int i = 0; i < kMaxStateDim; ++i)
+    circumference_[i] = i < metric_.dim && metric_.is_angle[i] ? 2.0 * std::numbers::pi : INFINITY;
   for (int i = 0; i < metric_.dim; ++i)
     axis_weight_[i] = metric_.term_weight[i] +
                       (in_position_[i] ? metric_.position_factor() : 0.0);
@@ -22,6 +25,7 @@ NearestKdTree::NearestKdTree(const Metric& metric, int capacity) : metric_(metri
   const int max_leaves = capacity / (kBucket / 2) + 2;
   nodes_.reserve(static_cast<std::size_t>(2 * max_leaves));
   slots_.resize(static_cast<std::size_t>(max_leaves) * kBucket);
+  ids_.resize(static_cast<std::size_t>(max_leaves) * kBucket);
   columns_.assign(static_cast<std::size_t>(max_leaves) * kBucket * std::max(metric_.dim, 1), 0.0);
   stack_.reserve(static_cast<std::size_t>(2 * max_leaves));
   clear();
@@ -46,35 +50,136 @@ void NearestKdTree::write_columns(int block, int slot, const State& s) {
   for (int i = 0; i < metric_.dim; ++i) rows[i * kBucket + slot] = s[i];
 }
 
-void NearestKdTree::leaf_distances(int block, const State& q, double* out) const {
-  constexpr double two_pi = 2.0 * std::numbers::pi;
-  const double* rows = &columns_[static_cast<std::size_t>(block) * metric_.dim * kBucket];
-  double sq[kBucket] = {};
-  for (int k = 0; k < metric_.position_count; ++k) {
-    const int i = metric_.position_dims[k];
+namespace {
+constexpr int kBucket = NearestKdTree::kBucket;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+// The weighted absolute term of coordinate i (angle_distance without its fmod: |d| <= 2 pi).
+inline double term(bool is_angle, double w, double c, double q) {
+  const double d = std::fabs(c - q);
+  if (!is_angle) return w * d;
+  const double other = kTwoPi - d;
+  return w * (other < d ? other : d);
+}
+
+// The nearest of a block's first `count` slots to q that may be at most `best` away: the first
+// (in slot order) at the least metric value, or {inf, -1}.
+//
+// Every distance is computed with the operations of Metric::between in its order, so it is the
+// same double: factor * sqrt(squared Euclidean block), then each weighted term added in
+// coordinate order. While no best is known, that is done for all slots at once. Otherwise the
+// squares and the terms (summed apart) are computed for all slots at once, and the square root
+// and the exact value only for the slots that may beat `best` (the sqrt-free test of may_hold).
+//
+// Compiled for AVX-512, AVX2 and the baseline, chosen at load time: the same IEEE operations in
+// the same order in every version (no FMA: -ffp-contract=off), so the same doubles everywhere.
+__attribute__((target_clones("avx512f", "avx2", "default"))) NearestKdTree::BlockBest block_nearest(
+    const Metric& metric, const double* rows, const State& q, int count, double best, double factor,
+    double squared_factor) {
+  // 0 + d * d is d * d exactly, so the first coordinate may initialise the sum.
+  double sq[kBucket];
+  for (int k = 0; k < metric.position_count; ++k) {
+    const int i = metric.position_dims[k];
     const double* c = rows + i * kBucket;
     const double qi = q[i];
-    for (int j = 0; j < kBucket; ++j) {
-      const double d = c[j] - qi;
-      sq[j] += d * d;
+    if (k == 0) {
+      for (int j = 0; j < kBucket; ++j) sq[j] = (c[j] - qi) * (c[j] - qi);
+    } else {
+      for (int j = 0; j < kBucket; ++j) sq[j] += (c[j] - qi) * (c[j] - qi);
     }
   }
-  const double factor = metric_.position_factor();
-  for (int j = 0; j < kBucket; ++j) out[j] = factor * std::sqrt(sq[j]);
-  for (int i = 0; i < metric_.dim; ++i) {
-    const double w = metric_.term_weight[i];
+  if (metric.position_count == 0)
+    for (int j = 0; j < kBucket; ++j) sq[j] = 0.0;
+  NearestKdTree::BlockBest out;
+  if (best == INFINITY) {
+    double rho[kBucket];
+    for (int j = 0; j < kBucket; ++j) rho[j] = factor * std::sqrt(sq[j]);
+    for (int i = 0; i < metric.dim; ++i) {
+      const double w = metric.term_weight[i];
+      if (w == 0.0) continue;
+      const double* c = rows + i * kBucket;
+      const double qi = q[i];
+      const bool angle = metric.is_angle[i];
+      for (int j = 0; j < kBucket; ++j) rho[j] += term(angle, w, c[j], qi);
+    }
+    // The least over interleaved lanes (one running min is a chain of dependent compares; min
+    // is exact, so the order does not matter), then its first slot.
+    constexpr int kLanes = 8;
+    double lane[kLanes];
+    for (int l = 0; l < kLanes; ++l) lane[l] = INFINITY;
+    for (int j = 0; j < kBucket; j += kLanes)
+      for (int l = 0; l < kLanes; ++l) {
+        const double v = j + l < count ? rho[j + l] : INFINITY;
+        lane[l] = v < lane[l] ? v : lane[l];
+      }
+    for (int l = 0; l < kLanes; ++l) out.distance = lane[l] < out.distance ? lane[l] : out.distance;
+    if (out.distance < INFINITY)
+      for (out.slot = 0; rho[out.slot] != out.distance;) ++out.slot;
+    return out;
+  }
+  double linear[kBucket];
+  bool first = true;
+  for (int i = 0; i < metric.dim; ++i) {
+    const double w = metric.term_weight[i];
     if (w == 0.0) continue;
     const double* c = rows + i * kBucket;
     const double qi = q[i];
-    if (metric_.is_angle[i]) {
-      for (int j = 0; j < kBucket; ++j) {
-        const double d = std::fabs(c[j] - qi), other = two_pi - d;
-        out[j] += w * (other < d ? other : d);  // angle_distance without its fmod: |d| <= 2 pi
-      }
+    const bool angle = metric.is_angle[i];
+    if (first) {
+      for (int j = 0; j < kBucket; ++j) linear[j] = term(angle, w, c[j], qi);
     } else {
-      for (int j = 0; j < kBucket; ++j) out[j] += w * std::fabs(c[j] - qi);
+      for (int j = 0; j < kBucket; ++j) linear[j] += term(angle, w, c[j], qi);
+    }
+    first = false;
+  }
+  if (first)
+    for (int j = 0; j < kBucket; ++j) linear[j] = 0.0;
+  const double limit = best * NearestKdTree::kBoundMargin;
+  std::uint8_t keep[kBucket];
+  for (int j = 0; j < kBucket; ++j) {
+    const double rest = limit - linear[j];
+    keep[j] = (j < count) & (linear[j] <= limit) &
+              (squared_factor * sq[j] <= rest * rest * NearestKdTree::kBoundMargin);
+  }
+  for (int j = 0; j < count; ++j) {
+    if (j % 8 == 0) {  // most slots are not kept: skip them eight at a time
+      std::uint64_t eight;
+      std::memcpy(&eight, keep + j, sizeof eight);
+      if (eight == 0) {
+        j += 7;
+        continue;
+      }
+    }
+    if (!keep[j]) continue;
+    double rho = factor * std::sqrt(sq[j]);
+    for (int i = 0; i < metric.dim; ++i) {
+      const double w = metric.term_weight[i];
+      if (w != 0.0) rho += term(metric.is_angle[i], w, rows[i * kBucket + j], q[i]);
+    }
+    if (rho < out.distance) {
+      out.distance = rho;
+      out.slot = j;
     }
   }
+  return out;
+}
+}  // namespace
+
+NearestKdTree::BlockBest NearestKdTree::leaf_nearest(const Node& leaf, const State& q, double best) const {
+  if (columns_usable_) {
+    return block_nearest(metric_, &columns_[static_cast<std::size_t>(leaf.block) * metric_.dim * kBucket], q,
+                         leaf.count, best, metric_.position_factor(), squared_factor_);
+  }
+  BlockBest out;
+  const Slot* slots = &slots_[static_cast<std::size_t>(leaf.block) * kBucket];
+  for (int k = 0; k < leaf.count; ++k) {
+    const double d = metric_(slots[k].state, q);
+    if (d < out.distance) {
+      out.distance = d;
+      out.slot = k;
+    }
+  }
+  return out;
 }
 
 void NearestKdTree::grow_box(Node& node, const State& s) const {
@@ -85,9 +190,8 @@ void NearestKdTree::grow_box(Node& node, const State& s) const {
 }
 
 void NearestKdTree::insert(const State& raw) {
-  State s = raw;
-  for (int i = 0; i < metric_.dim; ++i)
-    if (metric_.is_angle[i]) s[i] = wrap_angle(s[i]);
+  State s{};  // past the metric's coordinates every box stays 0 (box_gap relies on it)
+  for (int i = 0; i < metric_.dim; ++i) s[i] = metric_.is_angle[i] ? wrap_angle(raw[i]) : raw[i];
   int n = 0;
   if (size_ == 0) {
     nodes_[0].lo = s;
@@ -107,6 +211,7 @@ void NearestKdTree::insert(const State& raw) {
   }
   Node& leaf = nodes_[n];
   write_columns(leaf.block, leaf.count, raw);
+  ids_[static_cast<std::size_t>(leaf.block) * kBucket + leaf.count] = size_;
   slots_[static_cast<std::size_t>(leaf.block) * kBucket + leaf.count++] = Slot{raw, size_++};
   if (!angles_within_pi(raw)) stored_angles_within_pi_ = false;
 }
@@ -134,9 +239,17 @@ void NearestKdTree::split(int leaf) {
   right.block = blocks_++;
   Slot* right_slots = &slots_[static_cast<std::size_t>(right.block) * kBucket];
   for (int k = 0; k < half; ++k) right_slots[k] = slots[half + k];
+  const double split_value = key(right_slots[0]);
+  // Each half back in insertion order, so the first slot of a leaf at the least distance is
+  // the earliest vertex there (the query's tie rule needs no id comparison within a leaf).
+  auto by_id = [](const Slot& a, const Slot& b) { return a.id < b.id; };
+  std::sort(slots, slots + half, by_id);
+  std::sort(right_slots, right_slots + half, by_id);
   for (int k = 0; k < half; ++k) {
     write_columns(left.block, k, slots[k].state);
     write_columns(right.block, k, right_slots[k].state);
+    ids_[static_cast<std::size_t>(left.block) * kBucket + k] = slots[k].id;
+    ids_[static_cast<std::size_t>(right.block) * kBucket + k] = right_slots[k].id;
   }
   left.count = right.count = half;
   for (Node* child : {&left, &right}) {
@@ -154,7 +267,7 @@ void NearestKdTree::split(int leaf) {
   }
   Node& parent = nodes_[leaf];
   parent.split_dim = dim;
-  parent.split_value = key(right_slots[0]);
+  parent.split_value = split_value;
   parent.count = 0;
   parent.left = static_cast<int>(nodes_.size());
   parent.right = parent.left + 1;
@@ -162,67 +275,80 @@ void NearestKdTree::split(int leaf) {
   nodes_.push_back(right);
 }
 
-double NearestKdTree::box_bound(const Node& node, const State& q) const {
-  double sq = 0.0, linear = 0.0;
-  for (int i = 0; i < metric_.dim; ++i) {
-    double gap;
-    if (metric_.is_angle[i]) {
-      // q and the interval lie in [-pi, pi): outside it, the gap is the shorter way round.
-      constexpr double two_pi = 2.0 * std::numbers::pi;
-      if (q[i] < node.lo[i])
-        gap = std::min(node.lo[i] - q[i], q[i] + two_pi - node.hi[i]);
-      else if (q[i] > node.hi[i])
-        gap = std::min(q[i] - node.hi[i], node.lo[i] + two_pi - q[i]);
-      else
-        gap = 0.0;
-    } else {
-      gap = q[i] < node.lo[i] ? node.lo[i] - q[i] : (q[i] > node.hi[i] ? q[i] - node.hi[i] : 0.0);
-    }
-    if (in_position_[i]) sq += gap * gap;
-    linear += metric_.term_weight[i] * gap;
+NearestKdTree::Gap NearestKdTree::box_gap(const Node& node, const State& q) const {
+  // Branch-free over all kMaxStateDim coordinates (those past the metric's are 0 in q and in
+  // every box, and weigh nothing), so the compiler unrolls and pairs them.
+  Gap g;
+  for (int i = 0; i < kMaxStateDim; ++i) {
+    const double lo = node.lo[i], hi = node.hi[i], qi = q[i];
+    double gap = std::max(std::max(lo - qi, qi - hi), 0.0);
+    // On the circle (q and the interval in [-pi, pi)), the other way round is
+    // 2 pi - (hi - lo) - gap, which is >= 0 when q is inside; elsewhere circumference_ is inf.
+    gap = std::min(gap, circumference_[i] - (hi - lo) - gap);
+    g.squared += position_mask_[i] * (gap * gap);
+    g.linear += metric_.term_weight[i] * gap;
   }
-  return metric_.position_factor() * std::sqrt(sq) + linear;
+  return g;
+}
+
+// Whether factor * sqrt(g.squared) + g.linear, the least metric value over the box, may be
+// <= best: tested without the square root. The margin is relative (every term is a sum or
+// product of non-negative values, each rounded by at most 2^-53), and the one subtraction,
+// best - linear, errs by at most 2^-52 * best, far inside the margin.
+bool NearestKdTree::may_hold(const Gap& g, double best) const {
+  const double limit = best * kBoundMargin;
+  if (g.linear > limit) return false;
+  const double rest = limit - g.linear;
+  return squared_factor_ * g.squared <= rest * rest * kBoundMargin;
 }
 
 int NearestKdTree::nearest(const State& raw) const {
-  State q = raw;
-  for (int i = 0; i < metric_.dim; ++i)
-    if (metric_.is_angle[i]) q[i] = wrap_angle(q[i]);
+  State q{};
+  for (int i = 0; i < metric_.dim; ++i) q[i] = metric_.is_angle[i] ? wrap_angle(raw[i]) : raw[i];
   double best = INFINITY;
   int best_id = -1;
-  const bool columns = stored_angles_within_pi_ && angles_within_pi(raw);
-  double d[kBucket];
+  columns_usable_ = stored_angles_within_pi_ && angles_within_pi(raw);
   stack_.clear();
-  stack_.emplace_back(0, 0.0);
-  while (!stack_.empty()) {
-    const auto [n, bound] = stack_.back();
-    stack_.pop_back();
-    if (bound * kBoundSlack > best) continue;
-    const Node& node = nodes_[n];
-    if (node.left < 0) {
-      const Slot* slots = &slots_[static_cast<std::size_t>(node.block) * kBucket];
-      if (columns) {
-        leaf_distances(node.block, raw, d);
-      } else {
-        for (int k = 0; k < node.count; ++k) d[k] = metric_(slots[k].state, raw);
+  int n = 0;
+  while (true) {
+    // Descend towards q: the child on q's side of the split is entered directly; the other is
+    // left on the stack with its gap, to be searched only if it can still hold the nearest.
+    bool pruned = false;
+    while (nodes_[n].left >= 0) {
+      const Node& node = nodes_[n];
+      const bool left_first = q[node.split_dim] < node.split_value;
+      const int near = left_first ? node.left : node.right, far = left_first ? node.right : node.left;
+      const Gap far_gap = box_gap(nodes_[far], q);
+      if (may_hold(far_gap, best)) stack_.push_back({far, far_gap});
+      if (best < INFINITY && !may_hold(box_gap(nodes_[near], q), best)) {
+        pruned = true;
+        break;
       }
-      for (int k = 0; k < node.count; ++k) {
-        if (d[k] < best || (d[k] == best && slots[k].id < best_id)) {
-          best = d[k];
-          best_id = slots[k].id;
+      n = near;
+    }
+    if (!pruned) {
+      const Node& leaf = nodes_[n];
+      // Slots are in insertion order: the first at the least distance is the leaf's earliest.
+      const BlockBest b = leaf_nearest(leaf, raw, best);
+      if (b.slot >= 0) {
+        const int id = ids_[static_cast<std::size_t>(leaf.block) * kBucket + b.slot];
+        if (b.distance < best || (b.distance == best && id < best_id)) {
+          best = b.distance;
+          best_id = id;
         }
       }
-      continue;
     }
-    const double bl = box_bound(nodes_[node.left], q), br = box_bound(nodes_[node.right], q);
-    // The nearer child goes on top of the stack, so it is searched first.
-    if (bl <= br) {
-      stack_.emplace_back(node.right, br);
-      stack_.emplace_back(node.left, bl);
-    } else {
-      stack_.emplace_back(node.left, bl);
-      stack_.emplace_back(node.right, br);
+    // The next subtree that can still hold the nearest: the last pushed, the deepest sibling.
+    n = -1;
+    while (!stack_.empty()) {
+      const Pending p = stack_.back();
+      stack_.pop_back();
+      if (may_hold(p.gap, best)) {
+        n = p.node;
+        break;
+      }
     }
+    if (n < 0) break;
   }
   // Only a metric that is not finite against every vertex (a query of NaN or inf) leaves no best.
   if (best_id < 0) throw std::domain_error("nearest vertex: the metric is not finite between the query and any vertex");

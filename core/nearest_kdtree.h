@@ -15,6 +15,7 @@
 // double. That path needs angles within [-pi, pi] (then no fmod is needed); any other query or
 // stored state goes through Metric::operator().
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "core/metric.h"
@@ -33,8 +34,17 @@ class NearestKdTree {
   /// vertex is NaN or infinite (never returns -1).
   int nearest(const State& q) const;
 
+ static constexpr int kBucket = 64;  // slots per leaf
+  /// Relative margin by which a bound must exceed the best distance to prune: rounding in a
+  /// bound must never prune a vertex the scan would pick.
+  static constexpr double kBoundMargin = 1.0 + 1e-12;
+  /// A leaf's nearest slot: the first at the least distance, or {inf, -1}.
+  struct BlockBest {
+    double distance = INFINITY;
+    int slot = -1;
+  };
+
  private:
-  static constexpr int kBucket = 64;
   struct Node {
     State lo, hi;         // bounding box of the states in the subtree
     int left = -1;        // children, -1 for a leaf
@@ -48,9 +58,21 @@ class NearestKdTree {
     State state;
     int id;
   };
-  double box_bound(const Node& node, const State& q) const;
-  /// metric(slot j, q) for every slot j < kBucket of the leaf's block, into out[j].
-  void leaf_distances(int block, const State& q, double* out) const;
+  /// The least gap from q to a node's box along each coordinate, summed as the metric sums
+  /// them: squares over the Euclidean block, weighted over the absolute terms.
+  struct Gap {
+    double squared = 0.0;
+    double linear = 0.0;
+  };
+  struct Pending {
+    int node;
+    Gap gap;
+  };
+  Gap box_gap(const Node& node, const State& q) const;
+  /// Whether a vertex in a box with this gap may be at most `best` from q.
+  bool may_hold(const Gap& gap, double best) const;
+  /// The leaf's nearest slot among those that may be at most `best` from q.
+  BlockBest leaf_nearest(const Node& leaf, const State& q, double best) const;
   void write_columns(int block, int slot, const State& s);
   bool angles_within_pi(const State& s) const;
   void split(int leaf);
@@ -59,13 +81,18 @@ class NearestKdTree {
   const Metric& metric_;
   State axis_weight_{};            // the metric's weight on a lone gap along each coordinate
   std::array<bool, kMaxStateDim> in_position_{};
+  State position_mask_{};          // 1 for the coordinates of the Euclidean block, else 0
+  double squared_factor_ = 0.0;    // position_factor()^2
+  State circumference_{};          // 2 pi for angles, inf for the other coordinates
   std::vector<Node> nodes_;
   std::vector<Slot> slots_;
+  std::vector<int> ids_;         // per block: the slots' vertex ids, ascending within a leaf
   std::vector<double> columns_;  // per block: metric_.dim rows of kBucket coordinates
   bool stored_angles_within_pi_ = true;
   int blocks_ = 0;
   int size_ = 0;
-  mutable std::vector<std::pair<int, double>> stack_;  // query scratch, sized once
+  mutable std::vector<Pending> stack_;  // query scratch, sized once
+  mutable bool columns_usable_ = true;  // this query may use the columns (angles within pi)
 };
 
 }  // namespace rrtbench

@@ -8,7 +8,10 @@
 #include "test_support.h"
 #include "core/nearest.h"
 #include "core/nearest_kdtree.h"
+#include "core/planning/rrt.h"
 #include "core/random.h"
+#include "core/samplers/uniform_sampler.h"
+#include "core/scenario.h"
 
 namespace rrtbench {
 namespace {
@@ -122,6 +125,45 @@ TEST(NearestKdTree, NonFiniteQueryIsAnErrorNotVertexMinusOne) {
   EXPECT_THROW(index.nearest({nan, 0.5, 0.0}), std::domain_error);
   EXPECT_THROW(index.nearest({inf, 0.5, 0.0}), std::domain_error);
   EXPECT_EQ(index.nearest({0.0, 0.0, 0.0}), 0);
+}
+
+// The trees the planner grows (clustered along its frontier, many vertices a single step apart),
+// queried by the planner's own U-PDF, by vertices themselves (exact ties), and by states with
+// unwrapped angles (the path that cannot use the leaf columns): under task 1's kinematic metric
+// and task 5's 6-D dynamic metric.
+void expect_planner_tree_matches_scan(const std::string& scenario_file, int max_iterations) {
+  Scenario sc = testing::load_or_die(scenario_file);
+  for (int i = 0; i < sc.space.dim; ++i) sc.planner.goal_tolerance[i] = 1e-9;  // never succeeds
+  sc.planner.max_iterations = max_iterations;
+  const ScenarioSetup setup = build_setup(sc);
+  const Problem p = setup.problem(sc);
+  Rrt rrt(p);
+  UniformSampler sampler(sc.space);
+  Rng rng(3);
+  (void)rrt.plan(p.start, sampler, rng);
+  const std::vector<State>& vertices = rrt.tree().state;
+  ASSERT_GT(vertices.size(), 300u) << scenario_file;
+  NearestKdTree index(setup.metric, static_cast<int>(vertices.size()));
+  LinearNearest scan(setup.metric, static_cast<int>(vertices.size()));
+  Rng q(4);
+  for (std::size_t n = 0; n < vertices.size(); ++n) {
+    index.insert(vertices[n]);
+    scan.insert(vertices[n]);
+    if (n % 97 != 0) continue;  // query the tree as it grows
+    for (int k = 0; k < 40; ++k) {
+      State x = k % 4 == 0 ? vertices[static_cast<std::size_t>(q.uniform(0, static_cast<double>(n + 1)))]
+                           : sampler.sample(q);
+      if (k % 4 == 1)
+        for (int i = 0; i < sc.space.dim; ++i)
+          if (sc.space.is_angle[i]) x[i] += (k % 8 == 1 ? 2.0 : -4.0) * std::numbers::pi;
+      ASSERT_EQ(index.nearest(x), scan.nearest(x)) << scenario_file << " after " << n + 1 << " vertices, query " << k;
+    }
+  }
+}
+
+TEST(NearestKdTree, MatchesLinearScanOnPlannerGrownTreesUnderEveryMetric) {
+  expect_planner_tree_matches_scan("scenarios/task1.json", 6000);  // kinematic, 3-D
+  expect_planner_tree_matches_scan("scenarios/task5.json", 10000);  // dynamic, 6-D
 }
 
 }  // namespace
