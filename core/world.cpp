@@ -7,15 +7,164 @@
 
 namespace rrtbench {
 
+// Exactness. Box2D decides overlap in float: the shapes' vertices, the pose and the rotation are
+// rounded to float, then GJK reports overlap when its float distance is < 10 * FLT_EPSILON
+// (1.2e-6 m; m_radius = 0). footprint_free answers without Box2D only when the double-precision
+// geometry is certain by `margin` either way:
+//  - apart: some separating axis shows a gap > margin. GJK's distance is measured between
+//    points of the float shapes (convex combinations of their vertices), so it is at least the
+//    true gap less a few float roundings, far above 1.2e-6 m: Box2D says "free" too (and so
+//    does the bounding-circle reject in front of it, when it fires).
+//  - overlapping: the one-sided overlap along every edge normal of both polygons exceeds
+//    margin, i.e. the penetration depth is > margin (2-D SAT over both polygons' edge normals
+//    is exact for convex polygons). Moving a shape by less than margin, as float rounding does,
+//    leaves them overlapping, with the origin deep inside their Minkowski difference, where
+//    GJK's supports cannot terminate it early: Box2D says "overlap". The bounding circles then
+//    overlap by more than margin too, so the reference path reaches Box2D.
+// One float rounding moves a point by at most 2^-24 * S, where S bounds every coordinate Box2D
+// sees (bounds and obstacle vertices: a footprint past the bounds test lies inside the bounds)
+// plus kMaxPretestTheta * reach (rounding theta moves a corner by at most 2^-24 |theta| reach).
+// Box2D's float pipeline (rounding vertices and pose, sinf/cosf, b2Mul, GJK's supports and
+// barycentric witness points; its hull drops a vertex only where rounding made it collinear)
+// costs a few tens of roundings, so
+//   margin = max(1e-4 m, 128 * 2^-24 * S).
+// On the task worlds S < 9 m, margin = 1e-4 m: over 180 roundings, and 80 times Box2D's own
+// 1.2e-6 m threshold. world_test measures how far from contact Box2D's answer ever departs from
+// the exact one: 1.3e-6 m on the task worlds, 1.0e-4 m in a 1 km world (margin 7.7e-3 m).
+// Poses within margin of contact, with a NaN, or with |theta| above the limit take the
+// reference path, the code footprint_free ran before the pre-test existed.
+//
+// Obstacles are few (<= 4 in the task scenarios) and scanned in order; a b2DynamicTree over
+// them would pay off only with dozens.
+namespace {
+constexpr double kMaxPretestTheta = 16.0;  // rad; larger angles go to Box2D
+constexpr double kMarginFloor = 1e-4;      // m
+constexpr double kMarginRoundings = 128.0;
+constexpr double kFloatUnit = 0x1p-24;  // float's unit roundoff
+}  // namespace
+
 struct World::Shapes {
-  struct Body {
+  struct Body {  // Box2D's view of an obstacle: the reference path
     b2PolygonShape shape;
     b2Vec2 centre;
     double radius;  // bounding circle around `centre`
   };
+  // The same obstacle for the exact pre-test, in double precision.
+  struct Exact {
+    double cx, cy, hx, hy;  // axis-aligned bounding box: centre and half extents
+    bool is_box;            // the polygon is that box: its edge normals are +-x and +-y
+    int first, count;       // otherwise its vertices and edges in `vertices` and `edges`
+  };
+  struct Edge {
+    double nx, ny, offset;  // outward unit normal; the polygon lies where n.p <= offset
+  };
+  enum class Verdict { kApart, kOverlap, kTooClose };
+
   std::vector<Body> bodies;
+  std::vector<Exact> exact;  // parallel to `bodies`
+  std::vector<Vec2> vertices;
+  std::vector<Edge> edges;
   b2PolygonShape footprint;  // in the body frame, reference point at the origin
+  double margin = 0.0;       // see "Exactness"
+
+  void add_exact(const std::vector<Vec2>& polygon);
+  Verdict exact_verdict(const Exact& o, double cx, double cy, double c, double s, double ex,
+                        double ey, double hl, double hw) const;
+  bool box2d_overlap(const Body& b, double cx, double cy, double footprint_radius, double x,
+                     double y, double theta, b2Transform& xf, bool& have_xf) const;
 };
+
+void World::Shapes::add_exact(const std::vector<Vec2>& poly) {
+  double min_x = INFINITY, min_y = INFINITY, max_x = -INFINITY, max_y = -INFINITY;
+  for (const Vec2& p : poly) {
+    min_x = std::fmin(min_x, p.x);
+    min_y = std::fmin(min_y, p.y);
+    max_x = std::fmax(max_x, p.x);
+    max_y = std::fmax(max_y, p.y);
+  }
+  bool is_box = poly.size() == 4;
+  for (std::size_t i = 0; is_box && i < 4; ++i) {
+    const Vec2 &a = poly[i], &b = poly[(i + 1) % 4];
+    is_box = a.x == b.x || a.y == b.y;  // four axis-aligned edges: the polygon is its box
+  }
+  Exact e{(min_x + max_x) / 2, (min_y + max_y) / 2, (max_x - min_x) / 2, (max_y - min_y) / 2,
+          is_box, static_cast<int>(vertices.size()), 0};
+  if (!is_box) {
+    double area2 = 0.0;  // twice the signed area, > 0 counter-clockwise; either winding is valid
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const Vec2 &a = poly[i], &b = poly[(i + 1) % poly.size()];
+      area2 += a.x * b.y - a.y * b.x;
+    }
+    const double turn = area2 > 0 ? 1.0 : -1.0;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const Vec2 &a = poly[i], &b = poly[(i + 1) % poly.size()];
+      const double len = std::hypot(b.x - a.x, b.y - a.y);
+      const double nx = turn * (b.y - a.y) / len, ny = -turn * (b.x - a.x) / len;
+      double offset = -INFINITY;  // n.a up to double rounding, which is far below margin
+      for (const Vec2& p : poly) offset = std::fmax(offset, nx * p.x + ny * p.y);
+      edges.push_back({nx, ny, offset});
+      vertices.push_back(a);
+    }
+    e.count = static_cast<int>(poly.size());
+  }
+  exact.push_back(e);
+}
+
+// The footprint: centre (cx, cy), axes u = (c, s) and v = (-s, c), half extents hl and hw,
+// axis-aligned half extents ex and ey. Gaps are one-sided SAT gaps (> 0 apart, < 0 overlapping);
+// every comparison is false on NaN, which leaves the verdict kTooClose.
+World::Shapes::Verdict World::Shapes::exact_verdict(const Exact& o, double cx, double cy,
+                                                    double c, double s, double ex, double ey,
+                                                    double hl, double hw) const {
+  const double m = margin;
+  // Bounding boxes: for a box obstacle these are the gaps along its own edge normals.
+  const double dx = o.cx - cx, dy = o.cy - cy;
+  const double gx = std::fabs(dx) - (o.hx + ex), gy = std::fabs(dy) - (o.hy + ey);
+  if (gx > m || gy > m) return Verdict::kApart;
+  // The footprint's axes u and v: the obstacle's extent along each, against hl and hw.
+  double gu, gv;
+  if (o.is_box) {
+    const double du = c * dx + s * dy, dv = c * dy - s * dx;
+    gu = std::fabs(du) - (o.hx * std::fabs(c) + o.hy * std::fabs(s)) - hl;
+    gv = std::fabs(dv) - (o.hx * std::fabs(s) + o.hy * std::fabs(c)) - hw;
+  } else {
+    double u_min = INFINITY, u_max = -INFINITY, v_min = INFINITY, v_max = -INFINITY;
+    for (int i = o.first; i < o.first + o.count; ++i) {
+      const double px = vertices[i].x - cx, py = vertices[i].y - cy;
+      const double u = c * px + s * py, v = c * py - s * px;
+      u_min = std::fmin(u_min, u);
+      u_max = std::fmax(u_max, u);
+      v_min = std::fmin(v_min, v);
+      v_max = std::fmax(v_max, v);
+    }
+    gu = std::fmax(u_min - hl, -hl - u_max);
+    gv = std::fmax(v_min - hw, -hw - v_max);
+  }
+  if (gu > m || gv > m) return Verdict::kApart;
+  bool deep = gu < -m && gv < -m && (!o.is_box || (gx < -m && gy < -m));
+  // A general polygon's own edge normals: the footprint's lowest point along n against offset.
+  for (int i = o.first; i < o.first + o.count; ++i) {
+    const Edge& e = edges[i];
+    const double g = e.nx * cx + e.ny * cy -
+                     (hl * std::fabs(e.nx * c + e.ny * s) + hw * std::fabs(e.ny * c - e.nx * s)) -
+                     e.offset;
+    if (g > m) return Verdict::kApart;
+    deep = deep && g < -m;
+  }
+  return deep ? Verdict::kOverlap : Verdict::kTooClose;
+}
+
+bool World::Shapes::box2d_overlap(const Body& b, double cx, double cy, double footprint_radius,
+                                  double x, double y, double theta, b2Transform& xf,
+                                  bool& have_xf) const {
+  const double dx = cx - b.centre.x, dy = cy - b.centre.y, reach = footprint_radius + b.radius;
+  if (dx * dx + dy * dy > reach * reach) return false;  // bounding circles apart: cheap reject
+  if (!have_xf) {
+    xf.Set(b2Vec2(static_cast<float>(x), static_cast<float>(y)), static_cast<float>(theta));
+    have_xf = true;
+  }
+  return b2TestOverlap(&footprint, 0, &b.shape, 0, xf, b2Transform(b2Vec2_zero, b2Rot(0.0f)));
+}
 
 std::string box2d_version() {
   return std::to_string(b2_version.major) + "." + std::to_string(b2_version.minor) + "." +
@@ -61,11 +210,29 @@ World::World(Rect bounds, std::vector<Obstacle> obstacles, FootprintDef footprin
     for (const Vec2& p : o.polygon) r = std::fmax(r, std::hypot(p.x - cx, p.y - cy));
     body.radius = r;
     shapes->bodies.push_back(body);
+    shapes->add_exact(o.polygon);
   }
+  // S of "Exactness": every coordinate Box2D sees, plus the reach that rotation rounding acts on.
+  double scale = std::fmax(std::fmax(std::fabs(bounds_.min_x), std::fabs(bounds_.max_x)),
+                           std::fmax(std::fabs(bounds_.min_y), std::fabs(bounds_.max_y)));
+  for (const Obstacle& o : obstacles_)
+    for (const Vec2& p : o.polygon) scale = std::fmax(scale, std::fmax(std::fabs(p.x), std::fabs(p.y)));
+  const double reach = std::hypot(
+      std::fmax(std::fabs(footprint_.rear_overhang_m), std::fabs(footprint_.length_m - footprint_.rear_overhang_m)),
+      half_width_);
+  shapes->margin = std::fmax(kMarginFloor, kMarginRoundings * kFloatUnit * (scale + kMaxPretestTheta * reach));
   shapes_ = std::move(shapes);
 }
 
 bool World::footprint_free(double x, double y, double theta) const {
+  return free_at(x, y, theta, /*pretest=*/true);
+}
+
+bool World::footprint_free_box2d(double x, double y, double theta) const {
+  return free_at(x, y, theta, /*pretest=*/false);
+}
+
+bool World::free_at(double x, double y, double theta, bool pretest) const {
   const double c = std::cos(theta), s = std::sin(theta);
   const double cx = x + c * centre_offset_, cy = y + s * centre_offset_;
   // Half extents of the rotated rectangle's axis-aligned box.
@@ -74,16 +241,19 @@ bool World::footprint_free(double x, double y, double theta) const {
   if (cx - ex < bounds_.min_x || cx + ex > bounds_.max_x || cy - ey < bounds_.min_y ||
       cy + ey > bounds_.max_y)
     return false;
+  // Past the bounds test x and y are finite or NaN; a NaN would be swallowed by fmin/fmax.
+  pretest = pretest && std::fabs(theta) <= kMaxPretestTheta && !std::isnan(x + y);
   b2Transform xf;
   bool have_xf = false;
-  for (const Shapes::Body& b : shapes_->bodies) {
-    const double dx = cx - b.centre.x, dy = cy - b.centre.y, reach = footprint_radius_ + b.radius;
-    if (dx * dx + dy * dy > reach * reach) continue;  // bounding circles apart: cheap reject
-    if (!have_xf) {
-      xf.Set(b2Vec2(static_cast<float>(x), static_cast<float>(y)), static_cast<float>(theta));
-      have_xf = true;
+  for (std::size_t i = 0; i < shapes_->bodies.size(); ++i) {
+    if (pretest) {
+      switch (shapes_->exact_verdict(shapes_->exact[i], cx, cy, c, s, ex, ey, half_length_, half_width_)) {
+        case Shapes::Verdict::kApart: continue;
+        case Shapes::Verdict::kOverlap: return false;
+        case Shapes::Verdict::kTooClose: break;  // Box2D decides, as on the reference path
+      }
     }
-    if (b2TestOverlap(&shapes_->footprint, 0, &b.shape, 0, xf, b2Transform(b2Vec2_zero, b2Rot(0.0f))))
+    if (shapes_->box2d_overlap(shapes_->bodies[i], cx, cy, footprint_radius_, x, y, theta, xf, have_xf))
       return false;
   }
   return true;

@@ -39,7 +39,15 @@ class World {
 
   /// True when the footprint at pose (x, y, theta) lies inside the closed bounds rectangle
   /// and overlaps no obstacle. Touching an obstacle counts as overlap.
+  /// Contract: the answer is footprint_free_box2d's for every pose, NaN and inf included; an
+  /// exact double-precision test decides the poses whose geometry is certain and only the rest
+  /// reach Box2D. Allocates nothing.
   bool footprint_free(double x, double y, double theta) const;
+
+  /// The reference decision footprint_free must reproduce: the bounds test, then per obstacle
+  /// a bounding-circle reject and Box2D's b2TestOverlap (GJK in float). For the oracle test and
+  /// the benchmarks; planners call footprint_free.
+  bool footprint_free_box2d(double x, double y, double theta) const;
 
   const Rect& bounds() const { return bounds_; }
   const std::vector<Obstacle>& obstacles() const { return obstacles_; }
@@ -49,6 +57,7 @@ class World {
 
  private:
   struct Shapes;  // the Box2D shapes, behind world.cpp so no other file sees Box2D
+  bool free_at(double x, double y, double theta, bool pretest) const;
   Rect bounds_;
   std::vector<Obstacle> obstacles_;
   FootprintDef footprint_;
