@@ -34,47 +34,36 @@ namespace rrtbench {
 // Poses within margin of contact, with a NaN, or with |theta| above the limit take the
 // reference path, the code footprint_free ran before the pre-test existed.
 //
-// Obstacles are few (<= 4 in the task scenarios) and scanned in order; a b2DynamicTree over
-// them would pay off only with dozens.
+// Both verdicts pay: about 0.5% of the planner's pose/obstacle pairs are too close to call;
+// without the overlap verdict task 4's checks cost 3.5 times as much. Obstacles are few (<= 4
+// in the task scenarios) and scanned in order; a b2DynamicTree over them would pay off only
+// with dozens.
 namespace {
 constexpr double kMaxPretestTheta = 16.0;  // rad; larger angles go to Box2D
 constexpr double kMarginFloor = 1e-4;      // m
 constexpr double kMarginRoundings = 128.0;
 constexpr double kFloatUnit = 0x1p-24;  // float's unit roundoff
-}  // namespace
 
-struct World::Shapes {
-  struct Body {  // Box2D's view of an obstacle: the reference path
-    b2PolygonShape shape;
-    b2Vec2 centre;
-    double radius;  // bounding circle around `centre`
-  };
-  // The same obstacle for the exact pre-test, in double precision.
-  struct Exact {
-    double cx, cy, hx, hy;  // axis-aligned bounding box: centre and half extents
-    bool is_box;            // the polygon is that box: its edge normals are +-x and +-y
-    int first, count;       // otherwise its vertices and edges in `vertices` and `edges`
-  };
-  struct Edge {
-    double nx, ny, offset;  // outward unit normal; the polygon lies where n.p <= offset
-  };
-  enum class Verdict { kApart, kOverlap, kTooClose };
-
-  std::vector<Body> bodies;
-  std::vector<Exact> exact;  // parallel to `bodies`
-  std::vector<Vec2> vertices;
-  std::vector<Edge> edges;
-  b2PolygonShape footprint;  // in the body frame, reference point at the origin
-  double margin = 0.0;       // see "Exactness"
-
-  void add_exact(const std::vector<Vec2>& polygon);
-  Verdict exact_verdict(const Exact& o, double cx, double cy, double c, double s, double ex,
-                        double ey, double hl, double hw) const;
-  bool box2d_overlap(const Body& b, double cx, double cy, double footprint_radius, double x,
-                     double y, double theta, b2Transform& xf, bool& have_xf) const;
+// An obstacle for the exact pre-test, in double precision.
+struct ExactObstacle {
+  double cx, cy, hx, hy;  // axis-aligned bounding box: centre and half extents
+  bool is_box;            // the polygon is that box: its edge normals are +-x and +-y
+  int first, count;       // otherwise its vertices and edges in the shared arrays
 };
+struct Edge {
+  double nx, ny, offset;  // outward unit normal; the polygon lies where n.p <= offset
+};
+// The footprint at one pose.
+struct FootprintAt {
+  double cx, cy;  // centre
+  double c, s;    // its axes u = (c, s) and v = (-s, c)
+  double hl, hw;  // half extents along u and v
+  double ex, ey;  // half extents of its axis-aligned bounding box
+};
+enum class Verdict { kApart, kOverlap, kTooClose };
 
-void World::Shapes::add_exact(const std::vector<Vec2>& poly) {
+ExactObstacle exact_obstacle(const std::vector<Vec2>& poly, std::vector<Vec2>& vertices,
+                             std::vector<Edge>& edges) {
   double min_x = INFINITY, min_y = INFINITY, max_x = -INFINITY, max_y = -INFINITY;
   for (const Vec2& p : poly) {
     min_x = std::fmin(min_x, p.x);
@@ -87,84 +76,107 @@ void World::Shapes::add_exact(const std::vector<Vec2>& poly) {
     const Vec2 &a = poly[i], &b = poly[(i + 1) % 4];
     is_box = a.x == b.x || a.y == b.y;  // four axis-aligned edges: the polygon is its box
   }
-  Exact e{(min_x + max_x) / 2, (min_y + max_y) / 2, (max_x - min_x) / 2, (max_y - min_y) / 2,
-          is_box, static_cast<int>(vertices.size()), 0};
-  if (!is_box) {
-    double area2 = 0.0;  // twice the signed area, > 0 counter-clockwise; either winding is valid
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-      const Vec2 &a = poly[i], &b = poly[(i + 1) % poly.size()];
-      area2 += a.x * b.y - a.y * b.x;
-    }
-    const double turn = area2 > 0 ? 1.0 : -1.0;
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-      const Vec2 &a = poly[i], &b = poly[(i + 1) % poly.size()];
-      const double len = std::hypot(b.x - a.x, b.y - a.y);
-      const double nx = turn * (b.y - a.y) / len, ny = -turn * (b.x - a.x) / len;
-      double offset = -INFINITY;  // n.a up to double rounding, which is far below margin
-      for (const Vec2& p : poly) offset = std::fmax(offset, nx * p.x + ny * p.y);
-      edges.push_back({nx, ny, offset});
-      vertices.push_back(a);
-    }
-    e.count = static_cast<int>(poly.size());
+  ExactObstacle o{(min_x + max_x) / 2, (min_y + max_y) / 2, (max_x - min_x) / 2,
+                  (max_y - min_y) / 2, is_box, static_cast<int>(vertices.size()), 0};
+  if (is_box) return o;
+  double area2 = 0.0;  // twice the signed area, > 0 counter-clockwise; either winding is valid
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Vec2 &a = poly[i], &b = poly[(i + 1) % poly.size()];
+    area2 += a.x * b.y - a.y * b.x;
   }
-  exact.push_back(e);
+  const double turn = area2 > 0 ? 1.0 : -1.0;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Vec2 &a = poly[i], &b = poly[(i + 1) % poly.size()];
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    const double nx = turn * (b.y - a.y) / len, ny = -turn * (b.x - a.x) / len;
+    double offset = -INFINITY;  // n.a up to double rounding, which is far below margin
+    for (const Vec2& p : poly) offset = std::fmax(offset, nx * p.x + ny * p.y);
+    edges.push_back({nx, ny, offset});
+    vertices.push_back(a);
+  }
+  o.count = static_cast<int>(poly.size());
+  return o;
 }
 
-// The footprint: centre (cx, cy), axes u = (c, s) and v = (-s, c), half extents hl and hw,
-// axis-aligned half extents ex and ey. Gaps are one-sided SAT gaps (> 0 apart, < 0 overlapping);
-// every comparison is false on NaN, which leaves the verdict kTooClose.
-World::Shapes::Verdict World::Shapes::exact_verdict(const Exact& o, double cx, double cy,
-                                                    double c, double s, double ex, double ey,
-                                                    double hl, double hw) const {
-  const double m = margin;
-  // Bounding boxes: for a box obstacle these are the gaps along its own edge normals.
-  const double dx = o.cx - cx, dy = o.cy - cy;
-  const double gx = std::fabs(dx) - (o.hx + ex), gy = std::fabs(dy) - (o.hy + ey);
+// Gaps below are one-sided SAT gaps (> 0 apart, < 0 overlapping). Every comparison with the
+// margin m is false on NaN, which leaves the verdict kTooClose.
+
+// An axis-aligned box: its edge normals give the bounding-box gaps gx, gy, the footprint's
+// axes the gaps gu, gv (the box's half extent along u is hx |c| + hy |s|). Small: inlined.
+inline Verdict box_verdict(const ExactObstacle& o, const FootprintAt& f, double m) {
+  const double dx = o.cx - f.cx, dy = o.cy - f.cy;
+  const double gx = std::fabs(dx) - (o.hx + f.ex), gy = std::fabs(dy) - (o.hy + f.ey);
   if (gx > m || gy > m) return Verdict::kApart;
-  // The footprint's axes u and v: the obstacle's extent along each, against hl and hw.
-  double gu, gv;
-  if (o.is_box) {
-    const double du = c * dx + s * dy, dv = c * dy - s * dx;
-    gu = std::fabs(du) - (o.hx * std::fabs(c) + o.hy * std::fabs(s)) - hl;
-    gv = std::fabs(dv) - (o.hx * std::fabs(s) + o.hy * std::fabs(c)) - hw;
-  } else {
-    double u_min = INFINITY, u_max = -INFINITY, v_min = INFINITY, v_max = -INFINITY;
-    for (int i = o.first; i < o.first + o.count; ++i) {
-      const double px = vertices[i].x - cx, py = vertices[i].y - cy;
-      const double u = c * px + s * py, v = c * py - s * px;
-      u_min = std::fmin(u_min, u);
-      u_max = std::fmax(u_max, u);
-      v_min = std::fmin(v_min, v);
-      v_max = std::fmax(v_max, v);
-    }
-    gu = std::fmax(u_min - hl, -hl - u_max);
-    gv = std::fmax(v_min - hw, -hw - v_max);
-  }
+  const double ac = std::fabs(f.c), as = std::fabs(f.s);
+  const double gu = std::fabs(f.c * dx + f.s * dy) - (o.hx * ac + o.hy * as) - f.hl;
+  const double gv = std::fabs(f.c * dy - f.s * dx) - (o.hx * as + o.hy * ac) - f.hw;
   if (gu > m || gv > m) return Verdict::kApart;
-  bool deep = gu < -m && gv < -m && (!o.is_box || (gx < -m && gy < -m));
-  // A general polygon's own edge normals: the footprint's lowest point along n against offset.
+  return gx < -m && gy < -m && gu < -m && gv < -m ? Verdict::kOverlap : Verdict::kTooClose;
+}
+
+// Any convex polygon: the bounding boxes as a cheap reject, then the footprint's axes (the
+// polygon's vertices projected) and the polygon's own edge normals (the footprint's lowest
+// point along n against the offset).
+Verdict polygon_verdict(const ExactObstacle& o, const FootprintAt& f, double m,
+                        const Vec2* vertices, const Edge* edges) {
+  if (std::fabs(o.cx - f.cx) - (o.hx + f.ex) > m || std::fabs(o.cy - f.cy) - (o.hy + f.ey) > m)
+    return Verdict::kApart;
+  double u_min = INFINITY, u_max = -INFINITY, v_min = INFINITY, v_max = -INFINITY;
+  for (int i = o.first; i < o.first + o.count; ++i) {
+    const double px = vertices[i].x - f.cx, py = vertices[i].y - f.cy;
+    const double u = f.c * px + f.s * py, v = f.c * py - f.s * px;
+    u_min = std::fmin(u_min, u);
+    u_max = std::fmax(u_max, u);
+    v_min = std::fmin(v_min, v);
+    v_max = std::fmax(v_max, v);
+  }
+  const double gu = std::fmax(u_min - f.hl, -f.hl - u_max);
+  const double gv = std::fmax(v_min - f.hw, -f.hw - v_max);
+  if (gu > m || gv > m) return Verdict::kApart;
+  bool deep = gu < -m && gv < -m;
   for (int i = o.first; i < o.first + o.count; ++i) {
     const Edge& e = edges[i];
-    const double g = e.nx * cx + e.ny * cy -
-                     (hl * std::fabs(e.nx * c + e.ny * s) + hw * std::fabs(e.ny * c - e.nx * s)) -
-                     e.offset;
+    const double reach = f.hl * std::fabs(e.nx * f.c + e.ny * f.s) + f.hw * std::fabs(e.ny * f.c - e.nx * f.s);
+    const double g = e.nx * f.cx + e.ny * f.cy - reach - e.offset;
     if (g > m) return Verdict::kApart;
     deep = deep && g < -m;
   }
   return deep ? Verdict::kOverlap : Verdict::kTooClose;
 }
+}  // namespace
 
-bool World::Shapes::box2d_overlap(const Body& b, double cx, double cy, double footprint_radius,
-                                  double x, double y, double theta, b2Transform& xf,
-                                  bool& have_xf) const {
-  const double dx = cx - b.centre.x, dy = cy - b.centre.y, reach = footprint_radius + b.radius;
-  if (dx * dx + dy * dy > reach * reach) return false;  // bounding circles apart: cheap reject
-  if (!have_xf) {
-    xf.Set(b2Vec2(static_cast<float>(x), static_cast<float>(y)), static_cast<float>(theta));
-    have_xf = true;
+struct World::Shapes {
+  struct Body {  // Box2D's view of an obstacle: the reference path
+    b2PolygonShape shape;
+    b2Vec2 centre;
+    double radius;  // bounding circle around `centre`
+  };
+  std::vector<Body> bodies;
+  std::vector<ExactObstacle> exact;  // parallel to `bodies`
+  std::vector<Vec2> vertices;        // of the obstacles that are not boxes
+  std::vector<Edge> edges;
+  b2PolygonShape footprint;  // in the body frame, reference point at the origin
+  double margin = 0.0;       // see "Exactness"
+
+  Verdict verdict(std::size_t i, const FootprintAt& f) const {
+    const ExactObstacle& o = exact[i];
+    return o.is_box ? box_verdict(o, f, margin) : polygon_verdict(o, f, margin, vertices.data(), edges.data());
   }
-  return b2TestOverlap(&footprint, 0, &b.shape, 0, xf, b2Transform(b2Vec2_zero, b2Rot(0.0f)));
-}
+
+  /// The reference decision for obstacle i: bounding circles, then b2TestOverlap. `xf` is
+  /// built from the float pose on first use, as the reference path always did.
+  bool box2d_overlap(std::size_t i, double cx, double cy, double footprint_radius, double x,
+                     double y, double theta, b2Transform& xf, bool& have_xf) const {
+    const Body& b = bodies[i];
+    const double dx = cx - b.centre.x, dy = cy - b.centre.y, reach = footprint_radius + b.radius;
+    if (dx * dx + dy * dy > reach * reach) return false;  // bounding circles apart: cheap reject
+    if (!have_xf) {
+      xf.Set(b2Vec2(static_cast<float>(x), static_cast<float>(y)), static_cast<float>(theta));
+      have_xf = true;
+    }
+    return b2TestOverlap(&footprint, 0, &b.shape, 0, xf, b2Transform(b2Vec2_zero, b2Rot(0.0f)));
+  }
+};
 
 std::string box2d_version() {
   return std::to_string(b2_version.major) + "." + std::to_string(b2_version.minor) + "." +
@@ -210,7 +222,7 @@ World::World(Rect bounds, std::vector<Obstacle> obstacles, FootprintDef footprin
     for (const Vec2& p : o.polygon) r = std::fmax(r, std::hypot(p.x - cx, p.y - cy));
     body.radius = r;
     shapes->bodies.push_back(body);
-    shapes->add_exact(o.polygon);
+    shapes->exact.push_back(exact_obstacle(o.polygon, shapes->vertices, shapes->edges));
   }
   // S of "Exactness": every coordinate Box2D sees, plus the reach that rotation rounding acts on.
   double scale = std::fmax(std::fmax(std::fabs(bounds_.min_x), std::fabs(bounds_.max_x)),
@@ -243,18 +255,18 @@ bool World::free_at(double x, double y, double theta, bool pretest) const {
     return false;
   // Past the bounds test x and y are finite or NaN; a NaN would be swallowed by fmin/fmax.
   pretest = pretest && std::fabs(theta) <= kMaxPretestTheta && !std::isnan(x + y);
+  const FootprintAt f{cx, cy, c, s, half_length_, half_width_, ex, ey};
   b2Transform xf;
   bool have_xf = false;
   for (std::size_t i = 0; i < shapes_->bodies.size(); ++i) {
     if (pretest) {
-      switch (shapes_->exact_verdict(shapes_->exact[i], cx, cy, c, s, ex, ey, half_length_, half_width_)) {
-        case Shapes::Verdict::kApart: continue;
-        case Shapes::Verdict::kOverlap: return false;
-        case Shapes::Verdict::kTooClose: break;  // Box2D decides, as on the reference path
+      switch (shapes_->verdict(i, f)) {
+        case Verdict::kApart: continue;
+        case Verdict::kOverlap: return false;
+        case Verdict::kTooClose: break;  // Box2D decides, as on the reference path
       }
     }
-    if (shapes_->box2d_overlap(shapes_->bodies[i], cx, cy, footprint_radius_, x, y, theta, xf, have_xf))
-      return false;
+    if (shapes_->box2d_overlap(i, cx, cy, footprint_radius_, x, y, theta, xf, have_xf)) return false;
   }
   return true;
 }
