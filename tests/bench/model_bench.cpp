@@ -1,0 +1,130 @@
+// Micro-benchmarks of the models' propagation, the planner's hot path (Google Benchmark).
+//
+// Task 5 is loaded from scenarios/task5.json through load_scenario_file + build_setup. Its
+// states are the vertices of a real task-5 tree: the planner (Rrt::plan, U-PDF, seed 1) with
+// a goal tolerance of 1e-9 on every coordinate, so it never succeeds and grows the tree over
+// its whole iteration budget (10000 iterations, 565 vertices: most extensions of task 5 fail).
+// Every x_near the planner propagates from is such a vertex.
+//
+// BM_PropagateAll_Task5 times DynamicBicycle::propagate_all (all 58 inputs from one state);
+// BM_PropagateEach_Task5 times the per-input reference, propagate(x, i) for every i, on the
+// same states in the same order, so one run gives the ratio. Both report one iteration per
+// state (all 58 inputs), and their set-up checks that the two agree bit for bit.
+#include <benchmark/benchmark.h>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "core/models/dynamic_bicycle.h"
+#include "core/planning/rrt.h"
+#include "core/random.h"
+#include "core/samplers/uniform_sampler.h"
+#include "core/scenario.h"
+
+namespace rrtbench {
+namespace {
+
+// Task 5, loaded once, with the states of its grown tree. Never moved: problem points into
+// scenario and setup.
+struct Task5 {
+  Scenario scenario;
+  ScenarioSetup setup;
+  Problem problem;
+  const DynamicBicycle* model = nullptr;
+  std::vector<State> states;  // tree vertices, in insertion order
+  std::string error;          // non-empty when loading, growing or checking failed
+};
+
+const Task5& task5() {
+  static const Task5* t = [] {
+    auto* out = new Task5;
+    const std::string path = std::string(RRTBENCH_SOURCE_DIR) + "/scenarios/task5.json";
+    ScenarioLoad load = load_scenario_file(path);
+    if (!load.scenario) {
+      out->error = "cannot load " + path;
+      for (const Diagnostic& d : load.diagnostics) out->error += "\n  " + d.str();
+      return out;
+    }
+    out->scenario = std::move(*load.scenario);
+    for (int i = 0; i < out->scenario.space.dim; ++i) out->scenario.planner.goal_tolerance[i] = 1e-9;
+    out->setup = build_setup(out->scenario);
+    out->problem = out->setup.problem(out->scenario);
+    out->model = dynamic_cast<const DynamicBicycle*>(out->setup.model.get());
+    if (out->model == nullptr) {
+      out->error = "task 5's model is not a DynamicBicycle";
+      return out;
+    }
+    Rrt rrt(out->problem);
+    UniformSampler sampler(out->scenario.space);
+    Rng rng(1);
+    const PlanOutcome r = rrt.plan(out->problem.start, sampler, rng);
+    if (r.success || rrt.tree().size() < 100) {  // 565 vertices when this was written
+      out->error = "task 5 did not grow a tree of 100 vertices";
+      return out;
+    }
+    out->states = rrt.tree().state;
+    // Every propagate_all output must equal propagate(x, i) exactly.
+    const int n = out->model->input_count();
+    std::vector<State> all(static_cast<std::size_t>(n));
+    for (std::size_t k = 0; k < out->states.size() && out->error.empty(); ++k) {
+      out->model->propagate_all(out->states[k], all);
+      for (int i = 0; i < n; ++i)
+        if (all[static_cast<std::size_t>(i)] != out->model->propagate(out->states[k], i)) {
+          out->error = "propagate_all differs from propagate at tree vertex " +
+                       std::to_string(k) + ", input " + std::to_string(i);
+          break;
+        }
+    }
+    return out;
+  }();
+  return *t;
+}
+
+bool task5_ok(benchmark::State& state) {
+  if (!task5().error.empty()) {
+    state.SkipWithError(task5().error.c_str());
+    return false;
+  }
+  return true;
+}
+
+void BM_PropagateAll_Task5(benchmark::State& state) {
+  if (!task5_ok(state)) return;
+  const Task5& t = task5();
+  const Model& model = *t.problem.model;  // through the interface, as select_input calls it
+  std::vector<State> out(static_cast<std::size_t>(model.input_count()));
+  std::size_t k = 0;
+  for (auto _ : state) {
+    model.propagate_all(t.states[k], out);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+    if (++k == t.states.size()) k = 0;
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["inputs"] = model.input_count();
+  state.counters["states"] = static_cast<double>(t.states.size());
+}
+BENCHMARK(BM_PropagateAll_Task5);
+
+// What propagate_all was before it shared work between inputs: propagate(x, i) in input order.
+void BM_PropagateEach_Task5(benchmark::State& state) {
+  if (!task5_ok(state)) return;
+  const Task5& t = task5();
+  const DynamicBicycle& model = *t.model;
+  const int n = model.input_count();
+  std::vector<State> out(static_cast<std::size_t>(n));
+  std::size_t k = 0;
+  for (auto _ : state) {
+    for (int i = 0; i < n; ++i) out[static_cast<std::size_t>(i)] = model.propagate(t.states[k], i);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+    if (++k == t.states.size()) k = 0;
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["inputs"] = n;
+}
+BENCHMARK(BM_PropagateEach_Task5);
+
+}  // namespace
+}  // namespace rrtbench
