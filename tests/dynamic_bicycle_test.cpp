@@ -3,7 +3,9 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <iomanip>
 #include <iterator>
 #include <new>
 #include <numbers>
@@ -215,6 +217,114 @@ TEST(DynamicBicycle, PropagateAllAllocatesNothing) {
   const long before = testing::allocation_count();
   for (int k = 0; k < 100; ++k) car.propagate_all(State{0.6, 1.0, 1.5, 0.4, 0.01 * k, 0.0}, all);
   EXPECT_EQ(testing::allocation_count() - before, 0);
+}
+
+// propagate_all shares work between inputs and integrates them side by side
+// (dynamic_bicycle.cpp), yet every output must be propagate(x, i)'s, bit for bit (-0.0
+// included): the planner's runs are hashed. States: uniform over task 5's bounds and three
+// times wider, Vx at and around 0 and the min_speed_mps floor, yaw rates that clamp the slip
+// angles, headings at and next to +-pi (so the end wraps both ways), and the zero states.
+// Models: task 5's inputs with 1 substep (the task) and 3 (later substeps start from
+// per-input states), and 131 random inputs beyond Table 5 (more than one block of inputs)
+// on another car.
+std::vector<State> propagate_all_states() {
+  const State lo{0.0, 0.0, -kPi, -0.1, -0.1, -0.5}, hi{1.2, 5.0, kPi, 0.5, 0.5, 0.5};
+  Rng rng(5);
+  auto draw = [&](double widen) {
+    State s{};
+    for (int k = 0; k < 6; ++k) {
+      const double mid = (lo[k] + hi[k]) / 2, half = (hi[k] - lo[k]) / 2 * widen;
+      s[k] = rng.uniform(mid - half, mid + half);
+    }
+    return s;
+  };
+  std::vector<State> out;
+  for (int k = 0; k < 2000; ++k) out.push_back(draw(1.0));
+  for (int k = 0; k < 1000; ++k) out.push_back(draw(3.0));
+  const double floor = 0.01;
+  for (double vx : {0.0, -0.0, 1e-300, -1e-300, 1e-12, -1e-12, 0.004, -0.004, std::nextafter(floor, 0.0),
+                    floor, std::nextafter(floor, 1.0), -std::nextafter(floor, 0.0), -floor,
+                    -std::nextafter(floor, 1.0), 0.03, -0.03})
+    for (int k = 0; k < 20; ++k) {
+      State s = draw(1.0);
+      s[3] = vx;
+      out.push_back(s);
+    }
+  for (double r : {-50.0, -5.0, -1.5, 1.5, 5.0, 50.0})
+    for (int k = 0; k < 20; ++k) {
+      State s = draw(1.0);
+      s[5] = r;
+      if (k % 2) s[3] = 0.02 * rng.uniform(-1.0, 1.0);
+      out.push_back(s);
+    }
+  for (double th : {kPi, -kPi, std::nextafter(kPi, 0.0), std::nextafter(-kPi, 0.0), std::nextafter(kPi, 4.0),
+                    std::nextafter(-kPi, -4.0), kPi - 0.05, -kPi + 0.05, 0.0, -0.0, 2 * kPi, -7.0, 100.0})
+    for (int k = 0; k < 20; ++k) {
+      State s = draw(1.0);
+      s[2] = th;
+      out.push_back(s);
+    }
+  out.push_back(State{});
+  out.push_back(State{-0.0, -0.0, -0.0, -0.0, -0.0, -0.0});
+  out.push_back(State{0.0, 0.0, 0.0, 0.0, 0.0, 1.0});
+  return out;
+}
+
+void expect_propagate_all_is_propagate(const DynamicBicycle& car, const std::vector<State>& states) {
+  std::vector<State> all(static_cast<std::size_t>(car.input_count()));
+  int mismatches = 0;
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    const State& x = states[k];
+    car.propagate_all(x, all);
+    for (int i = 0; i < car.input_count(); ++i) {
+      const State one = car.propagate(x, i);
+      if (std::memcmp(&all[i], &one, sizeof(State)) == 0) continue;
+      if (++mismatches > 5) continue;
+      int c = 0;
+      while (std::memcmp(&all[i][c], &one[c], sizeof(double)) == 0) ++c;
+      ADD_FAILURE() << std::setprecision(17) << "state " << k << " (" << x[0] << ", " << x[1] << ", " << x[2]
+                    << ", " << x[3] << ", " << x[4] << ", " << x[5] << "), input " << i << ", coordinate " << c
+                    << ": " << all[i][c] << " vs " << one[c];
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+}
+
+TEST(DynamicBicycle, PropagateAllIsPropagateBitForBit) {
+  const std::vector<State> states = propagate_all_states();
+  ASSERT_GT(states.size(), 3500u);
+  expect_propagate_all_is_propagate(bicycle(task5_inputs()), states);
+  expect_propagate_all_is_propagate(bicycle(task5_inputs(), {0.5, 3, Integrator::kRk4}), states);
+  Rng rng(9);
+  std::vector<Input> inputs(131);
+  for (Input& u : inputs)
+    u = {rng.uniform(-0.02, 0.02), rng.uniform(-0.02, 0.02), rng.uniform(-1.3, 1.3), rng.uniform(1e-4, 1e-2)};
+  inputs[7] = {0.0, 0.0, 0.0, 0.001};
+  inputs[64] = {0.005, 0.005, -0.0, 0.0};
+  const DynamicBicycleParams other{.mass_kg = 1.3, .inertia_kgm2 = 0.02, .cg_to_rear_m = 0.2,
+                                   .cg_to_front_m = 0.17, .min_speed_mps = 0.05};
+  expect_propagate_all_is_propagate(DynamicBicycle(other, inputs, {0.3, 1, Integrator::kRk4}), states);
+  expect_propagate_all_is_propagate(DynamicBicycle(other, inputs, {0.7, 2, Integrator::kRk4}), states);
+}
+
+// Beyond finite states the outputs must agree too, a NaN for a NaN.
+TEST(DynamicBicycle, PropagateAllIsPropagateForNonFiniteStates) {
+  const DynamicBicycle car = bicycle(task5_inputs());
+  const double inf = INFINITY, nan = NAN;
+  std::vector<State> all(58);
+  for (const State& x : {State{0.6, 1.0, inf, 0.4, 0.0, 0.0}, State{0.6, 1.0, 1.0, inf, 0.0, 0.0},
+                         State{0.6, 1.0, 1.0, -inf, 0.1, 0.0}, State{0.6, 1.0, 1.0, 0.3, nan, 0.0},
+                         State{0.6, 1.0, 1.0, 0.3, 0.0, -inf}, State{nan, 1.0, 1.0, 0.3, 0.0, 0.2},
+                         State{0.6, 1.0, 1e300, 1e300, -1e300, 1e300}}) {
+    car.propagate_all(x, all);
+    for (int i = 0; i < 58; ++i) {
+      const State one = car.propagate(x, i);
+      for (int c = 0; c < 6; ++c)
+        ASSERT_TRUE(std::memcmp(&all[i][c], &one[c], sizeof(double)) == 0 ||
+                    (std::isnan(all[i][c]) && std::isnan(one[c])))
+            << "input " << i << " coordinate " << c << ": " << all[i][c] << " vs " << one[c];
+    }
+  }
 }
 
 StateSpace dynamic_space() {
