@@ -11,6 +11,9 @@
 namespace rrtbench {
 namespace {
 constexpr double kMaxSlip = std::numbers::pi / 2;
+// propagate_all integrates up to this many inputs side by side, its scratch on the stack
+// (22 arrays of kBlock doubles, 11 kB): the model is shared, const, between threads.
+constexpr int kBlock = 64;
 
 bool positive_finite(double v) { return v > 0.0 && std::isfinite(v); }
 }  // namespace
@@ -29,6 +32,15 @@ DynamicBicycle::DynamicBicycle(DynamicBicycleParams params, std::vector<Input> i
   terms_.reserve(inputs_.size());
   for (const Input& u : inputs_)
     terms_.push_back({u[0], u[1], std::cos(u[2]), std::sin(u[2]), u[2], -u[3]});
+  for (const InputTerms& t : terms_) {
+    lanes_.gamma.push_back(t.gamma);
+    lanes_.c_y.push_back(t.c_y);
+    lanes_.cos_g.push_back(t.cos_g);
+    lanes_.sin_g.push_back(t.sin_g);
+    lanes_.rear_x.push_back(t.rear_x);
+    lanes_.front_x_cos_g.push_back(t.front_x * t.cos_g);
+    lanes_.front_x_sin_g.push_back(t.front_x * t.sin_g);
+  }
 }
 
 std::pair<double, double> DynamicBicycle::slip_angles(const State& x, int input) const {
@@ -70,9 +82,127 @@ State DynamicBicycle::propagate(const State& x, int input) const {
   return integrate(x, input, step_.step_s, step_.substeps);
 }
 
+// propagate_all does propagate()'s work for every input and gives its bits: the same
+// operations on the same operands in the same order (C++ does not reassociate, and baseline
+// x86-64 has no FMA to contract into), the same std::cos/std::sin calls on the same
+// arguments. What changes:
+//  - in the first RK4 step every input starts at x, so k1's heading x[2], guarded Vx and slip
+//    quotients are shared, and so is k2's heading x[2] + h/2 * r (k1's theta' is r for every
+//    input): of the four stages' cos/sin, k1's and k2's are done once instead of per input,
+//    which halves the libm calls (two per input are left);
+//  - the inputs' stage values are structure of arrays, so each stage is one loop over the
+//    inputs (derivative and RK4 bookkeeping fused) that vectorises, two inputs per SSE2
+//    instruction, the divisions included.
 void DynamicBicycle::propagate_all(const State& x, std::span<State> out) const {
   const int n = input_count();
-  for (int i = 0; i < n; ++i) out[static_cast<std::size_t>(i)] = propagate(x, i);
+  for (int first = 0; first < n; first += kBlock)
+    propagate_block(x, first, std::min(kBlock, n - first), out.data() + first);
+}
+
+void DynamicBicycle::propagate_block(const State& x, int first, int m, State* out) const {
+  const double* const gamma = lanes_.gamma.data() + first;
+  const double* const c_y = lanes_.c_y.data() + first;
+  const double* const cos_g = lanes_.cos_g.data() + first;
+  const double* const sin_g = lanes_.sin_g.data() + first;
+  const double* const rear_x = lanes_.rear_x.data() + first;
+  const double* const front_x_cos_g = lanes_.front_x_cos_g.data() + first;
+  const double* const front_x_sin_g = lanes_.front_x_sin_g.data() + first;
+  const double mass = params_.mass_kg, inertia = params_.inertia_kgm2;
+  const double a = params_.cg_to_rear_m, b = params_.cg_to_front_m;
+  const double min_speed = params_.min_speed_mps;
+  auto clamp_slip = [](double v) { return std::clamp(v, -kMaxSlip, kMaxSlip); };
+  // rk4()'s h and its step factors, formed as there.
+  const double h = step_.step_s / step_.substeps, half = 0.5 * h, sixth = h / 6.0;
+
+  // Lane j is input first + j. xs: the lanes' states after the first RK4 step (before it,
+  // every lane is at x); st: a stage's Vx, Vy, r (at [3..5]) from k2 on; sum: k1 + 2 k2 +
+  // 2 k3 so far; (cs, sn), (next_cs, next_sn): cos and sin of this stage's headings and the
+  // next's, per lane.
+  double xs[6][kBlock], st[6][kBlock], sum[6][kBlock];
+  double cs_a[kBlock], sn_a[kBlock], cs_b[kBlock], sn_b[kBlock];
+  double *cs = cs_a, *sn = sn_a, *next_cs = cs_b, *next_sn = sn_b;
+  struct Shared {  // values every lane shares in the first step's k1 and k2
+    double cos_th = 0.0, sin_th = 0.0, quotient_f = 0.0, alpha_r = 0.0;
+  };
+
+  // Stage S (1..4) of the first RK4 step (First) or a later one, in lane j: k = derivative()
+  // at the stage state, then rk4()'s sum and next stage state. Values every lane shares are
+  // read as scalars (x, shared), so GCC keeps them out of the loop.
+  auto lane = [&]<int S, bool First>(int j, double factor, const Shared& shared) {
+    constexpr bool at_x = First && S == 1;         // the stage state is x
+    constexpr bool one_heading = First && S <= 2;  // the stage heading is shared
+    auto start = [&](int c) { return First ? x[c] : xs[c][j]; };  // the step's start
+    auto state = [&](int c) { return S == 1 ? start(c) : st[c][j]; };
+    const double vx = state(3), vy = state(4), r = state(5);
+    const double cos_th = one_heading ? shared.cos_th : cs[j];
+    const double sin_th = one_heading ? shared.sin_th : sn[j];
+    double alpha_f, alpha_r;
+    if constexpr (at_x) {
+      alpha_f = shared.quotient_f - gamma[j];
+      alpha_r = shared.alpha_r;
+    } else {
+      const double vx_guarded = (vx < 0.0 ? -1.0 : 1.0) * std::max(std::fabs(vx), min_speed);
+      alpha_f = (vy + r * b) / vx_guarded - gamma[j];
+      alpha_r = clamp_slip((vy - a * r) / vx_guarded);
+    }
+    alpha_f = clamp_slip(alpha_f);
+    const double f_fy = c_y[j] * alpha_f, f_ry = c_y[j] * alpha_r;
+    const double front_lateral = f_fy * cos_g[j] + front_x_sin_g[j];
+    const double k[6] = {vx * cos_th - vy * sin_th,
+                         vx * sin_th + vy * cos_th,
+                         r,
+                         (rear_x[j] - f_fy * sin_g[j] + front_x_cos_g[j]) / mass + vy * r,
+                         (f_ry + front_lateral) / mass - vx * r,
+                         (b * front_lateral - a * f_ry) / inertia};
+    for (int c = 0; c < 6; ++c) {
+      if constexpr (S == 1) sum[c][j] = k[c];
+      if constexpr (S == 2 || S == 3) sum[c][j] = sum[c][j] + 2.0 * k[c];
+      if constexpr (S == 4) xs[c][j] = start(c) + sixth * (sum[c][j] + k[c]);
+    }
+    if constexpr (S < 4)
+      for (int c = 3; c < 6; ++c) st[c][j] = start(c) + factor * k[c];
+  };
+  // One stage over all lanes. next_per_lane: the next stage's headings, start theta + factor
+  // * this stage's r, differ between lanes: their cos/sin first, before st[5] moves on.
+  auto stage = [&]<int S, bool First>(double factor, const Shared& shared, bool next_per_lane) {
+    if (next_per_lane)
+      for (int j = 0; j < m; ++j) {
+        const double theta = (First ? x[2] : xs[2][j]) + factor * (S == 1 ? xs[5][j] : st[5][j]);
+        next_cs[j] = std::cos(theta);
+        next_sn[j] = std::sin(theta);
+      }
+    for (int j = 0; j < m; ++j) lane.template operator()<S, First>(j, factor, shared);
+    std::swap(cs, next_cs);
+    std::swap(sn, next_sn);
+  };
+
+  {
+    // The first step: every lane starts at x, so k1's heading, guarded Vx and slip
+    // quotients are shared, and so is k2's heading x[2] + h/2 * r.
+    Shared k1, k2;
+    const double vx = x[3], vy = x[4], r = x[5];
+    const double vx_guarded = (vx < 0.0 ? -1.0 : 1.0) * std::max(std::fabs(vx), min_speed);
+    k1.quotient_f = (vy + r * b) / vx_guarded;
+    k1.alpha_r = clamp_slip((vy - a * r) / vx_guarded);
+    k1.cos_th = std::cos(x[2]);
+    k1.sin_th = std::sin(x[2]);
+    const double theta2 = x[2] + half * r;
+    k2.cos_th = std::cos(theta2);
+    k2.sin_th = std::sin(theta2);
+    stage.template operator()<1, true>(half, k1, false);
+    stage.template operator()<2, true>(half, k2, true);
+    stage.template operator()<3, true>(h, Shared{}, true);
+    stage.template operator()<4, true>(0.0, Shared{}, false);
+  }
+  for (int step = 1; step < step_.substeps; ++step) {
+    for (int j = 0; j < m; ++j) cs[j] = std::cos(xs[2][j]), sn[j] = std::sin(xs[2][j]);
+    stage.template operator()<1, false>(half, Shared{}, true);
+    stage.template operator()<2, false>(half, Shared{}, true);
+    stage.template operator()<3, false>(h, Shared{}, true);
+    stage.template operator()<4, false>(0.0, Shared{}, false);
+  }
+  for (int j = 0; j < m; ++j)
+    out[j] = {xs[0][j], xs[1][j], wrap_angle(xs[2][j]), xs[3][j], xs[4][j], xs[5][j]};
 }
 
 }  // namespace rrtbench

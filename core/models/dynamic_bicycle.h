@@ -58,10 +58,19 @@ class DynamicBicycle final : public Model {
   struct InputTerms {  // per-input constants of the derivative
     double front_x, rear_x, cos_g, sin_g, gamma, c_y;
   };
+  /// terms_ as structure of arrays, for propagate_all's loops over inputs, with the two
+  /// input-only products the derivative forms (front_x * cos_g, front_x * sin_g) done once.
+  struct TermLanes {
+    std::vector<double> gamma, c_y, cos_g, sin_g, rear_x, front_x_cos_g, front_x_sin_g;
+  };
+
+  /// propagate_all for inputs first .. first + count - 1 (count <= the block size).
+  void propagate_block(const State& x, int first, int count, State* out) const;
 
   DynamicBicycleParams params_;
   std::vector<Input> inputs_;
   std::vector<InputTerms> terms_;
+  TermLanes lanes_;
   StepParams step_;
 };
 
