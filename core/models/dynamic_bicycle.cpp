@@ -41,6 +41,7 @@ DynamicBicycle::DynamicBicycle(DynamicBicycleParams params, std::vector<Input> i
     lanes_.front_x_cos_g.push_back(t.front_x * t.cos_g);
     lanes_.front_x_sin_g.push_back(t.front_x * t.sin_g);
   }
+  lanes_.max_slip = kMaxSlip;
 }
 
 std::pair<double, double> DynamicBicycle::slip_angles(const State& x, int input) const {
@@ -92,7 +93,7 @@ State DynamicBicycle::propagate(const State& x, int input) const {
 //    which halves the libm calls (two per input are left);
 //  - the inputs' stage values are structure of arrays, so each stage is one loop over the
 //    inputs (derivative and RK4 bookkeeping fused) that vectorises, two inputs per SSE2
-//    instruction, the divisions included.
+//    instruction, the divisions and slip clamps included.
 void DynamicBicycle::propagate_all(const State& x, std::span<State> out) const {
   const int n = input_count();
   for (int first = 0; first < n; first += kBlock)
@@ -110,7 +111,10 @@ void DynamicBicycle::propagate_block(const State& x, int first, int m, State* ou
   const double mass = params_.mass_kg, inertia = params_.inertia_kgm2;
   const double a = params_.cg_to_rear_m, b = params_.cg_to_front_m;
   const double min_speed = params_.min_speed_mps;
-  auto clamp_slip = [](double v) { return std::clamp(v, -kMaxSlip, kMaxSlip); };
+  const double max_slip = lanes_.max_slip;
+  // std::clamp(v, -kMaxSlip, kMaxSlip)'s value (NaN and -0.0 pass through), formed as
+  // libstdc++ forms it, min(max(v, lo), hi).
+  auto clamp_slip = [=](double v) { return std::min(std::max(v, -max_slip), max_slip); };
   // rk4()'s h and its step factors, formed as there.
   const double h = step_.step_s / step_.substeps, half = 0.5 * h, sixth = h / 6.0;
 

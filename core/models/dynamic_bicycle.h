@@ -62,6 +62,9 @@ class DynamicBicycle final : public Model {
   /// input-only products the derivative forms (front_x * cos_g, front_x * sin_g) done once.
   struct TermLanes {
     std::vector<double> gamma, c_y, cos_g, sin_g, rear_x, front_x_cos_g, front_x_sin_g;
+    // The slip clamp's bound, pi/2, read at run time: with a literal bound GCC 12 vectorises
+    // the clamp as about a dozen mask instructions, with a runtime one as maxpd and minpd.
+    double max_slip = 0.0;
   };
 
   /// propagate_all for inputs first .. first + count - 1 (count <= the block size).
