@@ -1,5 +1,7 @@
 #include "core/metric.h"
 
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <stdexcept>
 
@@ -49,6 +51,39 @@ Metric dynamic_metric(const MetricParams& params, const StateSpace& space) {
 }
 
 }  // namespace
+
+void Metric::to_each(const State* a, int n, const State& b, double* out) const {
+  constexpr double two_pi = 2.0 * std::numbers::pi;
+  // The operations of between() in its order, coordinate by coordinate across all j (loops
+  // the compiler vectorises). An angle difference beyond 2 pi needs angle_distance's fmod:
+  // those few are recomputed by between() at the end.
+  bool refit = false;
+  for (int j = 0; j < n; ++j) out[j] = 0.0;
+  for (int k = 0; k < position_count; ++k) {
+    const int i = position_dims[k];
+    for (int j = 0; j < n; ++j) {
+      const double d = a[j][i] - b[i];
+      out[j] += d * d;
+    }
+  }
+  const double factor = position_factor();
+  for (int j = 0; j < n; ++j) out[j] = factor * std::sqrt(out[j]);
+  for (int i = 0; i < dim; ++i) {
+    const double w = term_weight[i];
+    if (w == 0.0) continue;
+    if (is_angle[i]) {
+      for (int j = 0; j < n; ++j) {
+        const double d = std::fabs(a[j][i] - b[i]), other = two_pi - d;
+        refit |= d > two_pi;
+        out[j] += w * std::min(d, other);
+      }
+    } else {
+      for (int j = 0; j < n; ++j) out[j] += w * std::fabs(a[j][i] - b[i]);
+    }
+  }
+  if (refit)
+    for (int j = 0; j < n; ++j) out[j] = between(a[j], b);
+}
 
 std::map<std::string, MetricSpec> builtin_metrics() {
   std::map<std::string, MetricSpec> metrics;

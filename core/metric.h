@@ -31,6 +31,9 @@ struct Metric {
   /// evaluates the metric for many states at once can hoist it and still get the same doubles.
   double position_factor() const { return position_weight / position_scale; }
 
+  /// out[j] = operator()(a[j], b) for j < n, the same doubles, computed for all j at once.
+  void to_each(const State* a, int n, const State& b, double* out) const;
+
   /// The metric between any two indexable coordinate sequences (State, or a peer library's
   /// double arrays): the same operations in the same order, so the same double.
   template <class A, class B>

@@ -1,6 +1,8 @@
 #include "core/models/kinematic_car.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "core/models/integrator.h"
@@ -16,7 +18,9 @@ KinematicCar::KinematicCar(KinematicCarParams params, std::vector<Input> inputs,
   for (int i = 0; i < input_count(); ++i) {
     const State end = step_.integrator == Integrator::kExact ? exact_arc(origin, i, step_.step_s)
                                                              : integrate_rk4(origin, i);
-    motions_.push_back({end[0], end[1], end[2]});
+    motion_dx_.push_back(end[0]);
+    motion_dy_.push_back(end[1]);
+    motion_dtheta_.push_back(end[2]);
   }
 }
 
@@ -63,12 +67,34 @@ State KinematicCar::apply(const State& x, const Motion& m, double c, double s) c
 }
 
 State KinematicCar::propagate(const State& x, int input) const {
-  return apply(x, motions_[input], std::cos(x[2]), std::sin(x[2]));
+  const Motion m{motion_dx_[input], motion_dy_[input], motion_dtheta_[input]};
+  return apply(x, m, std::cos(x[2]), std::sin(x[2]));
 }
 
 void KinematicCar::propagate_all(const State& x, std::span<State> out) const {
+  // apply() for every input, a block at a time: the end poses are computed for the whole block
+  // at once (loops the compiler vectorises, the same operations in the same order, so the same
+  // doubles), and wrap_angle runs only for a heading that leaves [-pi, pi).
   const double c = std::cos(x[2]), s = std::sin(x[2]);
-  for (std::size_t i = 0; i < motions_.size(); ++i) out[i] = apply(x, motions_[i], c, s);
+  constexpr int kBlock = 64;
+  double ex[kBlock], ey[kBlock], eth[kBlock];
+  const int n = input_count();
+  for (int start = 0; start < n; start += kBlock) {
+    const int count = std::min(kBlock, n - start);
+    const double* dx = &motion_dx_[static_cast<std::size_t>(start)];
+    const double* dy = &motion_dy_[static_cast<std::size_t>(start)];
+    const double* dth = &motion_dtheta_[static_cast<std::size_t>(start)];
+    for (int k = 0; k < count; ++k) {
+      ex[k] = x[0] + c * dx[k] - s * dy[k];
+      ey[k] = x[1] + s * dx[k] + c * dy[k];
+      eth[k] = x[2] + dth[k];
+    }
+    for (int k = 0; k < count; ++k) {
+      const double th = eth[k];
+      out[static_cast<std::size_t>(start + k)] =
+          State{ex[k], ey[k], th >= -std::numbers::pi && th < std::numbers::pi ? th : wrap_angle(th)};
+    }
+  }
 }
 
 }  // namespace rrtbench

@@ -37,8 +37,9 @@ class KinematicCar final : public Model {
   std::vector<Input> inputs_;
   StepParams step_;
   // The car's equations are invariant under translation and rotation of the plane, and so is
-  // every Runge-Kutta step, so one step's body-frame displacement per input is computed once.
-  std::vector<Motion> motions_;
+  // every Runge-Kutta step, so one step's body-frame displacement per input is computed once
+  // (kept by coordinate, so propagate_all computes a block of inputs at once).
+  std::vector<double> motion_dx_, motion_dy_, motion_dtheta_;
 };
 
 }  // namespace rrtbench

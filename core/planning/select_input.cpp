@@ -1,5 +1,7 @@
 #include "core/planning/select_input.h"
 
+#include <algorithm>
+
 namespace rrtbench {
 
 int select_input(const Problem& problem, const State& x_near, const State& x_rand,
@@ -9,16 +11,24 @@ int select_input(const Problem& problem, const State& x_near, const State& x_ran
   double d_min = metric(x_near, x_rand);
   int best = -1;
   const int n = problem.model->input_count();
-  for (int i = 0; i < n; ++i) {
-    const State& x = candidates[i];
-    const double d = metric(x, x_rand);
-    // MSL tests validity before x != x_near; the order cannot change the outcome or the
-    // number of checks, since x == x_near gives d == d_min, which never passes d < d_min.
-    if (d < d_min && x != x_near) {
+  // The candidates' distances to x_rand are computed a block at a time, all at once; the
+  // scan over them stays in input order.
+  constexpr int kBlock = 64;
+  double distance[kBlock];
+  for (int start = 0; start < n; start += kBlock) {
+    const int count = std::min(kBlock, n - start);
+    metric.to_each(&candidates[static_cast<std::size_t>(start)], count, x_rand, distance);
+    for (int k = 0; k < count; ++k) {
+      const double d = distance[k];
+      if (!(d < d_min)) continue;
+      // MSL tests validity before x != x_near; the order cannot change the outcome or the
+      // number of checks, since x == x_near gives d == d_min, which never passes d < d_min.
+      const State& x = candidates[static_cast<std::size_t>(start + k)];
+      if (x == x_near) continue;
       ++*checks;
       if (state_valid(problem, x)) {
         d_min = d;
-        best = i;
+        best = start + k;
       }
     }
   }
