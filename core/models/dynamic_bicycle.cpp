@@ -84,16 +84,16 @@ State DynamicBicycle::propagate(const State& x, int input) const {
 }
 
 // propagate_all does propagate()'s work for every input and gives its bits: the same
-// operations on the same operands in the same order (C++ does not reassociate, and baseline
-// x86-64 has no FMA to contract into), the same std::cos/std::sin calls on the same
+// operations on the same operands in the same order (C++ does not reassociate, and
+// -ffp-contract=off forbids contracting into FMA), the same std::cos/std::sin calls on the same
 // arguments. What changes:
 //  - in the first RK4 step every input starts at x, so k1's heading x[2], guarded Vx and slip
 //    quotients are shared, and so is k2's heading x[2] + h/2 * r (k1's theta' is r for every
 //    input): of the four stages' cos/sin, k1's and k2's are done once instead of per input,
 //    which halves the libm calls (two per input are left);
 //  - the inputs' stage values are structure of arrays, so each stage is one loop over the
-//    inputs (derivative and RK4 bookkeeping fused) that vectorises, two inputs per SSE2
-//    instruction, the divisions and slip clamps included.
+//    inputs (derivative and RK4 bookkeeping fused) that vectorises, the divisions and slip
+//    clamps included, two inputs per SSE2 instruction.
 void DynamicBicycle::propagate_all(const State& x, std::span<State> out) const {
   const int n = input_count();
   for (int first = 0; first < n; first += kBlock)
