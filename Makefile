@@ -43,39 +43,53 @@ transfer: build
 # (plot_trees.py --growth), metrics_taskN.png (plot_metrics.py),
 # then $(RUN_DIR)/REPORT.md (make_report.py). A figure script that does not exist is skipped with
 # a message; one that exists and fails is reported, the others still run, and the target fails.
+# The figures are independent, so up to FIGURE_JOBS figure scripts run at once (default JOBS, the
+# number of cores; xargs -P), the list above started from its end (plot_metrics.py, the longest,
+# first). The messages of each are held until all are done, then printed in the order of the list
+# (a script's stdout, then its stderr) as if they had run one after the other; then REPORT.md.
 RUN_DIR ?= results/latest
 GROWTH_TASKS ?= 4
 FIGURE_PLANNERS ?= rrt
+FIGURE_JOBS ?= $(JOBS)
 PY := /usr/bin/python3
 figures: build
 	@test -d $(RUN_DIR) || { echo "figures: no run directory $(RUN_DIR)" >&2; exit 2; }
+	@[ "$(FIGURE_JOBS)" -ge 1 ] 2>/dev/null || { echo "figures: FIGURE_JOBS=$(FIGURE_JOBS) is not a number >= 1" >&2; exit 2; }
 	@mkdir -p $(RUN_DIR)/figures
-	@failed=0; fig=$(RUN_DIR)/figures; \
+	@failed=0; fig=$(RUN_DIR)/figures; tmp=$$(mktemp -d); trap 'rm -rf "$$tmp"' EXIT; trap 'exit 130' INT TERM; \
 	tasks=$$(for d in $(RUN_DIR)/distributions/task*.json; do [ -e "$$d" ] && basename "$$d" .json | sed 's/^task//'; done); \
-	if [ -f scripts/plot_distribution.py ]; then \
-	  for n in $$tasks; do \
+	: > $$tmp/jobs; i=100; job() { i=$$((i + 1)); echo "$$i $$*" >> $$tmp/jobs; }; \
+	if [ -f scripts/plot_distribution.py ]; then for n in $$tasks; do job distribution $$n; done; \
+	else job skip plot_distribution.py distribution; fi; \
+	if [ -f scripts/plot_trees.py ]; then \
+	  for n in $$tasks; do for p in $(FIGURE_PLANNERS); do job trees $$n $$p; done; done; \
+	  for n in $(GROWTH_TASKS); do [ -f $(RUN_DIR)/distributions/task$$n.json ] || continue; job growth $$n; done; \
+	else job skip plot_trees.py tree; fi; \
+	if [ -f scripts/plot_metrics.py ]; then job metrics; else job skip plot_metrics.py metrics; fi; \
+	sort -r $$tmp/jobs | xargs -r -P $(FIGURE_JOBS) -L 1 sh -c ' \
+	  tmp=$$0 id=$$1 n=$$3 p=$$4 fig=$(RUN_DIR)/figures; \
+	  trap "echo \$$? > $$tmp/$$id.rc" EXIT; exec < /dev/null > $$tmp/$$id.out 2> $$tmp/$$id.err; \
+	  case $$2 in \
+	  distribution) \
 	    joint=; case " $(JOINT_TASKS) " in *" task$$n "*) joint=--joint;; esac; \
 	    if $(PY) scripts/plot_distribution.py --rrtbench $(EXE) --scenario scenarios/task$$n.json $$joint \
 	         $(RUN_DIR)/distributions/task$$n.json $$fig/distribution_task$$n.png; \
-	    then echo "$$fig/distribution_task$$n.png"; else echo "figures: plot_distribution.py failed for task $$n" >&2; failed=1; fi; \
-	  done; \
-	else echo "figures: scripts/plot_distribution.py does not exist yet; skipping distribution figures"; fi; \
-	if [ -f scripts/plot_trees.py ]; then \
-	  for n in $$tasks; do for p in $(FIGURE_PLANNERS); do \
+	    then echo "$$fig/distribution_task$$n.png"; else echo "figures: plot_distribution.py failed for task $$n" >&2; exit 1; fi;; \
+	  trees) \
 	    png=$$fig/trees_task$$n.png; [ "$$p" = rrt ] || png=$$fig/trees_task$${n}_$$p.png; \
-	    if $(PY) scripts/plot_trees.py --rrtbench $(EXE) --run-dir $(RUN_DIR) --task $$n --planner $$p --out $$png; \
-	    then :; else echo "figures: plot_trees.py failed for task $$n, planner $$p" >&2; failed=1; fi; \
-	  done; done; \
-	  for n in $(GROWTH_TASKS); do \
-	    [ -f $(RUN_DIR)/distributions/task$$n.json ] || continue; \
-	    if $(PY) scripts/plot_trees.py --rrtbench $(EXE) --run-dir $(RUN_DIR) --task $$n --out $$fig/growth_task$$n.png --growth; \
-	    then :; else echo "figures: plot_trees.py --growth failed for task $$n" >&2; failed=1; fi; \
-	  done; \
-	else echo "figures: scripts/plot_trees.py does not exist yet; skipping tree figures"; fi; \
-	if [ -f scripts/plot_metrics.py ]; then \
-	  if $(PY) scripts/plot_metrics.py --table $(RUN_DIR)/table.csv --paper results/paper --out-dir $$fig; \
-	  then :; else echo "figures: plot_metrics.py failed" >&2; failed=1; fi; \
-	else echo "figures: scripts/plot_metrics.py does not exist yet; skipping metrics figures"; fi; \
+	    $(PY) scripts/plot_trees.py --rrtbench $(EXE) --run-dir $(RUN_DIR) --task $$n --planner $$p --out $$png \
+	    || { echo "figures: plot_trees.py failed for task $$n, planner $$p" >&2; exit 1; };; \
+	  growth) \
+	    $(PY) scripts/plot_trees.py --rrtbench $(EXE) --run-dir $(RUN_DIR) --task $$n --out $$fig/growth_task$$n.png --growth \
+	    || { echo "figures: plot_trees.py --growth failed for task $$n" >&2; exit 1; };; \
+	  metrics) \
+	    $(PY) scripts/plot_metrics.py --table $(RUN_DIR)/table.csv --paper results/paper --out-dir $$fig \
+	    || { echo "figures: plot_metrics.py failed" >&2; exit 1; };; \
+	  skip) echo "figures: scripts/$$3 does not exist yet; skipping $$4 figures";; \
+	  esac' $$tmp; \
+	while read id job; do \
+	  cat $$tmp/$$id.out; cat $$tmp/$$id.err >&2; [ "$$(cat $$tmp/$$id.rc 2>/dev/null)" = 0 ] || failed=1; \
+	done < $$tmp/jobs; \
 	$(PY) scripts/make_report.py $(RUN_DIR) --figures-dir $$fig || failed=1; \
 	exit $$failed
 
