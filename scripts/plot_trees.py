@@ -3,14 +3,15 @@
 or with --growth one row per sampler after 100, 1,000 and all vertices (Fig. 11).
 
     plot_trees.py --rrtbench EXE --run-dir DIR --task N --out OUT.png [--query Q] [--growth]
-                  [--planner NAME]
+                  [--planner NAME] [--jobs J]
 
 DIR is a `rrtbench reproduce` output directory (runs.csv, run_config.json, distributions/).
 Query Q defaults to the first query for which every sampler of the task has a successful trial
 (else query 0). Only the runs of --planner (default rrt) on the base variant are drawn. For each
 sampler the first successful trial of that query (else its first
-trial) is replayed with `EXE plan --tree-out` into a temporary directory; the scenario comes
-from `EXE describe`. Tree edges are drawn as straight segments between a vertex and its parent,
+trial) is replayed with `EXE plan --tree-out` into a temporary directory, up to J replays at once
+(default: the number of cores; the picture does not depend on J); the scenario comes from
+`EXE describe`. Tree edges are drawn as straight segments between a vertex and its parent,
 vertices are coloured by their distance from the start along the tree (x-y metres), the
 solution path is bold. Needs matplotlib and numpy (Debian python3-matplotlib, python3-numpy).
 OUT.png is written atomically.
@@ -18,6 +19,7 @@ OUT.png is written atomically.
 
 from atomic_write import save_png
 import argparse
+import concurrent.futures
 import csv
 import json
 import math
@@ -225,7 +227,11 @@ def main():
     p.add_argument("--query", type=int, help="query index (default: first query every sampler solved)")
     p.add_argument("--growth", action="store_true", help="rows per sampler after 100, 1,000, all vertices")
     p.add_argument("--planner", default="rrt", help="the planner whose runs are drawn (default rrt)")
+    p.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
+                   help="replays run at once (default: the number of cores)")
     a = p.parse_args()
+    if a.jobs < 1:
+        fail(f"--jobs {a.jobs}: must be at least 1")
     if not (os.path.isfile(a.rrtbench) and os.access(a.rrtbench, os.X_OK)):
         fail(f"{a.rrtbench}: not an executable")
 
@@ -248,11 +254,13 @@ def main():
     names = d["state_space"]["names"]
     q = pick_query(rows, samplers, a.query)
 
-    trees = []
-    with tempfile.TemporaryDirectory(prefix="plot_trees.") as tmp:
-        for s in samplers:
-            row = pick_trial(rows, s, q)
-            trees.append((s, row, replay(a.rrtbench, scenario, row, names, a.run_dir, a.task, cfg.get("draw"), learned, tmp)))
+    picked = [(s, pick_trial(rows, s, q)) for s in samplers]
+    with tempfile.TemporaryDirectory(prefix="plot_trees.") as tmp, \
+            concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
+        # Each replay is its own process writing its own CSV; the trees stay in sampler order.
+        replays = [pool.submit(replay, a.rrtbench, scenario, row, names, a.run_dir, a.task, cfg.get("draw"),
+                               learned, tmp) for _, row in picked]
+        trees = [(s, row, r.result()) for (s, row), r in zip(picked, replays)]
 
     lo_x, hi_x, lo_y, hi_y = plot_limits(d)
     ext_w, ext_h = hi_x - lo_x, hi_y - lo_y

@@ -160,7 +160,8 @@ add_test(NAME quick_regression
 set_tests_properties(quick_regression PROPERTIES TIMEOUT 600 LABELS regression)
 
 # scripts/plot_trees.py and scripts/plot_metrics.py on a tiny reproduce run built on the fly
-# (task 2, one trial a query): every PNG must be substantial and many-coloured, bad input exit 2.
+# (task 2, one trial a query): every PNG must be substantial and many-coloured, the trees drawn with
+# --jobs 2 and --jobs 1 byte-identical, bad input exit 2.
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/figure_scripts_check.py [=[
 import os, shutil, subprocess, sys
 try:
@@ -189,13 +190,16 @@ def check(out):
     print(f"ok: {out}: {size} bytes, {img.shape[1]} x {img.shape[0]} px, {colours} colours")
 
 trees, metrics = (os.path.join(source, "scripts", s) for s in ("plot_trees.py", "plot_metrics.py"))
-for name, extra in (("trees_task2.png", []), ("growth_task2.png", ["--growth"]),
-                    ("trees_task2_q1.png", ["--query", "1"])):
+for name, extra in (("trees_task2.png", ["--jobs", "2"]), ("trees_task2_jobs1.png", ["--jobs", "1"]),
+                    ("growth_task2.png", ["--growth"]), ("trees_task2_q1.png", ["--query", "1"])):
     out = os.path.join(out_dir, name)
     r = subprocess.run([sys.executable, trees, "--rrtbench", exe, "--run-dir", run_dir, "--task", "2",
                         "--out", out, *extra])
     assert r.returncode == 0, f"plot_trees.py {extra} exited {r.returncode}"
     check(out)
+# Replays run at once draw the same picture as replays one after the other, byte for byte.
+with open(os.path.join(out_dir, "trees_task2.png"), "rb") as a, open(os.path.join(out_dir, "trees_task2_jobs1.png"), "rb") as b:
+    assert a.read() == b.read(), "plot_trees.py --jobs 2 and --jobs 1 drew different PNGs"
 fig_dir = os.path.join(run_dir, "figures")
 r = subprocess.run([sys.executable, metrics, "--table", os.path.join(run_dir, "table.csv"),
                     "--paper", os.path.join(source, "results/paper"), "--out-dir", fig_dir])
@@ -204,6 +208,8 @@ assert os.listdir(fig_dir) == ["metrics_task2.png"], f"figures: {os.listdir(fig_
 check(os.path.join(fig_dir, "metrics_task2.png"))
 for args in ([trees, "--rrtbench", exe, "--run-dir", run_dir, "--task", "9", "--out", os.path.join(out_dir, "bad.png")],
              [trees, "--rrtbench", exe, "--run-dir", run_dir, "--task", "2", "--query", "99",
+              "--out", os.path.join(out_dir, "bad.png")],
+             [trees, "--rrtbench", exe, "--run-dir", run_dir, "--task", "2", "--jobs", "0",
               "--out", os.path.join(out_dir, "bad.png")],
              [metrics, "--table", os.path.join(out_dir, "none.csv"), "--paper", os.path.join(source, "results/paper"),
               "--out-dir", fig_dir]):
