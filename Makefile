@@ -121,8 +121,14 @@ compare-ompl: build
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE long
 
+# One report of where an iteration's time goes (nearest, propagation, collision, rest) on trees of
+# 1k/10k/100k vertices for tasks 1, 4 and 5, the whole-run iterations/s, and with WITH_OMPL=1
+# the same runs and nearest queries under OMPL in the same process (scripts/bench_table.py;
+# docs/PERFORMANCE.md discusses one). Every other micro-benchmark:
+# $(BUILD)/tests/bench/rrtbench_bench.
+BENCH_REPETITIONS ?= 3
 bench: build
-	@$(BUILD)/tests/bench/rrtbench_bench --benchmark_min_time=0.2
+	@$(PY) scripts/bench_table.py $(BUILD) --repetitions $(BENCH_REPETITIONS)
 
 # One picture per scenario file: docs/scenarios/NAME.png from scenarios/NAME.json, drawn with
 # Debian's python3 (python3-matplotlib); the python3 on PATH may be another interpreter.

@@ -11,7 +11,8 @@ function(rrtbench_benchmark name smoke_test library)
   endif()
 endfunction()
 
-rrtbench_benchmark(rrtbench_bench bench_smoke rrtbench_core planner_bench.cpp distribution_bench.cpp world_bench.cpp model_bench.cpp)
+rrtbench_benchmark(rrtbench_bench bench_smoke rrtbench_core iteration_bench.cpp planner_bench.cpp distribution_bench.cpp
+                   world_bench.cpp model_bench.cpp)
 # rrtbench against OMPL's control::RRT on identical work, when OMPL was found.
 if(TARGET rrtbench_ompl)
   rrtbench_benchmark(rrtbench_ompl_bench ompl_bench_smoke rrtbench_ompl ompl_bench.cpp)

@@ -1,10 +1,11 @@
 // rrtbench's planner and OMPL's control::RRT on the same work (Google Benchmark; built with
-// OMPL only). Every task is loaded with a goal tolerance of 1e-9 on every coordinate, so no run
+// OMPL only). Every task is loaded as bench_tasks.h says (goal tolerance 1e-9), so no run
 // succeeds and both planners spend the whole 10,000-iteration budget; both draw x_rand from the
 // same U-PDF sampler and Rng seed, so they grow the same tree (checked: the run is refused
 // otherwise) and the ratio of their iter/s is the ratio of their costs for identical work.
 #include <benchmark/benchmark.h>
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <ompl/util/Console.h>
 
+#include "bench_tasks.h"
 #include "core/nearest_kdtree.h"
 #include "core/planning/rrt.h"
 #include "core/samplers/uniform_sampler.h"
@@ -24,41 +26,17 @@
 namespace rrtbench {
 namespace {
 
-// A task, loaded once per task number. Never moved: problem points into scenario and setup.
-struct Task {
-  Scenario scenario;
-  ScenarioSetup setup;
-  Problem problem;
-  std::string error;
-};
-
-const Task& task(int n) {
-  static std::unique_ptr<Task> tasks[6];
-  if (!tasks[n]) {
-    tasks[n] = std::make_unique<Task>();
-    Task& t = *tasks[n];
-    const std::string path = std::string(RRTBENCH_SOURCE_DIR) + "/scenarios/task" + std::to_string(n) + ".json";
-    ScenarioLoad load = load_scenario_file(path);
-    if (!load.scenario) {
-      t.error = "cannot load " + path;
-      return t;
-    }
-    t.scenario = std::move(*load.scenario);
-    for (int i = 0; i < t.scenario.space.dim; ++i) t.scenario.planner.goal_tolerance[i] = 1e-9;
-    t.setup = build_setup(t.scenario);
-    t.problem = t.setup.problem(t.scenario);
-  }
-  return *tasks[n];
-}
+using bench::BenchTask;
+const BenchTask& task(int n) { return bench::bench_task(n); }
 
 struct RrtbenchPlanner {
-  explicit RrtbenchPlanner(const Task& t) : rrt(t.problem) {}
+  explicit RrtbenchPlanner(const BenchTask& t) : rrt(t.problem) {}
   PlanOutcome plan(Sampler& s, Rng& r) { return rrt.plan(rrt.problem().start, s, r); }
   Rrt rrt;
 };
 
 struct OmplPlannerSameDraws {
-  explicit OmplPlannerSameDraws(const Task& t)
+  explicit OmplPlannerSameDraws(const BenchTask& t)
       : planner(t.problem, {.step_s = t.scenario.model.step.step_s,
                             .rule = omplbridge::SuccessRule::kMslNearestVertex}) {}
   PlanOutcome plan(Sampler& s, Rng& r) { return planner.plan(s, r); }
@@ -70,7 +48,7 @@ struct Reference {
   PlanOutcome outcome;
   int tree_vertices = 0;
 };
-Reference reference_run(const Task& t) {
+Reference reference_run(const BenchTask& t) {
   Rrt rrt(t.problem);
   UniformSampler sampler(t.scenario.space);
   Rng rng(1);
@@ -82,7 +60,7 @@ Reference reference_run(const Task& t) {
 template <class Planner>
 void BM_FullRun(benchmark::State& state) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-  const Task& t = task(static_cast<int>(state.range(0)));
+  const BenchTask& t = task(static_cast<int>(state.range(0)));
   if (!t.error.empty()) {
     state.SkipWithError(t.error.c_str());
     return;
@@ -107,52 +85,59 @@ void BM_FullRun(benchmark::State& state) {
 BENCHMARK_TEMPLATE(BM_FullRun, RrtbenchPlanner)->DenseRange(1, 5)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_FullRun, OmplPlannerSameDraws)->DenseRange(1, 5)->Unit(benchmark::kMillisecond);
 
-// Nearest vertex alone, over task 1's grown tree (about 7,800 vertices), U-PDF queries: rrtbench's
-// k-d tree against OMPL's default structure for a metric space (GNAT) with the same metric.
-struct NearestFixture {
-  const Task& t = task(1);
+// Nearest vertex alone on task 1's planner-grown trees of 1k, 10k and 100k vertices, U-PDF
+// queries: rrtbench's k-d tree against OMPL's default structure for a metric space (GNAT) with
+// the same metric, in one process.
+struct NearestCase {
   std::vector<State> vertices;
   std::vector<State> queries;
-  NearestFixture() {
-    Rrt rrt(t.problem);
-    UniformSampler sampler(t.scenario.space);
-    Rng rng(1);
-    (void)rrt.plan(t.problem.start, sampler, rng);
-    vertices = rrt.tree().state;
-    Rng q(777);
-    for (int i = 0; i < 4096; ++i) queries.push_back(sampler.sample(q));
-  }
 };
 
-const NearestFixture& nearest_fixture() {
-  static const NearestFixture f;
-  return f;
+const NearestCase& nearest_case(int n) {
+  static std::map<int, NearestCase> cases;
+  NearestCase& c = cases[n];
+  if (c.queries.empty()) {
+    const std::vector<State>& v = bench::grown_tree(1, n);
+    if (static_cast<int>(v.size()) >= n) c.vertices.assign(v.begin(), v.begin() + n);
+    UniformSampler sampler(task(1).scenario.space);
+    Rng q(777);
+    for (int i = 0; i < 4096; ++i) c.queries.push_back(sampler.sample(q));
+  }
+  return c;
 }
 
 void BM_Nearest_KdTree(benchmark::State& state) {
-  const NearestFixture& f = nearest_fixture();
-  NearestKdTree kd(f.t.setup.metric, static_cast<int>(f.vertices.size()));
-  for (const State& v : f.vertices) kd.insert(v);
+  const NearestCase& c = nearest_case(static_cast<int>(state.range(0)));
+  if (c.vertices.empty()) {
+    state.SkipWithError("could not grow the task-1 tree");
+    return;
+  }
+  NearestKdTree kd(task(1).setup.metric, static_cast<int>(c.vertices.size()));
+  for (const State& v : c.vertices) kd.insert(v);
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(kd.nearest(f.queries[i]));
-    i = (i + 1) % f.queries.size();
+    benchmark::DoNotOptimize(kd.nearest(c.queries[i]));
+    i = (i + 1) % c.queries.size();
   }
-  state.counters["vertices"] = static_cast<double>(f.vertices.size());
 }
-BENCHMARK(BM_Nearest_KdTree);
+BENCHMARK(BM_Nearest_KdTree)->ArgName("vertices")->Arg(1000)->Arg(10000)->Arg(100000);
 
 void BM_Nearest_OmplGnat(benchmark::State& state) {
   namespace ob = ompl::base;
-  const NearestFixture& f = nearest_fixture();
-  auto si = omplbridge::make_space_information(f.t.problem, f.t.scenario.model.step.step_s);
-  const int dim = f.t.scenario.space.dim;
+  const NearestCase& c = nearest_case(static_cast<int>(state.range(0)));
+  if (c.vertices.empty()) {
+    state.SkipWithError("could not grow the task-1 tree");
+    return;
+  }
+  const BenchTask& t = task(1);
+  auto si = omplbridge::make_space_information(t.problem, t.scenario.model.step.step_s);
+  const int dim = t.scenario.space.dim;
   std::vector<ob::State*> stored, queries;
-  for (const State& v : f.vertices) {
+  for (const State& v : c.vertices) {
     stored.push_back(si->allocState());
     omplbridge::from_state(v, stored.back(), dim);
   }
-  for (const State& q : f.queries) {
+  for (const State& q : c.queries) {
     queries.push_back(si->allocState());
     omplbridge::from_state(q, queries.back(), dim);
   }
@@ -164,11 +149,10 @@ void BM_Nearest_OmplGnat(benchmark::State& state) {
     benchmark::DoNotOptimize(gnat.nearest(queries[i]));
     i = (i + 1) % queries.size();
   }
-  state.counters["vertices"] = static_cast<double>(f.vertices.size());
   for (ob::State* s : stored) si->freeState(s);
   for (ob::State* s : queries) si->freeState(s);
 }
-BENCHMARK(BM_Nearest_OmplGnat);
+BENCHMARK(BM_Nearest_OmplGnat)->ArgName("vertices")->Arg(1000)->Arg(10000)->Arg(100000);
 
 }  // namespace
 }  // namespace rrtbench

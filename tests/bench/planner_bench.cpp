@@ -1,4 +1,5 @@
-// Micro- and macro-benchmarks of the task-1 planner (Google Benchmark).
+// Micro-benchmarks of the task-1 planner's parts (Google Benchmark; iteration_bench.cpp times
+// whole iterations and runs on tasks 1, 4 and 5).
 //
 // Everything is loaded from scenarios/task1.json through load_scenario_file + build_setup. The
 // goal tolerance is set to 1e-9 on every coordinate before building, so no run ever succeeds
@@ -19,7 +20,6 @@
 
 #include "core/metric.h"
 #include "core/models/kinematic_car.h"
-#include "core/nearest.h"
 #include "core/nearest_kdtree.h"
 #include "core/random.h"
 #include "core/planning/rrt.h"
@@ -109,15 +109,13 @@ std::vector<State> uniform_states(std::uint64_t seed) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// 1. One RRT iteration on a tree of N vertices.
+// 1. One RRT iteration on a tree of N vertices, inserting.
 //
-// BM_RrtIteration keeps the tree frozen at exactly N vertices (the real planner's tree at that
-// size): each timed iteration is the body of Rrt::plan's loop -- the goal test, sample, nearest
-// (NearestKdTree), Rrt::select_input over all 58 inputs, and the goal-distance update -- except
-// that the new vertex is not inserted. Insertion is a few push_backs (Tree::add) and one
-// k-d tree insert; BM_RrtIterationInsert includes it, letting the tree grow by at most 1%
-// before it is reset to the N-prefix with the timer paused, as a cross-check that freezing
-// hides nothing (its numbers carry the small PauseTiming overhead).
+// iteration_bench.cpp's BM_Iteration keeps the tree frozen at exactly N vertices (the body of
+// Rrt::plan's loop without inserting the new vertex). Insertion is a few push_backs
+// (Tree::add) and one k-d tree insert; BM_RrtIterationInsert includes it, letting the tree grow
+// by at most 1% before it is reset to the N-prefix with the timer paused, as a cross-check that
+// freezing hides nothing (its numbers carry the small PauseTiming overhead).
 // ---------------------------------------------------------------------------------------------
 
 struct FrozenTree {
@@ -141,42 +139,6 @@ FrozenTree frozen_tree(int n) {
   }
   return f;
 }
-
-void BM_RrtIteration(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  if (!tree_ok(state, n)) return;
-  const Task1& t = task1();
-  const Problem& p = t.problem;
-  const Metric& metric = *p.metric;
-  const std::vector<State>& v = grown_tree();
-  FrozenTree f = frozen_tree(n);
-  Rrt rrt(p);  // only its select_input (and its candidate buffer) is used
-  UniformSampler uniform(t.scenario.space);
-  Sampler& sampler = uniform;  // called through the interface, as Rrt::plan does
-  Rng rng(12345);
-  std::int64_t checks = 0, extended = 0;
-  double goal_distance = metric(v[f.goal_vertex], p.goal);
-  for (auto _ : state) {
-    const bool done = within_tolerance(*p.space, v[f.goal_vertex], p.goal, p.goal_tolerance);
-    benchmark::DoNotOptimize(done);
-    const State x_rand = sampler.sample(rng);
-    const int near = f.index->nearest(x_rand);
-    State x_new;
-    const int input = rrt.select_input(v[near], x_rand, &x_new, &checks);
-    if (input >= 0) {
-      ++extended;
-      const double d = metric(x_new, p.goal);
-      if (d < goal_distance) goal_distance = d;  // never below the frozen tree's by much
-      benchmark::DoNotOptimize(x_new);
-    }
-  }
-  benchmark::DoNotOptimize(goal_distance);
-  state.SetItemsProcessed(state.iterations());
-  const double iters = static_cast<double>(state.iterations());
-  state.counters["checks/iter"] = static_cast<double>(checks) / iters;
-  state.counters["extend_frac"] = static_cast<double>(extended) / iters;
-}
-BENCHMARK(BM_RrtIteration)->Arg(1000)->Arg(10000);
 
 void BM_RrtIterationInsert(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
@@ -239,76 +201,7 @@ void BM_RrtIterationInsert(benchmark::State& state) {
 BENCHMARK(BM_RrtIterationInsert)->Arg(1000)->Arg(10000);
 
 // ---------------------------------------------------------------------------------------------
-// 2. Nearest-vertex queries on a real grown tree, uniform queries over the state bounds.
-// ---------------------------------------------------------------------------------------------
-
-const std::vector<State>& nearest_queries() {
-  static const std::vector<State> q = uniform_states(777);
-  return q;
-}
-
-// Once per N: do the k-d tree and the linear scan return the same id for every query?
-bool nearest_agree(benchmark::State& state, int n) {
-  static std::map<int, std::string> verdict;  // "" = agree
-  auto it = verdict.find(n);
-  if (it == verdict.end()) {
-    const Task1& t = task1();
-    const std::vector<State>& v = grown_tree();
-    NearestKdTree index(t.setup.metric, planner_capacity());
-    LinearNearest linear(t.setup.metric, n);
-    for (int i = 0; i < n; ++i) {
-      index.insert(v[i]);
-      linear.insert(v[i]);
-    }
-    std::string msg;
-    const std::vector<State>& q = nearest_queries();
-    for (std::size_t i = 0; i < q.size() && msg.empty(); ++i) {
-      const int a = index.nearest(q[i]), b = linear.nearest(q[i]);
-      if (a != b)
-        msg = "NearestKdTree and LinearNearest disagree at query " + std::to_string(i) + ": " +
-              std::to_string(a) + " vs " + std::to_string(b);
-    }
-    it = verdict.emplace(n, msg).first;
-  }
-  if (!it->second.empty()) {
-    state.SkipWithError(it->second.c_str());
-    return false;
-  }
-  return true;
-}
-
-template <class Index>
-void run_nearest(benchmark::State& state, Index& index) {
-  const std::vector<State>& q = nearest_queries();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const int id = index.nearest(q[i]);
-    benchmark::DoNotOptimize(id);
-    i = (i + 1) & (kPoolSize - 1);
-  }
-  state.SetItemsProcessed(state.iterations());
-}
-
-void BM_Nearest_KdTree(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  if (!tree_ok(state, n) || !nearest_agree(state, n)) return;
-  NearestKdTree kd(task1().setup.metric, planner_capacity());
-  for (int i = 0; i < n; ++i) kd.insert(grown_tree()[i]);
-  run_nearest(state, kd);
-}
-BENCHMARK(BM_Nearest_KdTree)->Arg(1000)->Arg(10000);
-
-void BM_Nearest_Linear(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  if (!tree_ok(state, n) || !nearest_agree(state, n)) return;
-  LinearNearest linear(task1().setup.metric, n);
-  for (int i = 0; i < n; ++i) linear.insert(grown_tree()[i]);
-  run_nearest(state, linear);
-}
-BENCHMARK(BM_Nearest_Linear)->Arg(1000)->Arg(10000);
-
-// ---------------------------------------------------------------------------------------------
-// 3. Footprint collision test.
+// 2. Footprint collision test.
 // ---------------------------------------------------------------------------------------------
 
 // Whether the footprint's bounding circle at a pose overlaps some obstacle's, computed the way
@@ -469,7 +362,7 @@ void BM_SelectInput(benchmark::State& state) {
 BENCHMARK(BM_SelectInput);
 
 // ---------------------------------------------------------------------------------------------
-// 4. Propagation of all 58 inputs: the motion table vs direct RK4.
+// 3. Propagation of all 58 inputs: the motion table vs direct RK4.
 // ---------------------------------------------------------------------------------------------
 
 const std::vector<State>& propagation_starts() {
@@ -523,36 +416,6 @@ void BM_PropagateDirectRk4(benchmark::State& state) {
   state.counters["inputs"] = m;
 }
 BENCHMARK(BM_PropagateDirectRk4);
-
-// ---------------------------------------------------------------------------------------------
-// 5. A full 10,000-iteration task-1 U-PDF run, no early success (same seed every run, so every
-// benchmark iteration does the same work; the planner's buffers are reused as in a batch).
-// ---------------------------------------------------------------------------------------------
-
-void BM_FullRun(benchmark::State& state) {
-  if (!task1_ok(state)) return;
-  const Task1& t = task1();
-  Rrt rrt(t.problem);
-  UniformSampler sampler(t.scenario.space);
-  std::int64_t iterations = 0, vertices = 0, checks = 0;
-  for (auto _ : state) {
-    Rng rng(1);
-    const PlanOutcome r = rrt.plan(t.problem.start, sampler, rng);
-    if (r.success || r.iterations != t.problem.max_iterations) {
-      state.SkipWithError("run stopped before the iteration budget");
-      break;
-    }
-    iterations += r.iterations;
-    vertices += rrt.tree().size();
-    checks += r.collision_checks;
-  }
-  if (state.iterations() == 0 || iterations == 0) return;
-  const double runs = static_cast<double>(state.iterations());
-  state.counters["iter/s"] = benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kIsRate);
-  state.counters["vertices"] = static_cast<double>(vertices) / runs;
-  state.counters["checks/iter"] = static_cast<double>(checks) / static_cast<double>(iterations);
-}
-BENCHMARK(BM_FullRun)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace rrtbench
