@@ -24,7 +24,6 @@ NearestKdTree::NearestKdTree(const Metric& metric, int capacity) : metric_(metri
   // capacity / (kBucket / 2) + 1 leaves and twice as many nodes.
   const int max_leaves = capacity / (kBucket / 2) + 2;
   nodes_.reserve(static_cast<std::size_t>(2 * max_leaves));
-  slots_.resize(static_cast<std::size_t>(max_leaves) * kBucket);
   ids_.resize(static_cast<std::size_t>(max_leaves) * kBucket);
   columns_.assign(static_cast<std::size_t>(max_leaves) * kBucket * std::max(metric_.dim, 1), 0.0);
   stack_.reserve(static_cast<std::size_t>(2 * max_leaves));
@@ -43,6 +42,13 @@ bool NearestKdTree::angles_within_pi(const State& s) const {
   for (int i = 0; i < metric_.dim; ++i)
     if (metric_.is_angle[i] && !(std::fabs(s[i]) <= std::numbers::pi)) return false;
   return true;
+}
+
+State NearestKdTree::stored(int block, int slot) const {
+  const double* rows = &columns_[static_cast<std::size_t>(block) * metric_.dim * kBucket];
+  State s{};
+  for (int i = 0; i < metric_.dim; ++i) s[i] = rows[i * kBucket + slot];
+  return s;
 }
 
 void NearestKdTree::write_columns(int block, int slot, const State& s) {
@@ -171,9 +177,8 @@ NearestKdTree::BlockBest NearestKdTree::leaf_nearest(const Node& leaf, const Sta
                          leaf.count, best, metric_.position_factor(), squared_factor_);
   }
   BlockBest out;
-  const Slot* slots = &slots_[static_cast<std::size_t>(leaf.block) * kBucket];
   for (int k = 0; k < leaf.count; ++k) {
-    const double d = metric_(slots[k].state, q);
+    const double d = metric_(stored(leaf.block, k), q);
     if (d < out.distance) {
       out.distance = d;
       out.slot = k;
@@ -211,15 +216,20 @@ void NearestKdTree::insert(const State& raw) {
   }
   Node& leaf = nodes_[n];
   write_columns(leaf.block, leaf.count, raw);
-  ids_[static_cast<std::size_t>(leaf.block) * kBucket + leaf.count] = size_;
-  slots_[static_cast<std::size_t>(leaf.block) * kBucket + leaf.count++] = Slot{raw, size_++};
+  ids_[static_cast<std::size_t>(leaf.block) * kBucket + leaf.count++] = size_++;
   if (!angles_within_pi(raw)) stored_angles_within_pi_ = false;
 }
 
 // Splits a full leaf in two halves along the coordinate of widest weighted extent. Halving by
 // rank (not by value) always makes progress, even when states coincide.
 void NearestKdTree::split(int leaf) {
-  Slot* slots = &slots_[static_cast<std::size_t>(nodes_[leaf].block) * kBucket];
+  struct Slot {
+    State state;  // as inserted
+    int id;
+  };
+  Slot slots[kBucket];  // on the stack: inserting allocates nothing
+  const int block = nodes_[leaf].block;
+  for (int k = 0; k < kBucket; ++k) slots[k] = {stored(block, k), ids_[static_cast<std::size_t>(block) * kBucket + k]};
   int dim = 0;
   double widest = -1.0;
   for (int i = 0; i < metric_.dim; ++i) {
@@ -234,35 +244,28 @@ void NearestKdTree::split(int leaf) {
   };
   std::sort(slots, slots + kBucket, [&](const Slot& a, const Slot& b) { return key(a) < key(b); });
   constexpr int half = kBucket / 2;
-  Node left, right;
-  left.block = nodes_[leaf].block;
-  right.block = blocks_++;
-  Slot* right_slots = &slots_[static_cast<std::size_t>(right.block) * kBucket];
-  for (int k = 0; k < half; ++k) right_slots[k] = slots[half + k];
-  const double split_value = key(right_slots[0]);
+  const double split_value = key(slots[half]);
   // Each half back in insertion order, so the first slot of a leaf at the least distance is
   // the earliest vertex there (the query's tie rule needs no id comparison within a leaf).
   auto by_id = [](const Slot& a, const Slot& b) { return a.id < b.id; };
   std::sort(slots, slots + half, by_id);
-  std::sort(right_slots, right_slots + half, by_id);
-  for (int k = 0; k < half; ++k) {
-    write_columns(left.block, k, slots[k].state);
-    write_columns(right.block, k, right_slots[k].state);
-    ids_[static_cast<std::size_t>(left.block) * kBucket + k] = slots[k].id;
-    ids_[static_cast<std::size_t>(right.block) * kBucket + k] = right_slots[k].id;
-  }
+  std::sort(slots + half, slots + kBucket, by_id);
+  Node left, right;
+  left.block = block;
+  right.block = blocks_++;
   left.count = right.count = half;
   for (Node* child : {&left, &right}) {
-    const Slot* cs = &slots_[static_cast<std::size_t>(child->block) * kBucket];
-    State first = cs[0].state;
-    for (int i = 0; i < metric_.dim; ++i)
-      if (metric_.is_angle[i]) first[i] = wrap_angle(first[i]);
-    child->lo = child->hi = first;
-    for (int k = 1; k < half; ++k) {
-      State st = cs[k].state;
-      for (int i = 0; i < metric_.dim; ++i)
-        if (metric_.is_angle[i]) st[i] = wrap_angle(st[i]);
-      grow_box(*child, st);
+    const Slot* cs = child == &left ? slots : slots + half;
+    for (int k = 0; k < half; ++k) {
+      write_columns(child->block, k, cs[k].state);
+      ids_[static_cast<std::size_t>(child->block) * kBucket + k] = cs[k].id;
+      State st{};
+      for (int i = 0; i < metric_.dim; ++i) st[i] = metric_.is_angle[i] ? wrap_angle(cs[k].state[i]) : cs[k].state[i];
+      if (k == 0) {
+        child->lo = child->hi = st;
+      } else {
+        grow_box(*child, st);
+      }
     }
   }
   Node& parent = nodes_[leaf];

@@ -7,13 +7,18 @@
 // Every node keeps the tight bounding box of the states below it; a subtree is skipped when
 // a lower bound of the metric over its box exceeds the best distance found. The bound is
 // built from the metric's own terms (the Euclidean block and the weighted absolute terms,
-// angles on the circle), so it holds for every Metric the scenario can express.
+// angles on the circle), so it holds for every Metric the scenario can express, and it is
+// tested without a square root. A query descends to the leaf on its side of each split,
+// leaving the other child on a stack with its gap; only children that can still hold the
+// nearest are searched later.
 //
-// Leaves also keep their states coordinate by coordinate (structure of arrays), so a leaf's
-// distances are computed for all its slots at once in loops the compiler vectorises; each is
-// computed with the same operations in the same order as Metric::operator(), so it is the same
-// double. That path needs angles within [-pi, pi] (then no fmod is needed); any other query or
-// stored state goes through Metric::operator().
+// Leaves keep their states coordinate by coordinate (structure of arrays, the only copy of
+// them) and in insertion order, so a leaf's distances are computed for all its slots at once,
+// in vectorised clones for AVX-512, AVX2 and the baseline, and the first slot at the least
+// distance is the leaf's earliest vertex. Each distance is computed with the operations of
+// Metric::operator() in its order, so it is the same double on every machine. That path needs
+// angles within [-pi, pi] (then no fmod is needed); any other query or stored state goes
+// through Metric::operator().
 #include <array>
 #include <cmath>
 #include <vector>
@@ -54,10 +59,6 @@ class NearestKdTree {
     int block = 0;        // leaves: index of the node's block of kBucket slots
     int count = 0;        // leaves: slots in use
   };
-  struct Slot {
-    State state;
-    int id;
-  };
   /// The least gap from q to a node's box along each coordinate, summed as the metric sums
   /// them: squares over the Euclidean block, weighted over the absolute terms.
   struct Gap {
@@ -74,6 +75,8 @@ class NearestKdTree {
   /// The leaf's nearest slot among those that may be at most `best` from q.
   BlockBest leaf_nearest(const Node& leaf, const State& q, double best) const;
   void write_columns(int block, int slot, const State& s);
+  /// The state in a slot as inserted (from the columns; 0 past the metric's coordinates).
+  State stored(int block, int slot) const;
   bool angles_within_pi(const State& s) const;
   void split(int leaf);
   void grow_box(Node& node, const State& s) const;
@@ -85,7 +88,6 @@ class NearestKdTree {
   double squared_factor_ = 0.0;    // position_factor()^2
   State circumference_{};          // 2 pi for angles, inf for the other coordinates
   std::vector<Node> nodes_;
-  std::vector<Slot> slots_;
   std::vector<int> ids_;         // per block: the slots' vertex ids, ascending within a leaf
   std::vector<double> columns_;  // per block: metric_.dim rows of kBucket coordinates
   bool stored_angles_within_pi_ = true;
