@@ -294,6 +294,16 @@ NearestKdTree::Gap NearestKdTree::box_gap(const Node& node, const State& q) cons
   return g;
 }
 
+// The far child's states lie on the other side of the split: the right child's keys are >=
+// split_value, the left child's <= it. On the circle the way round is shorter when q is near
+// the other end of [-pi, pi).
+inline NearestKdTree::Gap NearestKdTree::plane_gap(const Node& node, const State& q, bool far_is_right) const {
+  const int d = node.split_dim;
+  double gap = far_is_right ? node.split_value - q[d] : q[d] - node.split_value;
+  if (metric_.is_angle[d]) gap = std::min(gap, std::numbers::pi + (far_is_right ? q[d] : -q[d]));
+  return {position_mask_[d] * (gap * gap), metric_.term_weight[d] * gap};
+}
+
 // Whether factor * sqrt(g.squared) + g.linear, the least metric value over the box, may be
 // <= best: tested without the square root. The margin is relative (every term is a sum or
 // product of non-negative values, each rounded by at most 2^-53), and the one subtraction,
@@ -315,13 +325,14 @@ int NearestKdTree::nearest(const State& raw) const {
   int n = 0;
   while (true) {
     // Descend towards q: the child on q's side of the split is entered directly; the other is
-    // left on the stack with its gap, to be searched only if it can still hold the nearest.
+    // left on the stack with the gap to its side of the split plane alone, a cheap lower bound
+    // of its box's gap, to be searched only if it can still hold the nearest.
     bool pruned = false;
     while (nodes_[n].left >= 0) {
       const Node& node = nodes_[n];
       const bool left_first = q[node.split_dim] < node.split_value;
       const int near = left_first ? node.left : node.right, far = left_first ? node.right : node.left;
-      const Gap far_gap = box_gap(nodes_[far], q);
+      const Gap far_gap = plane_gap(node, q, left_first);
       if (may_hold(far_gap, best)) stack_.push_back({far, far_gap});
       if (best < INFINITY && !may_hold(box_gap(nodes_[near], q), best)) {
         pruned = true;
@@ -341,12 +352,13 @@ int NearestKdTree::nearest(const State& raw) const {
         }
       }
     }
-    // The next subtree that can still hold the nearest: the last pushed, the deepest sibling.
+    // The next subtree that can still hold the nearest (the last pushed, the deepest sibling):
+    // first by its plane gap, then by its box's.
     n = -1;
     while (!stack_.empty()) {
       const Pending p = stack_.back();
       stack_.pop_back();
-      if (may_hold(p.gap, best)) {
+      if (may_hold(p.gap, best) && may_hold(box_gap(nodes_[p.node], q), best)) {
         n = p.node;
         break;
       }

@@ -70,6 +70,9 @@ class NearestKdTree {
     Gap gap;
   };
   Gap box_gap(const Node& node, const State& q) const;
+  /// A lower bound of the gap from q to the box of an internal node's child on the other side
+  /// of its split from q: the gap to the split plane alone.
+  Gap plane_gap(const Node& node, const State& q, bool far_is_right) const;
   /// Whether a vertex in a box with this gap may be at most `best` from q.
   bool may_hold(const Gap& gap, double best) const;
   /// The leaf's nearest slot among those that may be at most `best` from q.
