@@ -12,50 +12,69 @@
 
 namespace rrtbench::cli {
 
-CollectionOutcome run_collection(const Scenario& scenario, std::uint64_t base, int jobs) {
-  const ScenarioSetup setup = build_setup(scenario);
-  const std::vector<State> starts = construction_starts(scenario, setup);
-  const int tests = scenario.collection.tests;
-  const int runs = static_cast<int>(starts.size()) * tests;  // <= CollectionConfig::kMaxRuns (validated)
-
+struct CollectionRuns::Work {
+  const Scenario& scenario;
+  std::uint64_t base;
+  ScenarioSetup setup;
+  std::vector<State> starts;
+  int tests = 0;
   struct Outcome {
     std::uint64_t seed = 0;
     PlanOutcome result;
     int tree_vertices = 0;
     std::vector<State> x_path;
   };
-  std::vector<Outcome> outcomes(static_cast<std::size_t>(runs));
+  std::vector<Outcome> outcomes;
   // Algorithm 1 as the paper runs it: MSL's RRT with U-PDF, whichever planners the learned
-  // distribution is later used with.
-  std::vector<std::unique_ptr<Rrt>> planners(static_cast<std::size_t>(jobs));
-  parallel_for(runs, jobs, [&](int index, int worker) {
-    if (!planners[worker]) planners[worker] = std::make_unique<Rrt>(setup.problem(scenario));
-    const int query = index / tests, test = index % tests;
-    Outcome& o = outcomes[index];
-    o.seed = run_seed(base, RunIdentity{.task = scenario.name,
+  // distribution is later used with. One planner per worker, reused across its runs.
+  std::vector<std::unique_ptr<Rrt>> planners;
+};
+
+CollectionRuns::CollectionRuns(const Scenario& scenario, std::uint64_t base, int jobs)
+    : work_(new Work{scenario, base, build_setup(scenario), {}, scenario.collection.tests, {}, {}}) {
+  work_->starts = construction_starts(scenario, work_->setup);
+  // <= CollectionConfig::kMaxRuns (validated)
+  work_->outcomes.resize(work_->starts.size() * static_cast<std::size_t>(work_->tests));
+  work_->planners.resize(static_cast<std::size_t>(jobs));
+}
+
+CollectionRuns::~CollectionRuns() = default;
+
+int CollectionRuns::runs() const { return static_cast<int>(work_->outcomes.size()); }
+
+void CollectionRuns::run(int index, int worker) {
+  Work& s = *work_;
+  std::unique_ptr<Rrt>& planner = s.planners[static_cast<std::size_t>(worker)];
+  if (!planner) planner = std::make_unique<Rrt>(s.setup.problem(s.scenario));
+  const int query = index / s.tests, test = index % s.tests;
+  Work::Outcome& o = s.outcomes[static_cast<std::size_t>(index)];
+  o.seed = run_seed(s.base, RunIdentity{.task = s.scenario.name,
                                         .sampler = "collect",
                                         .query = static_cast<std::uint64_t>(query),
                                         .trial = static_cast<std::uint64_t>(test)});
-    Rrt& rrt = *planners[worker];
-    UniformSampler uniform(scenario.space);
-    Rng rng(o.seed);
-    o.result = rrt.plan(starts[query], uniform, rng);
-    o.tree_vertices = rrt.tree().live_vertices();
-    o.x_path = path_samples(rrt.tree(), o.result);
-  });
+  UniformSampler uniform(s.scenario.space);
+  Rng rng(o.seed);
+  o.result = planner->plan(s.starts[static_cast<std::size_t>(query)], uniform, rng);
+  o.tree_vertices = planner->tree().live_vertices();
+  o.x_path = path_samples(planner->tree(), o.result);
+}
 
+CollectionOutcome CollectionRuns::finish() const {
+  const Work& s = *work_;
+  const Scenario& scenario = s.scenario;
+  const int tests = s.tests, runs = this->runs();
   std::vector<State> samples;
   int successes = 0;
   OrderedJson run_list = OrderedJson::array();
   for (int index = 0; index < runs; ++index) {
-    const Outcome& o = outcomes[index];
+    const Work::Outcome& o = s.outcomes[static_cast<std::size_t>(index)];
     successes += o.result.success;
     samples.insert(samples.end(), o.x_path.begin(), o.x_path.end());
     OrderedJson r;
     r["query"] = index / tests;
     r["test"] = index % tests;
     r["seed"] = o.seed;
-    r["start"] = state_to_json(scenario.space, starts[index / tests]);
+    r["start"] = state_to_json(scenario.space, s.starts[static_cast<std::size_t>(index / tests)]);
     r["success"] = o.result.success;
     r["iterations"] = o.result.iterations;
     r["tree_vertices"] = o.tree_vertices;
@@ -63,7 +82,7 @@ CollectionOutcome run_collection(const Scenario& scenario, std::uint64_t base, i
     r["samples_collected"] = o.x_path.size();
     run_list.push_back(r);
   }
-  const std::string shape = std::to_string(starts.size()) + " construction queries x " +
+  const std::string shape = std::to_string(s.starts.size()) + " construction queries x " +
                             std::to_string(tests) + " tests";
   if (samples.empty())
     throw std::runtime_error(scenario.name + ": S is empty: none of the " + std::to_string(runs) +
@@ -71,8 +90,8 @@ CollectionOutcome run_collection(const Scenario& scenario, std::uint64_t base, i
 
   const Interval rate = wilson_interval(successes, runs);
   OrderedJson info;
-  info["base_seed"] = base;
-  info["construction_queries"] = starts.size();
+  info["base_seed"] = s.base;
+  info["construction_queries"] = s.starts.size();
   info["tests"] = tests;
   info["runs"] = runs;
   info["successes"] = successes;
@@ -85,6 +104,12 @@ CollectionOutcome run_collection(const Scenario& scenario, std::uint64_t base, i
                                               scenario.collection.joint_bins);
 
   return CollectionOutcome{std::move(dist), std::move(info), runs, successes, shape};
+}
+
+CollectionOutcome run_collection(const Scenario& scenario, std::uint64_t base, int jobs) {
+  CollectionRuns collection(scenario, base, jobs);
+  parallel_for(collection.runs(), jobs, [&](int index, int worker) { collection.run(index, worker); });
+  return collection.finish();
 }
 
 }  // namespace rrtbench::cli

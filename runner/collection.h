@@ -2,6 +2,7 @@
 // Algorithm 1 run in parallel for one scenario: the distribution (S and its histograms) and
 // what the collection did (every run's seed and outcome), as `collect` and `reproduce` write it.
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "core/distribution.h"
@@ -18,8 +19,25 @@ struct CollectionOutcome {
   std::string shape;  // "Q construction queries x T tests"
 };
 
-/// Throws std::runtime_error naming the scenario and the runs when no run succeeds (S empty).
-/// The result depends on (scenario, base_seed) only, not on `jobs`.
+/// Algorithm 1's runs as separate pieces of work, so that a scheduler can run them beside other
+/// work on one pool of workers: run(i, w) for every i < runs() (any order, any threads, each
+/// worker index w < jobs used by one thread at a time), then finish().
+class CollectionRuns {
+ public:
+  CollectionRuns(const Scenario& scenario, std::uint64_t base_seed, int jobs);
+  ~CollectionRuns();
+  int runs() const;
+  void run(int index, int worker);
+  /// Throws std::runtime_error naming the scenario and the runs when no run succeeded (S empty).
+  /// The result depends on (scenario, base_seed) only, not on the order or the threads.
+  CollectionOutcome finish() const;
+
+ private:
+  struct Work;
+  std::unique_ptr<Work> work_;
+};
+
+/// CollectionRuns run on `jobs` threads of their own (rrtbench collect).
 CollectionOutcome run_collection(const Scenario& scenario, std::uint64_t base_seed, int jobs);
 
 }  // namespace rrtbench::cli

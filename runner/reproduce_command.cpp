@@ -1,14 +1,18 @@
 // rrtbench reproduce: an experiment plan end to end. Per task, Algorithm 1's collection (kept in
-// DIR/distributions/ and reused on a rerun); then every run of the plan (runner/experiment.h) on
-// worker threads. Finished runs are appended to DIR/runs.journal.csv as they complete, so a run
+// DIR/distributions/ and reused on a rerun) and every run of the plan (runner/experiment.h), on
+// one pool of worker threads. Finished runs are appended to DIR/runs.journal.csv as they complete, so a run
 // that is interrupted (Ctrl-C, kill) resumes where it stopped; the outputs (runs.csv and the
 // tables) are written whole at the end, in a fixed order, so they do not depend on threads,
 // shards or interruptions.
 #include <algorithm>
 #include <chrono>
+#include <condition_variable>
+#include <exception>
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -109,12 +113,14 @@ Options parse_options(const std::vector<std::string>& argv) {
 }
 
 // Per task: its set-up, its random-query starts (the same for every planner and sampler) and,
-// when a sampler needs one, its learned distribution.
+// when a sampler needs one, its learned distribution: read from DIR/distributions/, or collected
+// by `collection` on the workers beside the runs that do not need it.
 struct TaskState {
   ScenarioSetup setup;
   std::vector<State> starts;
   std::optional<Distribution> distribution;
   std::string distribution_file;
+  std::unique_ptr<CollectionRuns> collection;  // while the distribution is being collected
 };
 
 std::vector<TaskState> prepare_tasks(const Options& o, std::vector<std::string>* distribution_files) {
@@ -132,31 +138,43 @@ std::vector<TaskState> prepare_tasks(const Options& o, std::vector<std::string>*
       ts.distribution = load_distribution_file(ts.distribution_file, pt.scenario);
     } else {
       std::fprintf(stderr, "collecting %s (Algorithm 1)\n", pt.scenario.name.c_str());
-      CollectionOutcome c = run_collection(pt.scenario, o.plan.base_seed, o.jobs);
-      write_file_atomically(ts.distribution_file, distribution_to_json(c.distribution, c.info).dump() + "\n");
-      ts.distribution = std::move(c.distribution);
+      ts.collection = std::make_unique<CollectionRuns>(pt.scenario, o.plan.base_seed, o.jobs);
     }
     distribution_files->push_back(ts.distribution_file);
   }
   return tasks;
 }
 
+// The inputs of task t's samplers that need its distribution, once it is there; a sampler that
+// cannot be built fails here, before any of its runs.
+void attach_distribution(const ExperimentPlan& plan, std::size_t t, const Distribution& distribution,
+                         std::vector<SamplerInputs>& inputs) {
+  for (std::size_t s = 0; s < plan.tasks[t].samplers.size(); ++s) {
+    const SamplerSpec& spec = sampler_spec(plan.tasks[t].samplers[s]);
+    if (!spec.needs_distribution) continue;
+    inputs[s].distribution = &distribution;
+    (void)spec.make(inputs[s]);
+  }
+}
+
 // The inputs of every (task, sampler)'s samplers; built once here so a sampler that cannot be
-// built fails before any run.
+// built fails before any run (one that needs a distribution still being collected: as soon as
+// it is there).
 std::vector<std::vector<SamplerInputs>> sampler_inputs(const ExperimentPlan& plan, const std::vector<TaskState>& tasks) {
   std::vector<std::vector<SamplerInputs>> inputs(plan.tasks.size());
-  for (std::size_t t = 0; t < plan.tasks.size(); ++t)
+  for (std::size_t t = 0; t < plan.tasks.size(); ++t) {
     for (const auto& name : plan.tasks[t].samplers) {
       const Scenario& sc = plan.tasks[t].scenario;
       const SamplerSpec& spec = sampler_spec(name);
       SamplerInputs in{&sc.space, sc.goal, sc.planner.goal_bias, nullptr, Json::object()};
-      if (spec.needs_distribution) in.distribution = &*tasks[t].distribution;
       // The plan's draw method is for the samplers that draw bins.
       for (const SamplerParam& p : spec.params)
         if (p.name == "draw") in.params["draw"] = draw_method_name(plan.draw);
-      (void)spec.make(in);
+      if (!spec.needs_distribution) (void)spec.make(in);
       inputs[t].push_back(std::move(in));
     }
+    if (tasks[t].distribution) attach_distribution(plan, t, *tasks[t].distribution, inputs[t]);
+  }
   return inputs;
 }
 
@@ -221,7 +239,7 @@ int reproduce_command(const std::vector<std::string>& argv) {
   fs::create_directories(o.out / "distributions");
 
   std::vector<std::string> distribution_files;
-  const std::vector<TaskState> tasks = prepare_tasks(o, &distribution_files);
+  std::vector<TaskState> tasks = prepare_tasks(o, &distribution_files);
   const std::vector<PlannedRun> mine = shard_of(expand_plan(plan), o.shard, o.shards);
 
   // Resume: runs already in runs.csv (a finished run of the same configuration) and the
@@ -249,9 +267,44 @@ int reproduce_command(const std::vector<std::string>& argv) {
   const bool limited = o.max_runs >= 0 && static_cast<long long>(pending.size()) > o.max_runs;
   if (limited) pending.resize(static_cast<std::size_t>(o.max_runs));
 
-  const auto inputs = sampler_inputs(plan, tasks);
+  auto inputs = sampler_inputs(plan, tasks);
   Journal journal(journal_file.string());
   Progress progress(static_cast<int>(mine.size()), static_cast<int>(done.size()));
+  // One pool of workers takes the collection runs first, then the plan's runs in order. The
+  // worker that finishes a task's last collection run builds and writes its distribution; a
+  // run whose sampler needs it waits until then (by the time one is handed out, every
+  // collection run has been, so the wait is at most the last ones' length).
+  std::vector<std::pair<std::size_t, int>> collection_runs;  // (task, run)
+  std::vector<int> collection_left(tasks.size(), 0);
+  for (std::size_t t = 0; t < tasks.size(); ++t)
+    if (tasks[t].collection) {
+      collection_left[t] = tasks[t].collection->runs();
+      for (int k = 0; k < collection_left[t]; ++k) collection_runs.emplace_back(t, k);
+    }
+  std::mutex collected_mutex;
+  std::condition_variable collected;
+  std::exception_ptr collection_error;  // the first failed collection's, for every run waiting on one
+  auto finish_collection = [&](std::size_t t) {
+    try {
+      CollectionOutcome c = tasks[t].collection->finish();
+      write_file_atomically(tasks[t].distribution_file, distribution_to_json(c.distribution, c.info).dump() + "\n");
+      const std::lock_guard<std::mutex> lock(collected_mutex);
+      tasks[t].distribution = std::move(c.distribution);
+      attach_distribution(plan, t, *tasks[t].distribution, inputs[t]);
+      tasks[t].collection.reset();  // its planners are no longer needed
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(collected_mutex);
+      if (!collection_error) collection_error = std::current_exception();
+      collected.notify_all();
+      throw;
+    }
+    collected.notify_all();
+  };
+  auto wait_for_distribution = [&](std::size_t t) {
+    std::unique_lock<std::mutex> lock(collected_mutex);
+    collected.wait(lock, [&] { return tasks[t].distribution.has_value() || collection_error; });
+    if (!tasks[t].distribution) std::rethrow_exception(collection_error);
+  };
   // Each worker keeps a planner and a sampler per (task, planner, sampler), reused across runs.
   struct Slot {
     std::unique_ptr<Planner> planner;
@@ -259,10 +312,24 @@ int reproduce_command(const std::vector<std::string>& argv) {
   };
   std::vector<std::map<std::tuple<int, int, int>, Slot>> workers(static_cast<std::size_t>(o.jobs));
   std::vector<RunRow> fresh(pending.size());
-  parallel_for(static_cast<int>(pending.size()), o.jobs, [&](int i, int w) {
+  const int first_run = static_cast<int>(collection_runs.size());
+  parallel_for(first_run + static_cast<int>(pending.size()), o.jobs, [&](int i, int w) {
+    if (i < first_run) {
+      const auto [t, k] = collection_runs[static_cast<std::size_t>(i)];
+      tasks[t].collection->run(k, w);
+      bool last;
+      {
+        const std::lock_guard<std::mutex> lock(collected_mutex);
+        last = --collection_left[t] == 0;
+      }
+      if (last) finish_collection(t);
+      return;
+    }
+    i -= first_run;
     const PlannedRun& r = pending[i];
     const PlanTask& pt = plan.tasks[r.task];
     const TaskState& ts = tasks[r.task];
+    if (sampler_spec(r.key.sampler).needs_distribution) wait_for_distribution(static_cast<std::size_t>(r.task));
     Slot& slot = workers[w][{r.task, r.planner, r.sampler}];
     const Problem problem = ts.setup.problem(pt.scenario);
     if (!slot.planner) {

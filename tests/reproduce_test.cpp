@@ -183,6 +183,34 @@ TEST_F(Reproduce, APlannerWhoseParametersAScenarioLacksFailsBeforeAnyRun) {
   EXPECT_FALSE(fs::exists(root_ / "sst" / "runs.journal.csv"));
 }
 
+// The collection runs on the same workers as the runs that need no distribution: when it finds
+// no successful run, reproduce stops with the collection's own message (not a hang, and not
+// the secondary error of a run that was waiting for the distribution), on one thread or two.
+TEST_F(Reproduce, ACollectionWithNoSuccessStopsWithItsOwnMessage) {
+  std::string text = read(kSource + "/tests/data/good/fixture.json");
+  const std::string tol = R"("goal_tolerance": {"x_m": 0.05, "y_m": 0.05, "theta_rad": 0.2})";
+  ASSERT_NE(text.find(tol), std::string::npos);
+  text.replace(text.find(tol), tol.size(), R"("goal_tolerance": {"x_m": 1e-9, "y_m": 1e-9, "theta_rad": 1e-9})");
+  const std::string tests = R"("tests": 20)";
+  ASSERT_NE(text.find(tests), std::string::npos);
+  text.replace(text.find(tests), tests.size(), R"("tests": 3)");
+  const fs::path scenario = root_ / "hopeless.json";
+  std::ofstream(scenario) << text;
+  const fs::path plan = root_ / "hopeless_plan.json";
+  std::ofstream(plan) << R"({"name": "x", "base_seed": 1, "trials": 2, "draw": "alias", "tasks": [{"task": 1, "scenario": ")"
+                      << scenario.string() << R"(", "queries": 2, "samplers": ["custom", "uniform"]}]})";
+  for (const char* jobs : {"1", "2"}) {
+    const fs::path out = root_ / (std::string("hopeless") + jobs);
+    const Result r = sh(kExe + " reproduce --plan " + plan.string() + " --paper " + kSource + "/results/paper --jobs " +
+                        jobs + " --out " + out.string());
+    EXPECT_NE(r.status, 0) << jobs;
+    EXPECT_NE(r.err.find("task1: S is empty: none of the 3 U-PDF construction runs (1 construction queries x 3 tests) succeeded"),
+              std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out / "distributions" / "task1.json")) << jobs;
+    EXPECT_FALSE(fs::exists(out / "runs.csv")) << jobs;
+  }
+}
+
 TEST_F(Reproduce, ShardsMergeIntoTheTablesOfOneRun) {
   ASSERT_EQ(sh(run("all")).status, 0);
   ASSERT_EQ(sh(run("s1", "--shard 1/3")).status, 0);
