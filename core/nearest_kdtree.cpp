@@ -26,7 +26,7 @@ NearestKdTree::NearestKdTree(const Metric& metric, int capacity) : metric_(metri
   nodes_.reserve(static_cast<std::size_t>(2 * max_leaves));
   ids_.resize(static_cast<std::size_t>(max_leaves) * kBucket);
   columns_.assign(static_cast<std::size_t>(max_leaves) * kBucket * std::max(metric_.dim, 1), 0.0);
-  stack_.reserve(static_cast<std::size_t>(2 * max_leaves));
+  stack_.resize(static_cast<std::size_t>(2 * max_leaves) + 1);
   clear();
 }
 
@@ -299,8 +299,9 @@ NearestKdTree::Gap NearestKdTree::box_gap(const Node& node, const State& q) cons
 // the other end of [-pi, pi).
 inline NearestKdTree::Gap NearestKdTree::plane_gap(const Node& node, const State& q, bool far_is_right) const {
   const int d = node.split_dim;
-  double gap = far_is_right ? node.split_value - q[d] : q[d] - node.split_value;
-  if (metric_.is_angle[d]) gap = std::min(gap, std::numbers::pi + (far_is_right ? q[d] : -q[d]));
+  const double sign = far_is_right ? 1.0 : -1.0;
+  double gap = sign * (node.split_value - q[d]);
+  if (metric_.is_angle[d]) gap = std::min(gap, std::numbers::pi + sign * q[d]);
   return {position_mask_[d] * (gap * gap), metric_.term_weight[d] * gap};
 }
 
@@ -309,10 +310,10 @@ inline NearestKdTree::Gap NearestKdTree::plane_gap(const Node& node, const State
 // product of non-negative values, each rounded by at most 2^-53), and the one subtraction,
 // best - linear, errs by at most 2^-52 * best, far inside the margin.
 bool NearestKdTree::may_hold(const Gap& g, double best) const {
-  const double limit = best * kBoundMargin;
-  if (g.linear > limit) return false;
-  const double rest = limit - g.linear;
-  return squared_factor_ * g.squared <= rest * rest * kBoundMargin;
+  const double limit = best * kBoundMargin, rest = limit - g.linear;
+  // Both tests always, no early return: the compiler can then avoid a branch, which a search
+  // would mispredict about half the time.
+  return (g.linear <= limit) & (squared_factor_ * g.squared <= rest * rest * kBoundMargin);
 }
 
 int NearestKdTree::nearest(const State& raw) const {
@@ -321,19 +322,24 @@ int NearestKdTree::nearest(const State& raw) const {
   double best = INFINITY;
   int best_id = -1;
   columns_usable_ = stored_angles_within_pi_ && angles_within_pi(raw);
-  stack_.clear();
+  Pending* const stack = stack_.data();
+  int top = 0;
   int n = 0;
   while (true) {
     // Descend towards q: the child on q's side of the split is entered directly; the other is
     // left on the stack with the gap to its side of the split plane alone, a cheap lower bound
-    // of its box's gap, to be searched only if it can still hold the nearest.
+    // of its box's gap, to be searched only if it can still hold the nearest. Which side q is
+    // on is a coin toss to the branch predictor, so the descent selects without branching
+    // (children are adjacent: right = left + 1) and pushes unconditionally, keeping the entry
+    // only if it may hold the nearest.
     bool pruned = false;
     while (nodes_[n].left >= 0) {
       const Node& node = nodes_[n];
-      const bool left_first = q[node.split_dim] < node.split_value;
-      const int near = left_first ? node.left : node.right, far = left_first ? node.right : node.left;
-      const Gap far_gap = plane_gap(node, q, left_first);
-      if (may_hold(far_gap, best)) stack_.push_back({far, far_gap});
+      const bool far_is_right = q[node.split_dim] < node.split_value;
+      const int near = node.left + !far_is_right;
+      const Gap far_gap = plane_gap(node, q, far_is_right);
+      stack[top] = {node.left + far_is_right, far_gap};
+      top += may_hold(far_gap, best);
       if (best < INFINITY && !may_hold(box_gap(nodes_[near], q), best)) {
         pruned = true;
         break;
@@ -355,9 +361,8 @@ int NearestKdTree::nearest(const State& raw) const {
     // The next subtree that can still hold the nearest (the last pushed, the deepest sibling):
     // first by its plane gap, then by its box's.
     n = -1;
-    while (!stack_.empty()) {
-      const Pending p = stack_.back();
-      stack_.pop_back();
+    while (top > 0) {
+      const Pending p = stack[--top];
       if (may_hold(p.gap, best) && may_hold(box_gap(nodes_[p.node], q), best)) {
         n = p.node;
         break;
