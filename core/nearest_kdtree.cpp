@@ -68,6 +68,18 @@ inline double term(bool is_angle, double w, double c, double q) {
   return w * (other < d ? other : d);
 }
 
+// acc[j] += each weighted absolute term between slot j and q, in coordinate order.
+inline void add_terms(const Metric& metric, const double* rows, const State& q, double* acc) {
+  for (int i = 0; i < metric.dim; ++i) {
+    const double w = metric.term_weight[i];
+    if (w == 0.0) continue;
+    const double* c = rows + i * kBucket;
+    const double qi = q[i];
+    const bool angle = metric.is_angle[i];
+    for (int j = 0; j < kBucket; ++j) acc[j] += term(angle, w, c[j], qi);
+  }
+}
+
 // The nearest of a block's first `count` slots to q that may be at most `best` away: the first
 // (in slot order) at the least metric value, or {inf, -1}.
 //
@@ -100,14 +112,7 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) NearestKdTree::Bloc
   if (best == INFINITY) {
     double rho[kBucket];
     for (int j = 0; j < kBucket; ++j) rho[j] = factor * std::sqrt(sq[j]);
-    for (int i = 0; i < metric.dim; ++i) {
-      const double w = metric.term_weight[i];
-      if (w == 0.0) continue;
-      const double* c = rows + i * kBucket;
-      const double qi = q[i];
-      const bool angle = metric.is_angle[i];
-      for (int j = 0; j < kBucket; ++j) rho[j] += term(angle, w, c[j], qi);
-    }
+    add_terms(metric, rows, q, rho);
     // The least over interleaved lanes (one running min is a chain of dependent compares; min
     // is exact, so the order does not matter), then its first slot.
     constexpr int kLanes = 8;
@@ -124,22 +129,8 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) NearestKdTree::Bloc
     return out;
   }
   double linear[kBucket];
-  bool first = true;
-  for (int i = 0; i < metric.dim; ++i) {
-    const double w = metric.term_weight[i];
-    if (w == 0.0) continue;
-    const double* c = rows + i * kBucket;
-    const double qi = q[i];
-    const bool angle = metric.is_angle[i];
-    if (first) {
-      for (int j = 0; j < kBucket; ++j) linear[j] = term(angle, w, c[j], qi);
-    } else {
-      for (int j = 0; j < kBucket; ++j) linear[j] += term(angle, w, c[j], qi);
-    }
-    first = false;
-  }
-  if (first)
-    for (int j = 0; j < kBucket; ++j) linear[j] = 0.0;
+  for (int j = 0; j < kBucket; ++j) linear[j] = 0.0;
+  add_terms(metric, rows, q, linear);
   const double limit = best * NearestKdTree::kBoundMargin;
   std::uint8_t keep[kBucket];
   for (int j = 0; j < kBucket; ++j) {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "shell_run.h"
+#include "test_support.h"
 
 namespace {
 
@@ -204,15 +205,8 @@ TEST(Cli, CollectIsDeterministicWhateverTheThreadCount) {
 TEST(Cli, CollectWithNoSuccessfulRunSaysSoAndWritesNothing) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("rrtbench_empty_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  std::string text = read_file(std::string(RRTBENCH_SOURCE_DIR) + "/tests/data/good/fixture.json");
-  const std::string tol = R"("goal_tolerance": {"x_m": 0.05, "y_m": 0.05, "theta_rad": 0.2})";
-  ASSERT_NE(text.find(tol), std::string::npos);
-  text.replace(text.find(tol), tol.size(), R"("goal_tolerance": {"x_m": 1e-9, "y_m": 1e-9, "theta_rad": 1e-9})");
-  const std::string tests = R"("tests": 20)";
-  ASSERT_NE(text.find(tests), std::string::npos);
-  text.replace(text.find(tests), tests.size(), R"("tests": 2)");
   const std::string scenario = (dir / "hopeless.json").string();
-  std::ofstream(scenario) << text;
+  std::ofstream(scenario) << rrtbench::testing::fixture_that_never_succeeds(2);
   const std::string out = (dir / "dist.json").string();
   const CliRun r = run("collect --scenario " + scenario + " --out " + out);
   EXPECT_NE(r.status, 0);

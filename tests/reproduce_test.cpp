@@ -14,6 +14,7 @@
 #include "runner/csv.h"
 #include "runner/runs_csv.h"
 #include "shell_run.h"
+#include "test_support.h"
 
 namespace {
 
@@ -187,15 +188,8 @@ TEST_F(Reproduce, APlannerWhoseParametersAScenarioLacksFailsBeforeAnyRun) {
 // no successful run, reproduce stops with the collection's own message (not a hang, and not
 // the secondary error of a run that was waiting for the distribution), on one thread or two.
 TEST_F(Reproduce, ACollectionWithNoSuccessStopsWithItsOwnMessage) {
-  std::string text = read(kSource + "/tests/data/good/fixture.json");
-  const std::string tol = R"("goal_tolerance": {"x_m": 0.05, "y_m": 0.05, "theta_rad": 0.2})";
-  ASSERT_NE(text.find(tol), std::string::npos);
-  text.replace(text.find(tol), tol.size(), R"("goal_tolerance": {"x_m": 1e-9, "y_m": 1e-9, "theta_rad": 1e-9})");
-  const std::string tests = R"("tests": 20)";
-  ASSERT_NE(text.find(tests), std::string::npos);
-  text.replace(text.find(tests), tests.size(), R"("tests": 3)");
   const fs::path scenario = root_ / "hopeless.json";
-  std::ofstream(scenario) << text;
+  std::ofstream(scenario) << rrtbench::testing::fixture_that_never_succeeds(3);
   const fs::path plan = root_ / "hopeless_plan.json";
   std::ofstream(plan) << R"({"name": "x", "base_seed": 1, "trials": 2, "draw": "alias", "tasks": [{"task": 1, "scenario": ")"
                       << scenario.string() << R"(", "queries": 2, "samplers": ["custom", "uniform"]}]})";

@@ -4,7 +4,10 @@
 
 #include <cstdint>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 
 #include "core/planning/planner.h"
@@ -24,6 +27,20 @@ inline Scenario load_or_die(const std::string& relative) {
   for (const auto& d : load.diagnostics) errors += d.str() + "\n";
   if (!load.scenario) throw std::runtime_error("cannot load " + relative + ":\n" + errors);
   return *load.scenario;
+}
+
+/// tests/data/good/fixture.json's text with a goal tolerance of 1e-9 (no run can succeed, so
+/// its collection finds no S) and `tests` collection tests.
+inline std::string fixture_that_never_succeeds(int tests) {
+  std::ifstream in(source_path("tests/data/good/fixture.json"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string tol = R"("goal_tolerance": {"x_m": 0.05, "y_m": 0.05, "theta_rad": 0.2})";
+  const std::string runs = R"("tests": 20)";
+  if (text.find(tol) == std::string::npos || text.find(runs) == std::string::npos)
+    throw std::runtime_error("tests/data/good/fixture.json no longer has the tolerance and tests it had");
+  text.replace(text.find(tol), tol.size(), R"("goal_tolerance": {"x_m": 1e-9, "y_m": 1e-9, "theta_rad": 1e-9})");
+  text.replace(text.find(runs), runs.size(), R"("tests": )" + std::to_string(tests));
+  return text;
 }
 
 /// Tasks 1-3's state space: (x, y, theta) in [0, 1.8] x [0, 1.125] x [-pi, pi].

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_tasks.h"
 #include "core/models/dynamic_bicycle.h"
 #include "core/planning/rrt.h"
 #include "core/random.h"
@@ -25,12 +26,9 @@
 namespace rrtbench {
 namespace {
 
-// Task 5, loaded once, with the states of its grown tree. Never moved: problem points into
-// scenario and setup.
+// Task 5 (bench_tasks.h), with the states of its grown tree.
 struct Task5 {
-  Scenario scenario;
-  ScenarioSetup setup;
-  Problem problem;
+  const Problem* problem = nullptr;
   const DynamicBicycle* model = nullptr;
   std::vector<State> states;  // tree vertices, in insertion order
   std::string error;          // non-empty when loading, growing or checking failed
@@ -39,31 +37,22 @@ struct Task5 {
 const Task5& task5() {
   static const Task5* t = [] {
     auto* out = new Task5;
-    const std::string path = std::string(RRTBENCH_SOURCE_DIR) + "/scenarios/task5.json";
-    ScenarioLoad load = load_scenario_file(path);
-    if (!load.scenario) {
-      out->error = "cannot load " + path;
-      for (const Diagnostic& d : load.diagnostics) out->error += "\n  " + d.str();
+    const bench::BenchTask& task = bench::bench_task(5);
+    if (!task.error.empty()) {
+      out->error = task.error;
       return out;
     }
-    out->scenario = std::move(*load.scenario);
-    for (int i = 0; i < out->scenario.space.dim; ++i) out->scenario.planner.goal_tolerance[i] = 1e-9;
-    out->setup = build_setup(out->scenario);
-    out->problem = out->setup.problem(out->scenario);
-    out->model = dynamic_cast<const DynamicBicycle*>(out->setup.model.get());
+    out->problem = &task.problem;
+    out->model = dynamic_cast<const DynamicBicycle*>(task.setup.model.get());
     if (out->model == nullptr) {
       out->error = "task 5's model is not a DynamicBicycle";
       return out;
     }
-    Rrt rrt(out->problem);
-    UniformSampler sampler(out->scenario.space);
-    Rng rng(1);
-    const PlanOutcome r = rrt.plan(out->problem.start, sampler, rng);
-    if (r.success || rrt.tree().size() < 100) {  // 565 vertices when this was written
+    out->states = bench::grown_tree(5, 100);  // the 10,000-iteration tree: 565 vertices
+    if (out->states.empty()) {
       out->error = "task 5 did not grow a tree of 100 vertices";
       return out;
     }
-    out->states = rrt.tree().state;
     // Every propagate_all output must equal propagate(x, i) exactly.
     const int n = out->model->input_count();
     std::vector<State> all(static_cast<std::size_t>(n));
@@ -92,7 +81,7 @@ bool task5_ok(benchmark::State& state) {
 void BM_PropagateAll_Task5(benchmark::State& state) {
   if (!task5_ok(state)) return;
   const Task5& t = task5();
-  const Model& model = *t.problem.model;  // through the interface, as select_input calls it
+  const Model& model = *t.problem->model;  // through the interface, as select_input calls it
   std::vector<State> out(static_cast<std::size_t>(model.input_count()));
   std::size_t k = 0;
   for (auto _ : state) {

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_tasks.h"
 #include "core/metric.h"
 #include "core/models/kinematic_car.h"
 #include "core/nearest_kdtree.h"
@@ -34,32 +35,8 @@ namespace {
 constexpr int kPoolSize = 4096;  // pre-drawn queries / poses / states, cycled (power of two)
 constexpr int kMaxTreeN = 10000;
 
-// Task 1, loaded once. Never moved: problem points into scenario and setup.
-struct Task1 {
-  Scenario scenario;
-  ScenarioSetup setup;
-  Problem problem;
-  std::string error;  // non-empty when loading failed
-};
-
-const Task1& task1() {
-  static const Task1* t = [] {
-    auto* out = new Task1;
-    const std::string path = std::string(RRTBENCH_SOURCE_DIR) + "/scenarios/task1.json";
-    ScenarioLoad load = load_scenario_file(path);
-    if (!load.scenario) {
-      out->error = "cannot load " + path;
-      for (const Diagnostic& d : load.diagnostics) out->error += "\n  " + d.str();
-      return out;
-    }
-    out->scenario = std::move(*load.scenario);
-    for (int i = 0; i < out->scenario.space.dim; ++i) out->scenario.planner.goal_tolerance[i] = 1e-9;
-    out->setup = build_setup(out->scenario);
-    out->problem = out->setup.problem(out->scenario);
-    return out;
-  }();
-  return *t;
-}
+// Task 1 as bench_tasks.h loads it (goal tolerance 1e-9).
+const bench::BenchTask& task1() { return bench::bench_task(1); }
 
 // Returns false (and marks the benchmark skipped) when task 1 did not load.
 bool task1_ok(benchmark::State& state) {
@@ -71,23 +48,7 @@ bool task1_ok(benchmark::State& state) {
 }
 
 // The vertices of a real task-1 tree with at least kMaxTreeN vertices (U-PDF, seed 1).
-const std::vector<State>& grown_tree() {
-  static const std::vector<State> vertices = [] {
-    const Task1& t = task1();
-    if (!t.error.empty()) return std::vector<State>{};
-    Problem p = t.problem;
-    for (p.max_iterations = 2 * kMaxTreeN;; p.max_iterations *= 2) {
-      Rrt rrt(p);
-      UniformSampler sampler(t.scenario.space);
-      Rng rng(1);
-      const PlanOutcome r = rrt.plan(p.start, sampler, rng);
-      if (r.success) return std::vector<State>{};  // cannot happen with a 1e-9 tolerance
-      if (rrt.tree().size() >= kMaxTreeN || p.max_iterations > 64 * kMaxTreeN)
-        return rrt.tree().state;
-    }
-  }();
-  return vertices;
-}
+const std::vector<State>& grown_tree() { return bench::grown_tree(1, kMaxTreeN); }
 
 bool tree_ok(benchmark::State& state, int n) {
   if (!task1_ok(state)) return false;
@@ -124,7 +85,7 @@ struct FrozenTree {
 };
 
 FrozenTree frozen_tree(int n) {
-  const Task1& t = task1();
+  const bench::BenchTask& t = task1();
   const std::vector<State>& v = grown_tree();
   FrozenTree f;
   f.index = std::make_unique<NearestKdTree>(t.setup.metric, planner_capacity());
@@ -143,7 +104,7 @@ FrozenTree frozen_tree(int n) {
 void BM_RrtIterationInsert(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   if (!tree_ok(state, n)) return;
-  const Task1& t = task1();
+  const bench::BenchTask& t = task1();
   const Problem& p = t.problem;
   const Metric& metric = *p.metric;
   const std::vector<State>& v = grown_tree();
@@ -290,7 +251,7 @@ struct Replay {
 const Replay& replay_10k() {
   static const Replay r = [] {
     Replay out;
-    const Task1& t = task1();
+    const bench::BenchTask& t = task1();
     if (!t.error.empty() || static_cast<int>(grown_tree().size()) < kMaxTreeN) return out;
     const Problem& p = t.problem;
     const std::vector<State>& v = grown_tree();

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_tasks.h"
 #include "core/nearest_kdtree.h"
 #include "core/planning/rrt.h"
 #include "core/random.h"
@@ -27,38 +28,28 @@
 namespace rrtbench {
 namespace {
 
-constexpr int kTreeIterations = 10000;
 constexpr int kSelects = 4096;  // replayed SelectInput calls
 constexpr int kRandomPoses = 1 << 16;
 
 struct Poses {
   std::string error;                // non-empty when the set-up failed
-  Scenario scenario;                // never moved: setup's objects are used in place
-  ScenarioSetup setup;
+  const ScenarioSetup* setup = nullptr;
   std::vector<State> checked;       // what footprint_free sees in the planner, in order
   std::vector<State> random;        // uniform over the state space
 };
 
 std::unique_ptr<Poses> make_poses(int task) {
   auto out = std::make_unique<Poses>();
-  const std::string path = std::string(RRTBENCH_SOURCE_DIR) + "/scenarios/task" + std::to_string(task) + ".json";
-  ScenarioLoad load = load_scenario_file(path);
-  if (!load.scenario) {
-    out->error = "cannot load " + path;
-    for (const Diagnostic& d : load.diagnostics) out->error += "\n  " + d.str();
+  const bench::BenchTask& t = bench::bench_task(task);
+  if (!t.error.empty()) {
+    out->error = t.error;
     return out;
   }
-  out->scenario = std::move(*load.scenario);
-  for (int i = 0; i < out->scenario.space.dim; ++i) out->scenario.planner.goal_tolerance[i] = 1e-9;
-  out->setup = build_setup(out->scenario);
-  Problem p = out->setup.problem(out->scenario);
-  p.max_iterations = kTreeIterations;
-  Rrt rrt(p);
-  UniformSampler sampler(out->scenario.space);
-  Rng rng(1);
-  rrt.plan(p.start, sampler, rng);
-  const std::vector<State>& vertices = rrt.tree().state;
-  NearestKdTree index(out->setup.metric, static_cast<int>(vertices.size()));
+  out->setup = &t.setup;
+  const Problem& p = t.problem;
+  const std::vector<State>& vertices = bench::grown_tree(task, 1);  // the 10,000-iteration tree
+  UniformSampler sampler(t.scenario.space);
+  NearestKdTree index(t.setup.metric, static_cast<int>(vertices.size()));
   for (const State& v : vertices) index.insert(v);
 
   Rng replay_rng(999);
@@ -79,7 +70,7 @@ std::unique_ptr<Poses> make_poses(int task) {
   Rng random_rng(4242);
   for (int k = 0; k < kRandomPoses; ++k) out->random.push_back(sampler.sample(random_rng));
 
-  const World& w = *out->setup.world;
+  const World& w = *out->setup->world;
   for (const auto* poses : {&out->checked, &out->random})
     for (const State& s : *poses)
       if (w.footprint_free(s[0], s[1], s[2]) != w.footprint_free_box2d(s[0], s[1], s[2]))
@@ -102,7 +93,7 @@ void run(benchmark::State& state, bool checked) {
     return;
   }
   const std::vector<State>& v = checked ? p.checked : p.random;
-  const World& w = *p.setup.world;
+  const World& w = *p.setup->world;
   const bool fast = state.range(1) != 0;
   std::size_t i = 0;
   for (auto _ : state) {
