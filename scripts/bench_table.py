@@ -5,7 +5,8 @@ under OMPL's control::RRT) and prints them as one Markdown report: `make bench`.
     bench_table.py BUILD_DIR [--repetitions R] [--min-time S] [--out-dir DIR]
 
 Every figure is the median CPU time over R repetitions of Google Benchmark's own loop
-(--benchmark_min_time S each); ratios compare figures measured in one process run. The raw
+(--benchmark_min_time S each), the repetitions of all benchmarks run in a shuffled order;
+ratios compare figures measured in one process run. The raw
 Google Benchmark JSON goes to DIR (default BUILD_DIR/bench). Benchmarks are described in
 tests/bench/iteration_bench.cpp and tests/bench/ompl_bench.cpp.
 """
@@ -25,8 +26,11 @@ def fail(msg):
 
 
 def run(exe, bench_filter, out, repetitions, min_time):
+    # Random interleaving runs the repetitions of all benchmarks in a shuffled order, so a drift
+    # in the machine's speed spreads over every benchmark instead of landing on a few.
     cmd = [exe, f"--benchmark_filter={bench_filter}", f"--benchmark_repetitions={repetitions}",
            f"--benchmark_min_time={min_time}", "--benchmark_report_aggregates_only=true",
+           "--benchmark_enable_random_interleaving=true",
            f"--benchmark_out={out}", "--benchmark_out_format=json"]
     proc = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     if proc.returncode != 0:
