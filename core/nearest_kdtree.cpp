@@ -12,14 +12,12 @@ long g_kd_leaves=0, g_kd_nodes=0, g_kd_queries=0;
 
 NearestKdTree::NearestKdTree(const Metric& metric, int capacity) : metric_(metric) {
   if (capacity < 1) throw std::invalid_argument("NearestKdTree: capacity must be >= 1");
-  for (int k = 0; k < metric_.position_count; ++k) in_position_[metric_.position_dims[k]] = true;
-  for (int i = 0; i < kMaxStateDim; ++i) position_mask_[i] = in_position_[i] ? 1.0 : 0.0;
+  for (int k = 0; k < metric_.position_count; ++k) position_mask_[metric_.position_dims[k]] = 1.0;
   squared_factor_ = metric_.position_factor() * metric_.position_factor();
   for (int i = 0; i < kMaxStateDim; ++i)
     circumference_[i] = i < metric_.dim && metric_.is_angle[i] ? 2.0 * std::numbers::pi : INFINITY;
   for (int i = 0; i < metric_.dim; ++i)
-    axis_weight_[i] = metric_.term_weight[i] +
-                      (in_position_[i] ? metric_.position_factor() : 0.0);
+    axis_weight_[i] = metric_.term_weight[i] + position_mask_[i] * metric_.position_factor();
   // A split leaves kBucket / 2 states in each half, so there are at most
   // capacity / (kBucket / 2) + 1 leaves and twice as many nodes.
   const int max_leaves = capacity / (kBucket / 2) + 2;
@@ -162,8 +160,9 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) NearestKdTree::Bloc
 }
 }  // namespace
 
-NearestKdTree::BlockBest NearestKdTree::leaf_nearest(const Node& leaf, const State& q, double best) const {
-  if (columns_usable_) {
+NearestKdTree::BlockBest NearestKdTree::leaf_nearest(const Node& leaf, const State& q, double best,
+                                                     bool columns) const {
+  if (columns) {
     return block_nearest(metric_, &columns_[static_cast<std::size_t>(leaf.block) * metric_.dim * kBucket], q,
                          leaf.count, best, metric_.position_factor(), squared_factor_);
   }
@@ -312,7 +311,7 @@ int NearestKdTree::nearest(const State& raw) const {
   for (int i = 0; i < metric_.dim; ++i) q[i] = metric_.is_angle[i] ? wrap_angle(raw[i]) : raw[i];
   double best = INFINITY;
   int best_id = -1;
-  columns_usable_ = stored_angles_within_pi_ && angles_within_pi(raw);
+  const bool columns = stored_angles_within_pi_ && angles_within_pi(raw);
   Pending* const stack = stack_.data();
   int top = 0;
   int n = 0;
@@ -340,7 +339,7 @@ int NearestKdTree::nearest(const State& raw) const {
     if (!pruned) {
       const Node& leaf = nodes_[n];
       // Slots are in insertion order: the first at the least distance is the leaf's earliest.
-      const BlockBest b = leaf_nearest(leaf, raw, best);
+      const BlockBest b = leaf_nearest(leaf, raw, best, columns);
       if (b.slot >= 0) {
         const int id = ids_[static_cast<std::size_t>(leaf.block) * kBucket + b.slot];
         if (b.distance < best || (b.distance == best && id < best_id)) {

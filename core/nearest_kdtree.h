@@ -39,7 +39,7 @@ class NearestKdTree {
   /// vertex is NaN or infinite (never returns -1).
   int nearest(const State& q) const;
 
- static constexpr int kBucket = 64;  // slots per leaf
+  static constexpr int kBucket = 64;  // slots per leaf
   /// Relative margin by which a bound must exceed the best distance to prune: rounding in a
   /// bound must never prune a vertex the scan would pick.
   static constexpr double kBoundMargin = 1.0 + 1e-12;
@@ -75,8 +75,9 @@ class NearestKdTree {
   Gap plane_gap(const Node& node, const State& q, bool far_is_right) const;
   /// Whether a vertex in a box with this gap may be at most `best` from q.
   bool may_hold(const Gap& gap, double best) const;
-  /// The leaf's nearest slot among those that may be at most `best` from q.
-  BlockBest leaf_nearest(const Node& leaf, const State& q, double best) const;
+  /// The leaf's nearest slot among those that may be at most `best` from q; `columns`: the
+  /// query and every stored angle are within [-pi, pi], so the columns' path may be used.
+  BlockBest leaf_nearest(const Node& leaf, const State& q, double best, bool columns) const;
   void write_columns(int block, int slot, const State& s);
   /// The state in a slot as inserted (from the columns; 0 past the metric's coordinates).
   State stored(int block, int slot) const;
@@ -86,7 +87,6 @@ class NearestKdTree {
 
   const Metric& metric_;
   State axis_weight_{};            // the metric's weight on a lone gap along each coordinate
-  std::array<bool, kMaxStateDim> in_position_{};
   State position_mask_{};          // 1 for the coordinates of the Euclidean block, else 0
   double squared_factor_ = 0.0;    // position_factor()^2
   State circumference_{};          // 2 pi for angles, inf for the other coordinates
@@ -97,7 +97,6 @@ class NearestKdTree {
   int blocks_ = 0;
   int size_ = 0;
   mutable std::vector<Pending> stack_;  // query scratch, sized once
-  mutable bool columns_usable_ = true;  // this query may use the columns (angles within pi)
 };
 
 }  // namespace rrtbench
