@@ -8,7 +8,6 @@
 #include <stdexcept>
 
 namespace rrtbench {
-long g_kd_leaves=0, g_kd_nodes=0, g_kd_queries=0;
 
 NearestKdTree::NearestKdTree(const Metric& metric, int capacity) : metric_(metric) {
   if (capacity < 1) throw std::invalid_argument("NearestKdTree: capacity must be >= 1");
