@@ -15,6 +15,7 @@ namespace rrtbench::cli {
 struct CollectionRuns::Work {
   const Scenario& scenario;
   std::uint64_t base;
+  std::string variant;
   ScenarioSetup setup;
   std::vector<State> starts;
   int tests = 0;
@@ -30,8 +31,8 @@ struct CollectionRuns::Work {
   std::vector<std::unique_ptr<Rrt>> planners;
 };
 
-CollectionRuns::CollectionRuns(const Scenario& scenario, std::uint64_t base, int jobs)
-    : work_(new Work{scenario, base, build_setup(scenario), {}, scenario.collection.tests, {}, {}}) {
+CollectionRuns::CollectionRuns(const Scenario& scenario, std::uint64_t base, int jobs, std::string variant)
+    : work_(new Work{scenario, base, std::move(variant), build_setup(scenario), {}, scenario.collection.tests, {}, {}}) {
   work_->starts = construction_starts(scenario, work_->setup);
   // <= CollectionConfig::kMaxRuns (validated)
   work_->outcomes.resize(work_->starts.size() * static_cast<std::size_t>(work_->tests));
@@ -49,6 +50,7 @@ void CollectionRuns::run(int index, int worker) {
   const int query = index / s.tests, test = index % s.tests;
   Work::Outcome& o = s.outcomes[static_cast<std::size_t>(index)];
   o.seed = run_seed(s.base, RunIdentity{.task = s.scenario.name,
+                                        .variant = s.variant,
                                         .sampler = "collect",
                                         .query = static_cast<std::uint64_t>(query),
                                         .trial = static_cast<std::uint64_t>(test)});
@@ -91,6 +93,7 @@ CollectionOutcome CollectionRuns::finish() const {
   const Interval rate = wilson_interval(successes, runs);
   OrderedJson info;
   info["base_seed"] = s.base;
+  if (s.variant != kBaseVariant) info["variant"] = s.variant;
   info["construction_queries"] = s.starts.size();
   info["tests"] = tests;
   info["runs"] = runs;

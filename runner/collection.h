@@ -8,6 +8,7 @@
 #include "core/distribution.h"
 #include "core/json_reader.h"
 #include "core/scenario.h"
+#include "core/seeding.h"
 
 namespace rrtbench::cli {
 
@@ -24,12 +25,13 @@ struct CollectionOutcome {
 /// worker index w < jobs used by one thread at a time), then finish().
 class CollectionRuns {
  public:
-  CollectionRuns(const Scenario& scenario, std::uint64_t base_seed, int jobs);
+  /// `variant`: the plan variant `scenario` is (its runs' seeds are the variant's own).
+  CollectionRuns(const Scenario& scenario, std::uint64_t base_seed, int jobs, std::string variant = std::string(kBaseVariant));
   ~CollectionRuns();
   int runs() const;
   void run(int index, int worker);
   /// Throws std::runtime_error naming the scenario and the runs when no run succeeded (S empty).
-  /// The result depends on (scenario, base_seed) only, not on the order or the threads.
+  /// The result depends on (scenario, base_seed, variant) only, not on the order or the threads.
   CollectionOutcome finish() const;
 
  private:

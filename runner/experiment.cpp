@@ -9,7 +9,8 @@ namespace rrtbench::cli {
 long double run_count(const ExperimentPlan& plan) {
   long double n = 0;
   for (const PlanTask& task : plan.tasks)
-    n += static_cast<long double>(plan.planners.size()) * task.samplers.size() * task.queries * plan.trials;
+    n += static_cast<long double>(task.variants.size()) * plan.planners.size() * task.samplers.size() * task.queries *
+         plan.trials;
   return n;
 }
 
@@ -17,16 +18,17 @@ std::vector<PlannedRun> expand_plan(const ExperimentPlan& plan) {
   std::vector<PlannedRun> runs;
   for (int t = 0; t < static_cast<int>(plan.tasks.size()); ++t) {
     const PlanTask& task = plan.tasks[t];
-    for (int p = 0; p < static_cast<int>(plan.planners.size()); ++p)
-      for (int s = 0; s < static_cast<int>(task.samplers.size()); ++s)
-        for (int q = 0; q < task.queries; ++q)
-          for (int k = 0; k < plan.trials; ++k) {
-            PlannedRun r{t, p, s, RunKey{task.scenario.name, std::string(kBaseVariant), plan.planners[p],
-                                         task.samplers[s], q, k},
-                         0};
-            r.seed = run_seed(plan.base_seed, r.key.identity());
-            runs.push_back(std::move(r));
-          }
+    for (int v = 0; v < static_cast<int>(task.variants.size()); ++v)
+      for (int p = 0; p < static_cast<int>(plan.planners.size()); ++p)
+        for (int s = 0; s < static_cast<int>(task.samplers.size()); ++s)
+          for (int q = 0; q < task.queries; ++q)
+            for (int k = 0; k < plan.trials; ++k) {
+              PlannedRun r{t, v, p, s,
+                           RunKey{task.base().scenario.name, task.variants[v].name, plan.planners[p], task.samplers[s], q, k},
+                           0};
+              r.seed = run_seed(plan.base_seed, r.key.identity());
+              runs.push_back(std::move(r));
+            }
   }
   return runs;
 }
@@ -50,10 +52,19 @@ OrderedJson run_config_json(const ExperimentPlan& plan, int shard, int shards) {
   for (const PlanTask& t : plan.tasks) {
     OrderedJson jt;
     jt["task"] = t.task;
-    jt["scenario"] = t.scenario_file;
-    jt["scenario_hash"] = hash_hex(t.scenario.content_hash);
+    jt["scenario"] = t.base().scenario_file;
+    jt["scenario_hash"] = hash_hex(t.base().scenario.content_hash);
     jt["queries"] = t.queries;
     jt["samplers"] = t.samplers;
+    // Only when there are any, so a plan without variants keeps the configuration it had.
+    for (std::size_t v = 1; v < t.variants.size(); ++v) {
+      OrderedJson jv;
+      jv["name"] = t.variants[v].name;
+      jv["scenario"] = t.variants[v].scenario_file;
+      jv["overrides"] = t.variants[v].overrides;
+      jv["scenario_hash"] = hash_hex(t.variants[v].scenario.content_hash);
+      jt["variants"].push_back(jv);
+    }
     config["tasks"].push_back(jt);
   }
   return config;

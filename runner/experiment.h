@@ -14,6 +14,7 @@ namespace rrtbench::cli {
 
 struct PlannedRun {
   int task = 0;     // index into plan.tasks
+  int variant = 0;  // index into plan.tasks[task].variants
   int planner = 0;  // index into plan.planners
   int sampler = 0;  // index into plan.tasks[task].samplers
   RunKey key;
@@ -30,7 +31,7 @@ static_assert(kMaxPlanRuns * kMaxRunRowBytes <= kMaxInputFileBytes,
 /// How many runs expand_plan would make, without making them (long double: no overflow).
 long double run_count(const ExperimentPlan& plan);
 
-/// Tasks in plan order, then planners, samplers, queries, trials.
+/// Tasks in plan order, then variants (base first), planners, samplers, queries, trials.
 std::vector<PlannedRun> expand_plan(const ExperimentPlan& plan);
 
 /// Runs i with i mod shards == shard - 1 (1 <= shard <= shards).

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -17,6 +18,201 @@ namespace rrtbench::cli {
 namespace {
 
 [[noreturn]] void throw_diagnostics(const Diagnostics& diags) { throw std::runtime_error(diagnostics_text(diags)); }
+
+// The longest sweep a plan may expand to per task: a grid's product grows fast, and every variant
+// holds a scenario (and later a collection).
+constexpr std::size_t kMaxVariants = 1000;
+
+// A scenario file's JSON, or nothing with the problem recorded at `at`.
+std::optional<Json> scenario_json(const JsonContext& ctx, const std::string& file, const std::string& at) {
+  auto text = read_text_file(file);
+  if (auto* e = std::get_if<TextFileError>(&text)) {
+    ctx.error(at, "scenario does not load: " + file + ": " + e->message);
+    return std::nullopt;
+  }
+  Diagnostics problems;
+  auto j = parse_json(std::get<std::string>(text), file, problems);
+  for (const Diagnostic& d : problems) ctx.error(at, "scenario does not load: " + d.str());
+  if (!problems.empty()) return std::nullopt;
+  return j;
+}
+
+// Sets each field of `overrides` (JSON pointer -> value) in `scenario`. A pointer must name a
+// field that is there, or a new key of an object that is there (the scenario's own checks then
+// say whether that key is known): a misspelt path must never add a field nobody reads.
+bool apply_overrides(const JsonContext& ctx, Json& scenario, const Json& overrides, const std::string& at,
+                     const std::string& file) {
+  bool ok = true;
+  for (const auto& [pointer, value] : overrides.items()) {
+    const std::string where = json_pointer_child(at, pointer);
+    try {
+      const Json::json_pointer p(pointer);
+      if (p.empty()) {
+        ctx.error(where, "an override must name a field, not the whole scenario");
+        ok = false;
+        continue;
+      }
+      if (!scenario.contains(p) && !(scenario.contains(p.parent_pointer()) && scenario.at(p.parent_pointer()).is_object())) {
+        ctx.error(where, "no field " + pointer + " in " + file + ", nor an object " + p.parent_pointer().to_string() +
+                             " to add it to");
+        ok = false;
+        continue;
+      }
+      scenario[p] = value;
+    } catch (const Json::exception&) {
+      ctx.error(where, "\"" + pointer + "\" is not a JSON pointer to a field (RFC 6901: \"/planner/step_s\")");
+      ok = false;
+    }
+  }
+  return ok;
+}
+
+// A sweep value in a variant's name: numbers and booleans as JSON writes them, strings as they are.
+std::optional<std::string> value_label(const Json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_number() || v.is_boolean()) return v.dump();
+  return std::nullopt;
+}
+
+// What a variant entry of a plan says, before it is made into a scenario.
+struct VariantSpec {
+  std::string name;
+  std::string at;    // its place in the plan, for messages
+  std::string file;  // the scenario file it is made from
+  Json overrides = Json::object();
+};
+
+// The entries of /tasks/i/variants: {"name", "scenario"?, "overrides"?} one by one, or
+// {"sweep": {pointer: [values]}, "labels"?: {pointer: label}, "scenario"?} for the product of
+// the sweep's values, each named LABEL-VALUE (the label defaults to the pointer's last token),
+// joined by "--" in the pointers' order.
+std::vector<VariantSpec> read_variant_specs(const JsonContext& ctx, const Json& list, const std::string& at,
+                                            const std::string& task_file, const std::filesystem::path& base) {
+  std::vector<VariantSpec> specs;
+  if (!list.is_array()) {
+    ctx.error(at, "expected an array of variants");
+    return specs;
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string vp = json_pointer_child(at, i);
+    ObjectReader v(ctx, list[i], vp);
+    if (!v.ok()) continue;
+    std::string file = task_file;
+    if (auto f = v.string("scenario", false)) file = (base / *f).lexically_normal().string();
+    if (v.has("sweep")) {
+      const Json* sweep = v.get("sweep");
+      const Json* labels = v.get("labels", false);
+      if (v.has("name")) ctx.error(v.child("name"), "a sweep's variants are named from its values; give \"labels\" instead");
+      if (v.has("overrides")) ctx.error(v.child("overrides"), "a sweep sets its own fields; write fixed ones as a variant of their own");
+      v.finish();
+      if (labels && !labels->is_object()) {
+        ctx.error(v.child("labels"), "expected an object of pointer -> label");
+        labels = nullptr;
+      }
+      if (!sweep->is_object() || sweep->empty()) {
+        ctx.error(v.child("sweep"), "expected an object of pointer -> non-empty array of values");
+        continue;
+      }
+      // The product, built one pointer at a time: (name, overrides).
+      std::vector<std::pair<std::string, Json>> grid = {{"", Json::object()}};
+      bool ok = true;
+      for (const auto& [pointer, values] : sweep->items()) {
+        const std::string sp = json_pointer_child(v.child("sweep"), pointer);
+        if (!values.is_array() || values.empty()) {
+          ctx.error(sp, "expected a non-empty array of values");
+          ok = false;
+          continue;
+        }
+        std::string label = pointer.substr(pointer.rfind('/') + 1);
+        if (labels && labels->contains(pointer)) {
+          const Json& l = labels->at(pointer);
+          if (l.is_string()) label = l.get<std::string>();
+          else ctx.error(json_pointer_child(v.child("labels"), pointer), "expected a label (a string)");
+        }
+        std::vector<std::string> texts;
+        for (std::size_t k = 0; k < values.size(); ++k) {
+          const auto text = value_label(values[k]);
+          if (!text)
+            ctx.error(json_pointer_child(sp, k), "a sweep's values are numbers, strings or booleans (" +
+                                                     std::string(json_type_name(values[k])) +
+                                                     " found); write other values as variants of their own");
+          texts.push_back(text.value_or(""));
+          ok = ok && text.has_value();
+        }
+        if (!ok || grid.size() * values.size() > kMaxVariants) {
+          if (ok) ctx.error(v.child("sweep"), "the sweep makes more than " + std::to_string(kMaxVariants) + " variants");
+          ok = false;
+          break;
+        }
+        std::vector<std::pair<std::string, Json>> next;
+        for (const auto& [name, overrides] : grid)
+          for (std::size_t k = 0; k < values.size(); ++k) {
+            Json o = overrides;
+            o[pointer] = values[k];
+            next.emplace_back(name + (name.empty() ? "" : "--") + label + "-" + texts[k], std::move(o));
+          }
+        grid = std::move(next);
+      }
+      if (labels)
+        for (const auto& [pointer, label] : labels->items())
+          if (!sweep->contains(pointer))
+            ctx.error(json_pointer_child(v.child("labels"), pointer), "a label for a pointer the sweep does not have");
+      if (!ok) continue;
+      for (auto& [name, overrides] : grid) specs.push_back({name, vp, file, std::move(overrides)});
+      continue;
+    }
+    VariantSpec spec{"", vp, file, Json::object()};
+    if (auto n = v.string("name")) spec.name = *n;
+    if (const Json* o = v.get("overrides", false)) {
+      if (o->is_object()) spec.overrides = *o;
+      else ctx.error(v.child("overrides"), "expected an object of pointer -> value");
+    }
+    if (!v.has("scenario") && !v.has("overrides"))
+      ctx.error(vp, "a variant needs \"overrides\", a \"scenario\" of its own, or both (or is a \"sweep\")");
+    v.finish();
+    specs.push_back(std::move(spec));
+  }
+  return specs;
+}
+
+// Each spec made into a scenario and checked as one: the same checks as a scenario file.
+void make_variants(const JsonContext& ctx, const std::vector<VariantSpec>& specs, PlanTask& task) {
+  const std::string base_name = task.base().scenario.name;  // (variants grows below)
+  std::map<std::string, std::string> where;  // name -> place in the plan
+  for (const VariantSpec& spec : specs) {
+    const std::string named = spec.at + " (variant " + spec.name + ")";
+    if (!is_safe_name(spec.name) || spec.name == kBaseVariant) {
+      ctx.error(spec.at, "variant name " + Json(spec.name).dump() +
+                             (spec.name == kBaseVariant ? " is the task's scenario as written"
+                                                        : " may hold only letters, digits, '_', '.' and '-', at most " +
+                                                              std::to_string(kMaxNameLength) +
+                                                              " of them (it names files and CSV fields)"));
+      continue;
+    }
+    if (const auto [it, inserted] = where.emplace(spec.name, spec.at); !inserted) {
+      ctx.error(spec.at, "variant " + spec.name + " is also made at " + it->second);
+      continue;
+    }
+    auto j = scenario_json(ctx, spec.file, named);
+    if (!j) continue;
+    if (!j->is_object()) {
+      ctx.error(named, "scenario does not load: " + spec.file + ": not a JSON object");
+      continue;
+    }
+    if (!apply_overrides(ctx, *j, spec.overrides, spec.at + "/overrides", spec.file)) continue;
+    (*j)["name"] = base_name;  // one task, one name: runs, tables and distributions group by it
+    PlanVariant pv;
+    pv.name = spec.name;
+    pv.scenario_file = spec.file;
+    pv.overrides = spec.overrides;
+    pv.text = j->dump(2) + "\n";
+    ScenarioLoad load = load_scenario_text(pv.text, spec.file + " as variant " + spec.name);
+    for (const Diagnostic& d : load.diagnostics) ctx.error(named, "does not load: " + d.str());
+    if (!load.scenario) continue;
+    pv.scenario = std::move(*load.scenario);
+    task.variants.push_back(std::move(pv));
+  }
+}
 
 }  // namespace
 
@@ -88,26 +284,33 @@ ExperimentPlan load_experiment_plan_text(const std::string& text, const std::str
           if (!seen.insert(pt.task).second) ctx.error(t.child("task"), "task " + std::to_string(pt.task) + " appears twice");
         }
         if (auto v = t.integer("queries", 1, 1'000'000)) pt.queries = static_cast<int>(*v);
+        pt.variants.emplace_back();
+        PlanVariant& base_variant = pt.variants.front();
         if (auto v = t.string("scenario")) {
-          pt.scenario_file = (base / *v).lexically_normal().string();
-          ScenarioLoad load = load_scenario_file(pt.scenario_file);
+          base_variant.scenario_file = (base / *v).lexically_normal().string();
+          ScenarioLoad load = load_scenario_file(base_variant.scenario_file);
           for (const Diagnostic& d : load.diagnostics)
             ctx.error(t.child("scenario"), "scenario does not load: " + d.str());
           scenario_loaded = load.scenario.has_value();
-          if (scenario_loaded) pt.scenario = std::move(*load.scenario);
+          if (scenario_loaded) base_variant.scenario = std::move(*load.scenario);
           // A run's identity starts with its scenario's name: two tasks of one name would count
           // each other's runs.
           if (scenario_loaded) {
-            const auto [other, inserted] = scenario_names.emplace(pt.scenario.name, std::pair{pt.task, pt.scenario_file});
+            const auto [other, inserted] =
+                scenario_names.emplace(base_variant.scenario.name, std::pair{pt.task, base_variant.scenario_file});
             if (!inserted) {
               const auto& [other_task, other_file] = other->second;
               ctx.error(t.child("scenario"),
-                        other_file == pt.scenario_file
-                            ? pt.scenario_file + " is already task " + std::to_string(other_task)
-                            : "scenario name \"" + pt.scenario.name + "\" is also the name of " + other_file +
+                        other_file == base_variant.scenario_file
+                            ? base_variant.scenario_file + " is already task " + std::to_string(other_task)
+                            : "scenario name \"" + base_variant.scenario.name + "\" is also the name of " + other_file +
                                   " (task " + std::to_string(other_task) + "); runs are identified by name");
             }
           }
+        }
+        if (const Json* list = t.get("variants", false)) {
+          const auto specs = read_variant_specs(ctx, *list, t.child("variants"), base_variant.scenario_file, base);
+          if (scenario_loaded) make_variants(ctx, specs, pt);
         }
         if (const Json* s = t.get("samplers")) {
           if (!s->is_array() || s->empty()) {
@@ -133,10 +336,11 @@ ExperimentPlan load_experiment_plan_text(const std::string& text, const std::str
         }
         for (const std::string& name : plan.planners) {
           const auto spec = builtin_planners().find(name);
-          if (scenario_loaded && spec != builtin_planners().end() && spec->second.needs_section &&
-              !pt.scenario.planner.sections.count(name))
-            ctx.error(t.child("scenario"), "planner " + name + " needs its parameters at /planner/" + name +
-                                               " in " + pt.scenario_file);
+          if (!scenario_loaded || spec == builtin_planners().end() || !spec->second.needs_section) continue;
+          for (const PlanVariant& pv : pt.variants)
+            if (!pv.scenario.planner.sections.count(name))
+              ctx.error(t.child("scenario"), "planner " + name + " needs its parameters at /planner/" + name + " in " +
+                                                 pv.scenario_file + (pv.is_base() ? "" : " (variant " + pv.name + ")"));
         }
         t.finish();
         plan.tasks.push_back(std::move(pt));

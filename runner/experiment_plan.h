@@ -1,22 +1,41 @@
 #pragma once
 // An experiment plan (scenarios/experiments/*.json): which tasks, which planners (default
-// ["rrt"]) and which samplers on each, how many random queries and trials, the base seed, and
-// the learned samplers' draw method. Validated whole before any run starts.
+// ["rrt"]) and which samplers on each, how many random queries and trials, the base seed, the
+// learned samplers' draw method, and per task its variants: the task's scenario as written
+// ("base") and any number of others made from it (or from another scenario file, a layout) by
+// overriding fields by JSON pointer, named one by one or as a grid ("sweep"). Validated whole,
+// every variant as a scenario, before any run starts. Schema: docs/EXPERIMENTS.md.
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "core/samplers/discrete_draw.h"
+#include "core/json_reader.h"
 #include "core/scenario.h"
+#include "core/seeding.h"
 
 namespace rrtbench::cli {
 
+/// One scenario a task's runs plan on. A run's identity names it (RunKey::variant); its seeds,
+/// its collection and its distribution are its own.
+struct PlanVariant {
+  std::string name = std::string(kBaseVariant);  // a safe name (is_safe_name), unique in the task
+  std::string scenario_file;  // the file it is made from, resolved against the plan's directory
+  Json overrides = Json::object();  // JSON pointer -> value, applied to that file; {} for base
+  /// Every variant but base: the scenario file it amounts to (the file with the overrides, named
+  /// as the task's base scenario), whose bytes give scenario.content_hash; `reproduce` writes it
+  /// into DIR/variants/NAME/, where `rrtbench plan --scenario` replays the variant's runs.
+  std::string text;
+  Scenario scenario;  // named as the base scenario, so a task's variants group under one name
+  bool is_base() const { return name == kBaseVariant; }
+};
+
 struct PlanTask {
   int task = 0;                       // the paper's task number
-  std::string scenario_file;          // resolved against the plan's directory
-  Scenario scenario;
+  std::vector<PlanVariant> variants;  // base first, then in the plan's order
   int queries = 0;                    // the first `queries` random-query starts of the scenario
   std::vector<std::string> samplers;  // registry names, in the plan's order
+  const PlanVariant& base() const { return variants.front(); }
 };
 
 struct ExperimentPlan {
@@ -32,7 +51,8 @@ struct ExperimentPlan {
 
 /// Throws std::runtime_error listing every problem ("FILE: /pointer: what"): unknown keys,
 /// unknown planners or samplers, a planner whose parameters a task's scenario lacks, scenarios
-/// that do not load, trials or queries <= 0, repeated tasks.
+/// or variants that do not load, an override of a field whose parent is not there, variant
+/// names that are not safe names or repeat, trials or queries <= 0, repeated tasks.
 ExperimentPlan load_experiment_plan(const std::string& path);
 /// The same for the plan's text; `path` names it in messages and is where its scenario paths are
 /// resolved from (the file need not exist).

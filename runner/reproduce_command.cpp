@@ -112,70 +112,97 @@ Options parse_options(const std::vector<std::string>& argv) {
   return o;
 }
 
-// Per task: its set-up, its random-query starts (the same for every planner and sampler) and,
-// when a sampler needs one, its learned distribution: read from DIR/distributions/, or collected
-// by `collection` on the workers beside the runs that do not need it.
-struct TaskState {
+// Per (task, variant): its set-up, its random-query starts (the same for every planner and
+// sampler), its samplers' inputs and, when a sampler needs one, its learned distribution: read
+// from DIR/distributions/ (a variant's from DIR/distributions/VARIANT/), or collected by
+// `collection` on the workers beside the runs that do not need it.
+struct VariantState {
+  const PlanTask* task = nullptr;
+  const PlanVariant* variant = nullptr;
   ScenarioSetup setup;
   std::vector<State> starts;
+  std::vector<SamplerInputs> inputs;  // per sampler of the task
   std::optional<Distribution> distribution;
   std::string distribution_file;
   std::unique_ptr<CollectionRuns> collection;  // while the distribution is being collected
 };
 
-std::vector<TaskState> prepare_tasks(const Options& o, std::vector<std::string>* distribution_files) {
-  std::vector<TaskState> tasks(o.plan.tasks.size());
-  for (std::size_t i = 0; i < o.plan.tasks.size(); ++i) {
-    const PlanTask& pt = o.plan.tasks[i];
-    TaskState& ts = tasks[i];
-    ts.setup = build_setup(pt.scenario);
-    ts.starts = draw_starts(pt.scenario, ts.setup, pt.queries, pt.scenario.random_queries.seed);
-    bool learned = false;
-    for (const auto& s : pt.samplers) learned = learned || sampler_spec(s).needs_distribution;
-    if (!learned) continue;
-    ts.distribution_file = (o.out / "distributions" / (pt.scenario.name + ".json")).string();
-    if (fs::exists(ts.distribution_file)) {
-      ts.distribution = load_distribution_file(ts.distribution_file, pt.scenario);
-    } else {
-      std::fprintf(stderr, "collecting %s (Algorithm 1)\n", pt.scenario.name.c_str());
-      ts.collection = std::make_unique<CollectionRuns>(pt.scenario, o.plan.base_seed, o.jobs);
-    }
-    distribution_files->push_back(ts.distribution_file);
-  }
-  return tasks;
-}
+// Every (task, variant) of the plan, tasks in order and each task's variants in order, and
+// where each task's first is.
+struct Units {
+  std::vector<VariantState> all;
+  std::vector<std::size_t> first;  // per task
+  VariantState& of(const PlannedRun& r) { return all[first[static_cast<std::size_t>(r.task)] + static_cast<std::size_t>(r.variant)]; }
+};
 
-// The inputs of task t's samplers that need its distribution, once it is there; a sampler that
+fs::path variant_dir(const fs::path& dir, const PlanVariant& v) { return v.is_base() ? dir : dir / v.name; }
+
+// The inputs of the unit's samplers that need its distribution, once it is there; a sampler that
 // cannot be built fails here, before any of its runs.
-void attach_distribution(const ExperimentPlan& plan, std::size_t t, const Distribution& distribution,
-                         std::vector<SamplerInputs>& inputs) {
-  for (std::size_t s = 0; s < plan.tasks[t].samplers.size(); ++s) {
-    const SamplerSpec& spec = sampler_spec(plan.tasks[t].samplers[s]);
+void attach_distribution(VariantState& u) {
+  for (std::size_t s = 0; s < u.task->samplers.size(); ++s) {
+    const SamplerSpec& spec = sampler_spec(u.task->samplers[s]);
     if (!spec.needs_distribution) continue;
-    inputs[s].distribution = &distribution;
-    (void)spec.make(inputs[s]);
+    u.inputs[s].distribution = &*u.distribution;
+    (void)spec.make(u.inputs[s]);
   }
 }
 
-// The inputs of every (task, sampler)'s samplers; built once here so a sampler that cannot be
-// built fails before any run (one that needs a distribution still being collected: as soon as
-// it is there).
-std::vector<std::vector<SamplerInputs>> sampler_inputs(const ExperimentPlan& plan, const std::vector<TaskState>& tasks) {
-  std::vector<std::vector<SamplerInputs>> inputs(plan.tasks.size());
-  for (std::size_t t = 0; t < plan.tasks.size(); ++t) {
-    for (const auto& name : plan.tasks[t].samplers) {
-      const Scenario& sc = plan.tasks[t].scenario;
-      const SamplerSpec& spec = sampler_spec(name);
-      SamplerInputs in{&sc.space, sc.goal, sc.planner.goal_bias, nullptr, Json::object()};
-      // The plan's draw method is for the samplers that draw bins.
-      for (const SamplerParam& p : spec.params)
-        if (p.name == "draw") in.params["draw"] = draw_method_name(plan.draw);
-      if (!spec.needs_distribution) (void)spec.make(in);
-      inputs[t].push_back(std::move(in));
-    }
-    if (tasks[t].distribution) attach_distribution(plan, t, *tasks[t].distribution, inputs[t]);
+// The inputs of the unit's samplers; built once here so a sampler that cannot be built fails
+// before any run (one that needs a distribution still being collected: as soon as it is there).
+void make_sampler_inputs(const ExperimentPlan& plan, VariantState& u) {
+  const Scenario& sc = u.variant->scenario;
+  for (const auto& name : u.task->samplers) {
+    const SamplerSpec& spec = sampler_spec(name);
+    SamplerInputs in{&sc.space, sc.goal, sc.planner.goal_bias, nullptr, Json::object()};
+    // The plan's draw method is for the samplers that draw bins.
+    for (const SamplerParam& p : spec.params)
+      if (p.name == "draw") in.params["draw"] = draw_method_name(plan.draw);
+    if (!spec.needs_distribution) (void)spec.make(in);
+    u.inputs.push_back(std::move(in));
   }
-  return inputs;
+  if (u.distribution) attach_distribution(u);
+}
+
+Units prepare_units(const Options& o, std::vector<std::string>* base_distribution_files) {
+  Units units;
+  std::size_t count = 0;
+  for (const PlanTask& pt : o.plan.tasks) count += pt.variants.size();
+  units.all.resize(count);  // never resized again: inputs point into the units
+  std::size_t u = 0;
+  for (const PlanTask& pt : o.plan.tasks) {
+    units.first.push_back(u);
+    for (const PlanVariant& pv : pt.variants) {
+      VariantState& vs = units.all[u++];
+      vs.task = &pt;
+      vs.variant = &pv;
+      const Scenario& sc = pv.scenario;
+      // The scenario the variant's runs replay with (`rrtbench plan --scenario`).
+      if (!pv.is_base()) {
+        fs::create_directories(o.out / "variants" / pv.name);
+        write_file_atomically((o.out / "variants" / pv.name / (sc.name + ".json")).string(), pv.text);
+      }
+      vs.setup = build_setup(sc);
+      vs.starts = draw_starts(sc, vs.setup, pt.queries, sc.random_queries.seed);
+      bool learned = false;
+      for (const auto& s : pt.samplers) learned = learned || sampler_spec(s).needs_distribution;
+      if (learned) {
+        const fs::path dir = variant_dir(o.out / "distributions", pv);
+        fs::create_directories(dir);
+        vs.distribution_file = (dir / (sc.name + ".json")).string();
+        if (fs::exists(vs.distribution_file)) {
+          vs.distribution = load_distribution_file(vs.distribution_file, sc);
+        } else {
+          std::fprintf(stderr, "collecting %s%s (Algorithm 1)\n", sc.name.c_str(),
+                       pv.is_base() ? "" : (" variant " + pv.name).c_str());
+          vs.collection = std::make_unique<CollectionRuns>(sc, o.plan.base_seed, o.jobs, pv.name);
+        }
+        if (pv.is_base()) base_distribution_files->push_back(vs.distribution_file);
+      }
+      make_sampler_inputs(o.plan, vs);
+    }
+  }
+  return units;
 }
 
 // Why `out` cannot resume: its journal is of the configuration in `previous` (run_config.json's
@@ -237,9 +264,9 @@ int reproduce_command(const std::vector<std::string>& argv) {
     write_file_atomically(config_file.string(), config.dump(2) + "\n");
   }
   fs::create_directories(o.out / "distributions");
-
+  // Distributions of the base variants only feed collection.csv (Table 1 is of the paper's scenarios).
   std::vector<std::string> distribution_files;
-  std::vector<TaskState> tasks = prepare_tasks(o, &distribution_files);
+  Units units = prepare_units(o, &distribution_files);
   const std::vector<PlannedRun> mine = shard_of(expand_plan(plan), o.shard, o.shards);
 
   // Resume: runs already in runs.csv (a finished run of the same configuration) and the
@@ -267,31 +294,30 @@ int reproduce_command(const std::vector<std::string>& argv) {
   const bool limited = o.max_runs >= 0 && static_cast<long long>(pending.size()) > o.max_runs;
   if (limited) pending.resize(static_cast<std::size_t>(o.max_runs));
 
-  auto inputs = sampler_inputs(plan, tasks);
   Journal journal(journal_file.string());
   Progress progress(static_cast<int>(mine.size()), static_cast<int>(done.size()));
   // One pool of workers takes the collection runs first, then the plan's runs in order. The
   // worker that finishes a task's last collection run builds and writes its distribution; a
   // run whose sampler needs it waits until then (by the time one is handed out, every
   // collection run has been, so the wait is at most the last ones' length).
-  std::vector<std::pair<std::size_t, int>> collection_runs;  // (task, run)
-  std::vector<int> collection_left(tasks.size(), 0);
-  for (std::size_t t = 0; t < tasks.size(); ++t)
-    if (tasks[t].collection) {
-      collection_left[t] = tasks[t].collection->runs();
-      for (int k = 0; k < collection_left[t]; ++k) collection_runs.emplace_back(t, k);
+  std::vector<std::pair<std::size_t, int>> collection_runs;  // (unit, run)
+  std::vector<int> collection_left(units.all.size(), 0);
+  for (std::size_t u = 0; u < units.all.size(); ++u)
+    if (units.all[u].collection) {
+      collection_left[u] = units.all[u].collection->runs();
+      for (int k = 0; k < collection_left[u]; ++k) collection_runs.emplace_back(u, k);
     }
   std::mutex collected_mutex;
   std::condition_variable collected;
   std::exception_ptr collection_error;  // the first failed collection's, for every run waiting on one
-  auto finish_collection = [&](std::size_t t) {
+  auto finish_collection = [&](VariantState& u) {
     try {
-      CollectionOutcome c = tasks[t].collection->finish();
-      write_file_atomically(tasks[t].distribution_file, distribution_to_json(c.distribution, c.info).dump() + "\n");
+      CollectionOutcome c = u.collection->finish();
+      write_file_atomically(u.distribution_file, distribution_to_json(c.distribution, c.info).dump() + "\n");
       const std::lock_guard<std::mutex> lock(collected_mutex);
-      tasks[t].distribution = std::move(c.distribution);
-      attach_distribution(plan, t, *tasks[t].distribution, inputs[t]);
-      tasks[t].collection.reset();  // its planners are no longer needed
+      u.distribution = std::move(c.distribution);
+      attach_distribution(u);
+      u.collection.reset();  // its planners are no longer needed
     } catch (...) {
       const std::lock_guard<std::mutex> lock(collected_mutex);
       if (!collection_error) collection_error = std::current_exception();
@@ -300,45 +326,45 @@ int reproduce_command(const std::vector<std::string>& argv) {
     }
     collected.notify_all();
   };
-  auto wait_for_distribution = [&](std::size_t t) {
+  auto wait_for_distribution = [&](const VariantState& u) {
     std::unique_lock<std::mutex> lock(collected_mutex);
-    collected.wait(lock, [&] { return tasks[t].distribution.has_value() || collection_error; });
-    if (!tasks[t].distribution) std::rethrow_exception(collection_error);
+    collected.wait(lock, [&] { return u.distribution.has_value() || collection_error; });
+    if (!u.distribution) std::rethrow_exception(collection_error);
   };
-  // Each worker keeps a planner and a sampler per (task, planner, sampler), reused across runs.
+  // Each worker keeps a planner and a sampler per (task, variant, planner, sampler), reused across runs.
   struct Slot {
     std::unique_ptr<Planner> planner;
     std::unique_ptr<Sampler> sampler;
   };
-  std::vector<std::map<std::tuple<int, int, int>, Slot>> workers(static_cast<std::size_t>(o.jobs));
+  std::vector<std::map<std::tuple<int, int, int, int>, Slot>> workers(static_cast<std::size_t>(o.jobs));
   std::vector<RunRow> fresh(pending.size());
   const int first_run = static_cast<int>(collection_runs.size());
   parallel_for(first_run + static_cast<int>(pending.size()), o.jobs, [&](int i, int w) {
     if (i < first_run) {
-      const auto [t, k] = collection_runs[static_cast<std::size_t>(i)];
-      tasks[t].collection->run(k, w);
+      const auto [u, k] = collection_runs[static_cast<std::size_t>(i)];
+      units.all[u].collection->run(k, w);
       bool last;
       {
         const std::lock_guard<std::mutex> lock(collected_mutex);
-        last = --collection_left[t] == 0;
+        last = --collection_left[u] == 0;
       }
-      if (last) finish_collection(t);
+      if (last) finish_collection(units.all[u]);
       return;
     }
     i -= first_run;
     const PlannedRun& r = pending[i];
-    const PlanTask& pt = plan.tasks[r.task];
-    const TaskState& ts = tasks[r.task];
-    if (sampler_spec(r.key.sampler).needs_distribution) wait_for_distribution(static_cast<std::size_t>(r.task));
-    Slot& slot = workers[w][{r.task, r.planner, r.sampler}];
-    const Problem problem = ts.setup.problem(pt.scenario);
+    VariantState& u = units.of(r);
+    const Scenario& scenario = u.variant->scenario;
+    if (sampler_spec(r.key.sampler).needs_distribution) wait_for_distribution(u);
+    Slot& slot = workers[w][{r.task, r.variant, r.planner, r.sampler}];
+    const Problem problem = u.setup.problem(scenario);
     if (!slot.planner) {
-      const auto& sections = pt.scenario.planner.sections;
+      const auto& sections = scenario.planner.sections;
       const auto section = sections.find(r.key.planner);
       slot.planner = planner_spec(r.key.planner).build(problem, section == sections.end() ? nullptr : &section->second);
-      slot.sampler = sampler_spec(r.key.sampler).make(inputs[r.task][r.sampler]);
+      slot.sampler = sampler_spec(r.key.sampler).make(u.inputs[r.sampler]);
     }
-    const State& start = ts.starts[r.key.query];
+    const State& start = u.starts[r.key.query];
     Rng rng(r.seed);
     PlanOutcome outcome;
     try {
@@ -346,7 +372,7 @@ int reproduce_command(const std::vector<std::string>& argv) {
     } catch (const std::exception& e) {
       throw std::runtime_error(r.key.text() + ": " + e.what());
     }
-    fresh[i] = RunRow{r.key, r.seed, pt.scenario.space.dim, start, compute_run_metrics(problem, slot.planner->tree(), outcome)};
+    fresh[i] = RunRow{r.key, r.seed, scenario.space.dim, start, compute_run_metrics(problem, slot.planner->tree(), outcome)};
     journal.append(fresh[i]);
     progress.tick();
   });

@@ -10,9 +10,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::array<const char*, 10> kOutputs = {
+constexpr std::array<const char*, 11> kOutputs = {
     "runs.csv",       "table.csv",     "comparison.csv", "claims.csv", "transfer_claims.csv",
-    "collection.csv", "manifest.json", "metrics.json",   "REPORT.md",  "figures"};
+    "collection.csv", "manifest.json", "metrics.json",   "REPORT.md",  "figures", "variants"};
 
 bool is_output_name(const std::string& name) {
   return std::find(kOutputs.begin(), kOutputs.end(), name) != kOutputs.end();
@@ -42,6 +42,10 @@ std::vector<fs::path> run_outputs(const std::string& dir) {
   std::vector<fs::path> found = matching(d, is_output_name);
   std::stable_partition(found.begin(), found.end(), [](const fs::path& p) { return p.filename() == "runs.csv"; });
   for (const fs::path& p : matching(d / "distributions", is_distribution_name)) found.push_back(p);
+  // A plan variant's distributions, in distributions/VARIANT/.
+  if (fs::is_directory(d / "distributions"))
+    for (const auto& e : fs::directory_iterator(d / "distributions"))
+      if (e.is_directory()) found.push_back(e.path());
   return found;
 }
 

@@ -1,6 +1,7 @@
-// rrtbench table DIR1 [DIR2 ...] --out DIR [--paper results/paper]: merges the runs.csv and
-// distributions/*.json of one or more experiment directories (shards of one experiment, or a
-// single directory) into DIR -- runs.csv in run order, the distributions -- and writes the
+// rrtbench table DIR1 [DIR2 ...] --out DIR [--paper results/paper]: merges the runs.csv,
+// distributions/ and variants/ of one or more experiment directories (shards of one experiment,
+// or a single directory) into DIR -- runs.csv in run order, the distributions, the variants'
+// scenarios -- and writes the
 // aggregated tables beside the paper's (runner/tables.h) there, replacing an earlier merge's
 // outputs whole. Several directories must be exactly the shards 1..N of one configuration
 // (their run_config.json, runner/experiment.h).
@@ -33,14 +34,14 @@ namespace fs = std::filesystem;
 
 struct DistributionFile {
   std::string path;   // where it was read
-  std::string name;   // its file name, kept in the output
+  std::string name;   // its path in distributions/ (VARIANT/NAME.json for a plan variant's), kept in the output
   std::string task;   // its "scenario"
   std::string bytes;  // copied as they are
   nlohmann::json json;
 };
 
-DistributionFile read_distribution(const fs::path& path) {
-  DistributionFile d{path.string(), path.filename().string(), "", read_text_file_or_throw(path.string()), {}};
+DistributionFile read_distribution(const fs::path& path, const fs::path& dir) {
+  DistributionFile d{path.string(), path.lexically_relative(dir).generic_string(), "", read_text_file_or_throw(path.string()), {}};
   d.json = parse_json_or_throw(d.bytes, d.path);
   try {
     if (!d.json.is_object() || !d.json.contains("format") || d.json["format"] != kDistributionFormat)
@@ -55,6 +56,20 @@ DistributionFile read_distribution(const fs::path& path) {
     throw std::runtime_error(d.path + ": " + e.what());
   }
   return d;
+}
+
+// DIR/*.json and DIR/*/*.json (a plan variant's files), sorted; none when DIR is not there.
+std::vector<fs::path> json_files(const fs::path& dir) {
+  std::vector<fs::path> files;
+  if (!fs::is_directory(dir)) return files;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path());
+    if (e.is_directory())
+      for (const auto& f : fs::directory_iterator(e.path()))
+        if (f.is_regular_file() && f.path().extension() == ".json") files.push_back(f.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 // An input directory: its runs.csv and, when it has one, its run_config.json.
@@ -195,22 +210,24 @@ void merge(const std::vector<std::string>& dirs, const std::string& out, const s
   for (auto& [key, value] : runs) rows.push_back(std::move(value.first));
   std::sort(rows.begin(), rows.end(), run_order);
 
-  // Distributions: one per task, the same in every directory that has one.
+  // Distributions: one per (task, variant), the same in every directory that has one; a
+  // variant's in distributions/VARIANT/. The variants' scenarios (variants/VARIANT/*.json) are
+  // copied likewise, so the merge replays as its shards do.
   std::vector<DistributionFile> kept;
+  std::map<std::string, std::pair<std::string, std::string>> variant_scenarios;  // relative path -> (source, bytes)
   for (const std::string& dir : dirs) {
     const fs::path sub = fs::path(dir) / "distributions";
-    if (!fs::exists(sub)) continue;
-    if (!fs::is_directory(sub)) throw std::runtime_error(sub.string() + ": not a directory");
-    std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(sub))
-      if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path());
-    std::sort(files.begin(), files.end());
-    for (const fs::path& p : files) {
-      DistributionFile d = read_distribution(p);
-      const auto same_task = std::find_if(kept.begin(), kept.end(), [&](const auto& k) { return k.task == d.task; });
+    if (fs::exists(sub) && !fs::is_directory(sub)) throw std::runtime_error(sub.string() + ": not a directory");
+    for (const fs::path& p : json_files(sub)) {
+      DistributionFile d = read_distribution(p, sub);
+      const fs::path variant = fs::path(d.name).parent_path();
+      const auto same_task = std::find_if(kept.begin(), kept.end(), [&](const auto& k) {
+        return k.task == d.task && fs::path(k.name).parent_path() == variant;
+      });
       if (same_task != kept.end()) {
         if (same_task->json != d.json)
-          throw std::runtime_error("the distributions for " + d.task + " differ: " + same_task->path + " and " + d.path);
+          throw std::runtime_error("the distributions for " + d.task + (variant.empty() ? "" : " variant " + variant.string()) +
+                                   " differ: " + same_task->path + " and " + d.path);
         continue;
       }
       const auto same_name = std::find_if(kept.begin(), kept.end(), [&](const auto& k) { return k.name == d.name; });
@@ -218,6 +235,15 @@ void merge(const std::vector<std::string>& dirs, const std::string& out, const s
         throw std::runtime_error(same_name->path + " (" + same_name->task + ") and " + d.path + " (" + d.task +
                                  ") have the same file name");
       kept.push_back(std::move(d));
+    }
+    const fs::path variants = fs::path(dir) / "variants";
+    for (const fs::path& p : json_files(variants)) {
+      const std::string name = p.lexically_relative(variants).generic_string();
+      std::string bytes = read_text_file_or_throw(p.string());
+      const auto [it, inserted] = variant_scenarios.emplace(name, std::pair{p.string(), bytes});
+      if (!inserted && it->second.second != bytes)
+        throw std::runtime_error("the variant scenarios " + it->second.first + " and " + p.string() +
+                                 " differ: are these shards of one configuration?");
     }
   }
 
@@ -231,13 +257,21 @@ void merge(const std::vector<std::string>& dirs, const std::string& out, const s
     throw std::runtime_error(out + " holds " + output_names(out, old) +
                              " but no runs.csv: not a finished merge; use another --out or remove them");
   remove_run_outputs(out);
-  std::vector<std::string> sources;
-  for (const DistributionFile& d : kept) sources.push_back(d.path);
+  std::vector<std::string> sources;  // Table 1 is of the paper's scenarios: the base variants'
+  for (const DistributionFile& d : kept)
+    if (fs::path(d.name).parent_path().empty()) sources.push_back(d.path);
   write_tables(rows, paper, sources, out);
   write_metrics_description(out);
   const fs::path out_dist = fs::path(out) / "distributions";
-  if (!kept.empty()) fs::create_directories(out_dist);
-  for (const DistributionFile& d : kept) write_file_atomically((out_dist / d.name).string(), d.bytes);
+  for (const DistributionFile& d : kept) {
+    fs::create_directories((out_dist / d.name).parent_path());
+    write_file_atomically((out_dist / d.name).string(), d.bytes);
+  }
+  for (const auto& [name, source] : variant_scenarios) {
+    const fs::path to = fs::path(out) / "variants" / name;
+    fs::create_directories(to.parent_path());
+    write_file_atomically(to.string(), source.second);
+  }
   std::string csv = runs_csv_header();
   for (const RunRow& r : rows) csv += to_csv_line(r);
   write_file_atomically((fs::path(out) / "runs.csv").string(), csv);

@@ -275,4 +275,99 @@ TEST_F(Reproduce, BadPlansFailBeforeAnyRun) {
   EXPECT_EQ(s.status, 2);
 }
 
+// Task 2 of the paper's plan (uniform and custom, 3 queries, 1 trial) with two variants: one that
+// changes Δt, one that overrides a field with the value it has (the same scenario, as a
+// replicate: its seeds and its collection are its own).
+fs::path variant_plan(const fs::path& root, bool with_variants) {
+  const fs::path p = root / (with_variants ? "variant_plan.json" : "no_variant_plan.json");
+  std::ofstream(p) << R"({"name": "v", "base_seed": 1, "trials": 1, "draw": "alias", "tasks": [{"task": 2, "scenario": ")"
+                   << kSource << R"(/scenarios/task2.json", "queries": 3, "samplers": ["uniform", "custom"])"
+                   << (with_variants ? R"(, "variants": [{"name": "dt-0.3", "overrides": {"/planner/step_s": 0.3}},
+                                           {"sweep": {"/planner/goal_bias": [0.05]}, "labels": {"/planner/goal_bias": "p"}}])"
+                                     : "")
+                   << "}]}";
+  return p;
+}
+
+std::string rows_of_variant(const fs::path& dir, const std::string& variant) {
+  std::string out;
+  for (const RunRow& r : read_runs_csv((dir / "runs.csv").string()))
+    if (r.key.variant == variant) out += to_csv_line_without_time(r) + "\n";
+  return out;
+}
+
+TEST_F(Reproduce, VariantsAreRunsOfTheirOwnWhateverTheThreadsShardsOrInterruptions) {
+  const fs::path plan = variant_plan(root_, true);
+  auto cmd = [&](const fs::path& p, const std::string& dir, const std::string& extra) {
+    return kExe + " reproduce --plan " + p.string() + " --paper " + kSource + "/results/paper --out " +
+           (root_ / dir).string() + " " + extra;
+  };
+  ASSERT_EQ(sh(cmd(variant_plan(root_, false), "plain", "--jobs 2")).status, 0);
+  const Result one = sh(cmd(plan, "one", "--jobs 1"));
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_NE(one.err.find("collecting task2 variant dt-0.3 (Algorithm 1)"), std::string::npos) << one.err;
+  ASSERT_EQ(sh(cmd(plan, "two", "--jobs 2")).status, 0);
+  ASSERT_EQ(sh(cmd(plan, "s1", "--shard 1/2")).status, 0);
+  ASSERT_EQ(sh(cmd(plan, "s2", "--shard 2/2")).status, 0);
+  ASSERT_EQ(sh(kExe + " table " + (root_ / "s1").string() + " " + (root_ / "s2").string() + " --paper " + kSource +
+               "/results/paper --out " + (root_ / "merged").string()).status, 0);
+  EXPECT_EQ(sh(cmd(plan, "resumed", "--max-runs 5")).status, 3);
+  ASSERT_EQ(sh(cmd(plan, "resumed", "")).status, 0);
+  const std::vector<std::string> files = {"table.csv", "claims.csv", "collection.csv", "distributions/task2.json",
+                                          "distributions/dt-0.3/task2.json", "distributions/p-0.05/task2.json",
+                                          "variants/dt-0.3/task2.json", "variants/p-0.05/task2.json"};
+  for (const char* other : {"two", "merged", "resumed"}) {
+    EXPECT_EQ(runs_without_time(root_ / "one"), runs_without_time(root_ / other)) << other;
+    for (const std::string& f : files) {
+      EXPECT_TRUE(fs::exists(root_ / other / f)) << other << "/" << f;
+      EXPECT_EQ(read(root_ / "one" / f), read(root_ / other / f)) << other << "/" << f;
+    }
+  }
+  // 3 variants x 2 samplers x 3 queries; the base variant's runs, distribution and Table 1 are
+  // those of the plan without variants.
+  const std::string runs = runs_without_time(root_ / "one");
+  EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 1 + 18);
+  EXPECT_EQ(rows_of_variant(root_ / "one", "base"), rows_of_variant(root_ / "plain", "base"));
+  for (const char* f : {"distributions/task2.json", "collection.csv"})
+    EXPECT_EQ(read(root_ / "one" / f), read(root_ / "plain" / f)) << f;
+  // The replicate is the base scenario but not the base's runs: seeds and S are its own.
+  EXPECT_NE(read(root_ / "one" / "distributions/p-0.05/task2.json"), read(root_ / "one" / "distributions/task2.json"));
+  const std::string table = read(root_ / "one" / "table.csv");
+  for (const char* cell : {"task2,base,rrt,uniform,3,", "task2,dt-0.3,rrt,custom,3,", "task2,p-0.05,rrt,uniform,3,"})
+    EXPECT_NE(table.find(cell), std::string::npos) << cell << "\n" << table;
+  // Every variant's row replays alone from the files the run directory holds.
+  for (const RunRow& row : read_runs_csv((root_ / "one" / "runs.csv").string())) {
+    if (row.key.variant == "base" || row.key.query != 1) continue;
+    const fs::path variant = row.key.variant;
+    std::string c = kExe + " plan --scenario " + (root_ / "one" / "variants" / variant / "task2.json").string() +
+                    " --sampler " + row.key.sampler + " --seed " + std::to_string(row.seed) + " --start " +
+                    exact_number(row.start[0]) + "," + exact_number(row.start[1]) + "," + exact_number(row.start[2]);
+    if (sampler_spec(row.key.sampler).needs_distribution)
+      c += " --draw alias --distribution " + (root_ / "one" / "distributions" / variant / "task2.json").string();
+    const Result p = sh(c);
+    ASSERT_EQ(p.status, 0) << p.err;
+    const auto j = nlohmann::json::parse(p.out);
+    for (const char* m : {"success", "tree_vertices", "iterations"}) {
+      const nlohmann::json& v = j.at(m);
+      EXPECT_EQ(v.is_boolean() ? double(v.get<bool>()) : v.get<double>(), row.metric(m)) << m << ": " << row.key.text();
+    }
+  }
+  // Another configuration in the same directory leaves none of the variants' files behind.
+  const Result replaced = sh(cmd(variant_plan(root_, false), "one", ""));
+  ASSERT_EQ(replaced.status, 0) << replaced.err;
+  EXPECT_NE(replaced.err.find("removed the results of another configuration"), std::string::npos) << replaced.err;
+  EXPECT_FALSE(fs::exists(root_ / "one" / "variants"));
+  EXPECT_FALSE(fs::exists(root_ / "one" / "distributions" / "dt-0.3"));
+  EXPECT_EQ(runs_without_time(root_ / "one"), runs_without_time(root_ / "plain"));
+  // A changed variant is another configuration: no resume across it.
+  std::string text = read(plan);
+  text.replace(text.find("0.3}"), 3, "0.35");
+  std::ofstream(plan) << text;
+  ASSERT_EQ(sh(cmd(plan, "changed", "--max-runs 2")).status, 3);
+  std::ofstream(plan) << read(variant_plan(root_, true));  // (rewritten as it was)
+  const Result refused = sh(cmd(plan, "changed", ""));
+  EXPECT_EQ(refused.status, 2) << refused.err;
+  EXPECT_NE(refused.err.find("tasks/0/variants/0/overrides/~1planner~1step_s (0.35 vs 0.3)"), std::string::npos) << refused.err;
+}
+
 }  // namespace
