@@ -220,8 +220,9 @@ class Loader {
       ObjectReader pr(ctx_, *p, m.child("params"));
       if (pr.ok()) {
         for (const ParamSpec& ps : spec_->params) {
-          auto v = ps.must_be_positive ? pr.positive(ps.name) : pr.number(ps.name);
-          if (v) s.model.params[ps.name] = *v;
+          const bool required = !ps.default_value;
+          auto v = ps.must_be_positive ? pr.positive(ps.name, required) : pr.number(ps.name, required);
+          if (v || ps.default_value) s.model.params[ps.name] = v ? *v : *ps.default_value;
         }
         pr.finish();
       }

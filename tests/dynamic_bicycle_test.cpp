@@ -160,6 +160,39 @@ TEST(DynamicBicycle, SlipAnglesAreGuardedNearZeroSpeed) {
   EXPECT_NEAR(f, (0.01 + 0.115 * 0.3) / 0.2 - 10 * kDeg, 1e-15);
 }
 
+// The clamp is not in eq. 9: max_slip_rad sets its bound, and a bound that never binds turns it
+// off; every state stays finite without it (the |Vx| floor bounds the slip angles), and
+// propagate_all still equals propagate.
+TEST(DynamicBicycle, TheSlipClampsBoundIsAParameterAndTheClampCanBeOff) {
+  DynamicBicycleParams off;
+  off.max_slip_rad = 1e9;
+  const std::vector<Input> inputs = task5_inputs();
+  const DynamicBicycle unclamped(off, inputs, {0.5, 1, Integrator::kRk4});
+  const DynamicBicycle clamped = bicycle(inputs);
+  const State slow{0.6, 2.5, kPi / 2, 0.0, 0.5, 0.0};
+  auto [f, r] = unclamped.slip_angles(slow, 0);
+  EXPECT_NEAR(r, 50.0, 1e-12);  // 0.5 / 0.01, where the clamp would give pi/2
+  EXPECT_NEAR(f, 50.0, 1e-12);
+  std::vector<State> all(inputs.size());
+  unclamped.propagate_all(slow, all);
+  int differ = 0;
+  for (int i = 0; i < unclamped.input_count(); ++i) {
+    EXPECT_TRUE(all_finite(all[static_cast<std::size_t>(i)])) << i;
+    EXPECT_EQ(all[static_cast<std::size_t>(i)], unclamped.propagate(slow, i)) << i;
+    differ += all[static_cast<std::size_t>(i)] != clamped.propagate(slow, i);
+  }
+  EXPECT_EQ(differ, unclamped.input_count());
+  // A scenario may set it; without it the bound is pi/2, and it must be positive.
+  EXPECT_EQ(testing::load_or_die("scenarios/task5.json").model.params.at("max_slip_rad"), kPi / 2);
+  std::string text = testing::read_source_file("scenarios/task5.json");
+  const std::string anchor = "\"min_speed_mps\": 0.01";
+  text.replace(text.find(anchor), anchor.size(), anchor + ", \"max_slip_rad\": -1");
+  const ScenarioLoad bad = load_scenario_text(text, "t5.json");
+  ASSERT_FALSE(bad.scenario);
+  EXPECT_NE(diagnostics_text(bad.diagnostics).find("/model/params/max_slip_rad: must be > 0"), std::string::npos)
+      << diagnostics_text(bad.diagnostics);
+}
+
 TEST(DynamicBicycle, EveryTask5InputStaysFiniteAtTheSpeedExtremes) {
   const std::vector<Input> inputs = task5_inputs();
   const DynamicBicycle car = bicycle(inputs);

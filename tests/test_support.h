@@ -29,11 +29,17 @@ inline Scenario load_or_die(const std::string& relative) {
   return *load.scenario;
 }
 
+/// A committed file's text (relative to the source tree); throws when it cannot be read.
+inline std::string read_source_file(const std::string& relative) {
+  std::ifstream in(source_path(relative));
+  if (!in) throw std::runtime_error("cannot read " + relative);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
 /// tests/data/good/fixture.json's text with a goal tolerance of 1e-9 (no run can succeed, so
 /// its collection finds no S) and `tests` collection tests.
 inline std::string fixture_that_never_succeeds(int tests) {
-  std::ifstream in(source_path("tests/data/good/fixture.json"));
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text = read_source_file("tests/data/good/fixture.json");
   const std::string tol = R"("goal_tolerance": {"x_m": 0.05, "y_m": 0.05, "theta_rad": 0.2})";
   const std::string runs = R"("tests": 20)";
   if (text.find(tol) == std::string::npos || text.find(runs) == std::string::npos)

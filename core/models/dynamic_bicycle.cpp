@@ -10,7 +10,6 @@
 
 namespace rrtbench {
 namespace {
-constexpr double kMaxSlip = std::numbers::pi / 2;
 // propagate_all integrates up to this many inputs side by side, its scratch on the stack
 // (22 arrays of kBlock doubles, 11 kB): the model is shared, const, between threads.
 constexpr int kBlock = 64;
@@ -23,7 +22,7 @@ DynamicBicycle::DynamicBicycle(DynamicBicycleParams params, std::vector<Input> i
     : params_(params), inputs_(std::move(inputs)), step_(step) {
   if (!positive_finite(params_.mass_kg) || !positive_finite(params_.inertia_kgm2) ||
       !positive_finite(params_.cg_to_rear_m) || !positive_finite(params_.cg_to_front_m) ||
-      !positive_finite(params_.min_speed_mps))
+      !positive_finite(params_.min_speed_mps) || !positive_finite(params_.max_slip_rad))
     throw std::invalid_argument("dynamic bicycle parameters must be positive and finite");
   if (!(step_.step_s > 0.0) || step_.substeps < 1)
     throw std::invalid_argument("step must be positive with at least one substep");
@@ -41,7 +40,7 @@ DynamicBicycle::DynamicBicycle(DynamicBicycleParams params, std::vector<Input> i
     lanes_.front_x_cos_g.push_back(t.front_x * t.cos_g);
     lanes_.front_x_sin_g.push_back(t.front_x * t.sin_g);
   }
-  lanes_.max_slip = kMaxSlip;
+  lanes_.max_slip = params_.max_slip_rad;
 }
 
 std::pair<double, double> DynamicBicycle::slip_angles(const State& x, int input) const {
@@ -50,7 +49,8 @@ std::pair<double, double> DynamicBicycle::slip_angles(const State& x, int input)
       (vx < 0.0 ? -1.0 : 1.0) * std::max(std::fabs(vx), params_.min_speed_mps);
   const double alpha_f = (vy + r * params_.cg_to_front_m) / vx_guarded - terms_[input].gamma;
   const double alpha_r = (vy - params_.cg_to_rear_m * r) / vx_guarded;
-  return {std::clamp(alpha_f, -kMaxSlip, kMaxSlip), std::clamp(alpha_r, -kMaxSlip, kMaxSlip)};
+  const double bound = params_.max_slip_rad;
+  return {std::clamp(alpha_f, -bound, bound), std::clamp(alpha_r, -bound, bound)};
 }
 
 State DynamicBicycle::derivative(const State& x, int input) const {
@@ -112,7 +112,7 @@ void DynamicBicycle::propagate_block(const State& x, int first, int m, State* ou
   const double a = params_.cg_to_rear_m, b = params_.cg_to_front_m;
   const double min_speed = params_.min_speed_mps;
   const double max_slip = lanes_.max_slip;
-  // std::clamp(v, -kMaxSlip, kMaxSlip)'s value (NaN and -0.0 pass through), formed as
+  // std::clamp(v, -max_slip_rad, max_slip_rad)'s value (NaN and -0.0 pass through), formed as
   // libstdc++ forms it, min(max(v, lo), hi).
   auto clamp_slip = [=](double v) { return std::min(std::max(v, -max_slip), max_slip); };
   // rk4()'s h and its step factors, formed as there.

@@ -17,9 +17,11 @@
 // Low-speed guard: the slip angles divide by Vx and diverge as Vx -> 0 (the linear tyre model
 // holds only for rolling tyres), so every state near Vx = 0 would blow up. We divide by
 // sign(Vx) * max(|Vx|, min_speed_mps), with sign(0) = +1, and clamp each slip angle to
-// [-pi/2, pi/2]. Then every lateral force is bounded by C * (pi/2 + |gamma|) and every
-// derivative and RK4 step is finite for finite states and inputs. For |Vx| >= min_speed_mps
-// and |alpha| <= pi/2 the equations are exactly eq. 9.
+// [-max_slip_rad, max_slip_rad] (default pi/2). Then every lateral force is bounded by
+// C * (max_slip_rad + |gamma|) and every derivative and RK4 step is finite for finite states
+// and inputs (the |Vx| floor alone bounds the slip angles, so a bound that never binds, 1e9,
+// keeps them finite too: the clamp off). For |Vx| >= min_speed_mps and |alpha| <= max_slip_rad
+// the equations are exactly eq. 9.
 #include <utility>
 #include <vector>
 
@@ -27,13 +29,14 @@
 
 namespace rrtbench {
 
-/// Table 3's robot. Invariant: every field > 0 and finite.
+/// Table 3's robot and the guard. Invariant: every field > 0 and finite.
 struct DynamicBicycleParams {
   double mass_kg = 0.2891;         // m
   double inertia_kgm2 = 4.7e-3;    // I, about z
   double cg_to_rear_m = 0.14;      // a
   double cg_to_front_m = 0.115;    // b
   double min_speed_mps = 0.01;     // the |Vx| floor in the slip angles (see above)
+  double max_slip_rad = 1.5707963267948966;  // the slip clamp's bound, pi/2 (see above)
 };
 
 class DynamicBicycle final : public Model {
@@ -62,8 +65,9 @@ class DynamicBicycle final : public Model {
   /// input-only products the derivative forms (front_x * cos_g, front_x * sin_g) done once.
   struct TermLanes {
     std::vector<double> gamma, c_y, cos_g, sin_g, rear_x, front_x_cos_g, front_x_sin_g;
-    // The slip clamp's bound, pi/2, read at run time: with a literal bound GCC 12 vectorises
-    // the clamp as about a dozen mask instructions, with a runtime one as maxpd and minpd.
+    // The slip clamp's bound (params.max_slip_rad), read at run time: with a literal bound GCC
+    // 12 vectorises the clamp as about a dozen mask instructions, with a runtime one as maxpd
+    // and minpd.
     double max_slip = 0.0;
   };
 

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <span>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,8 @@ struct ParamSpec {
   std::string name;         // with its unit, e.g. "wheelbase_m"
   std::string description;
   bool must_be_positive = true;
+  /// Set: the file may leave the parameter out, and then it has this value.
+  std::optional<double> default_value = std::nullopt;
 };
 
 struct InputFieldSpec {

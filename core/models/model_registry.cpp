@@ -32,7 +32,9 @@ std::map<std::string, ModelSpec> builtin_models() {
                  {"inertia_kgm2", "moment of inertia about z, I", true},
                  {"cg_to_rear_m", "centre of gravity to the rear axle, a", true},
                  {"cg_to_front_m", "centre of gravity to the front axle, b", true},
-                 {"min_speed_mps", "floor on |Vx| in the slip angles (the Vx -> 0 guard)", true}},
+                 {"min_speed_mps", "floor on |Vx| in the slip angles (the Vx -> 0 guard)", true},
+                 {"max_slip_rad", "bound on each slip angle (the guard's clamp; not in eq. 9); default pi/2, "
+                                  "1e9 never binds (the clamp off)", true, std::numbers::pi / 2}},
       .input_fields = {{"front_traction_N", 1.0},
                        {"rear_traction_N", 1.0},
                        {"steer_deg", std::numbers::pi / 180.0},
@@ -43,7 +45,7 @@ std::map<std::string, ModelSpec> builtin_models() {
         return std::make_unique<DynamicBicycle>(
             DynamicBicycleParams{c.params.at("mass_kg"), c.params.at("inertia_kgm2"),
                                  c.params.at("cg_to_rear_m"), c.params.at("cg_to_front_m"),
-                                 c.params.at("min_speed_mps")},
+                                 c.params.at("min_speed_mps"), c.params.at("max_slip_rad")},
             c.inputs, c.step);
       },
   };
