@@ -62,6 +62,8 @@ OrderedJson run_config_json(const ExperimentPlan& plan, int shard, int shards) {
       jv["name"] = t.variants[v].name;
       jv["scenario"] = t.variants[v].scenario_file;
       jv["overrides"] = t.variants[v].overrides;
+      jv["factor"] = t.variants[v].factor;
+      jv["level"] = t.variants[v].level;
       jv["scenario_hash"] = hash_hex(t.variants[v].scenario.content_hash);
       jt["variants"].push_back(jv);
     }

@@ -80,6 +80,8 @@ struct VariantSpec {
   std::string at;    // its place in the plan, for messages
   std::string file;  // the scenario file it is made from
   Json overrides = Json::object();
+  std::string factor;
+  Json level;
 };
 
 // The entries of /tasks/i/variants: {"name", "scenario"?, "overrides"?} one by one, or
@@ -103,6 +105,8 @@ std::vector<VariantSpec> read_variant_specs(const JsonContext& ctx, const Json& 
       const Json* sweep = v.get("sweep");
       const Json* labels = v.get("labels", false);
       if (v.has("name")) ctx.error(v.child("name"), "a sweep's variants are named from its values; give \"labels\" instead");
+      if (v.has("level")) ctx.error(v.child("level"), "a sweep's levels are its values");
+      const std::optional<std::string> factor = v.string("factor", false);
       if (v.has("overrides")) ctx.error(v.child("overrides"), "a sweep sets its own fields; write fixed ones as a variant of their own");
       v.finish();
       if (labels && !labels->is_object()) {
@@ -115,6 +119,7 @@ std::vector<VariantSpec> read_variant_specs(const JsonContext& ctx, const Json& 
       }
       // The product, built one pointer at a time: (name, overrides).
       std::vector<std::pair<std::string, Json>> grid = {{"", Json::object()}};
+      std::string last_label;
       bool ok = true;
       for (const auto& [pointer, values] : sweep->items()) {
         const std::string sp = json_pointer_child(v.child("sweep"), pointer);
@@ -129,6 +134,7 @@ std::vector<VariantSpec> read_variant_specs(const JsonContext& ctx, const Json& 
           if (l.is_string()) label = l.get<std::string>();
           else ctx.error(json_pointer_child(v.child("labels"), pointer), "expected a label (a string)");
         }
+        last_label = label;
         std::vector<std::string> texts;
         for (std::size_t k = 0; k < values.size(); ++k) {
           const auto text = value_label(values[k]);
@@ -158,11 +164,23 @@ std::vector<VariantSpec> read_variant_specs(const JsonContext& ctx, const Json& 
           if (!sweep->contains(pointer))
             ctx.error(json_pointer_child(v.child("labels"), pointer), "a label for a pointer the sweep does not have");
       if (!ok) continue;
-      for (auto& [name, overrides] : grid) specs.push_back({name, vp, file, std::move(overrides)});
+      const bool one_pointer = sweep->size() == 1;
+      for (auto& [name, overrides] : grid) {
+        // One pointer: the factor is its label and the level its value; a grid's cells are levels
+        // of the whole grid.
+        Json level = one_pointer ? overrides.begin().value() : Json(name);
+        specs.push_back({name, vp, file, std::move(overrides), factor.value_or(one_pointer ? last_label : name), std::move(level)});
+      }
       continue;
     }
-    VariantSpec spec{"", vp, file, Json::object()};
+    VariantSpec spec{"", vp, file, Json::object(), "", Json()};
     if (auto n = v.string("name")) spec.name = *n;
+    spec.factor = v.string("factor", false).value_or(spec.name);
+    if (const Json* l = v.get("level", false)) {
+      if (l->is_string() || l->is_number() || l->is_boolean()) spec.level = *l;
+      else ctx.error(v.child("level"), "expected a number, string or boolean");
+    }
+    if (spec.level.is_null()) spec.level = spec.name;
     if (const Json* o = v.get("overrides", false)) {
       if (o->is_object()) spec.overrides = *o;
       else ctx.error(v.child("overrides"), "expected an object of pointer -> value");
@@ -205,6 +223,8 @@ void make_variants(const JsonContext& ctx, const std::vector<VariantSpec>& specs
     pv.name = spec.name;
     pv.scenario_file = spec.file;
     pv.overrides = spec.overrides;
+    pv.factor = spec.factor;
+    pv.level = spec.level;
     pv.text = j->dump(2) + "\n";
     ScenarioLoad load = load_scenario_text(pv.text, spec.file + " as variant " + spec.name);
     for (const Diagnostic& d : load.diagnostics) ctx.error(named, "does not load: " + d.str());

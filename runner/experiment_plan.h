@@ -22,6 +22,10 @@ struct PlanVariant {
   std::string name = std::string(kBaseVariant);  // a safe name (is_safe_name), unique in the task
   std::string scenario_file;  // the file it is made from, resolved against the plan's directory
   Json overrides = Json::object();  // JSON pointer -> value, applied to that file; {} for base
+  /// What the variant varies and to what, for studies that group variants: the plan's "factor"
+  /// and "level", or a one-pointer sweep's label and value; else the name. "" for base.
+  std::string factor;
+  Json level = "";
   /// Every variant but base: the scenario file it amounts to (the file with the overrides, named
   /// as the task's base scenario), whose bytes give scenario.content_hash; `reproduce` writes it
   /// into DIR/variants/NAME/, where `rrtbench plan --scenario` replays the variant's runs.

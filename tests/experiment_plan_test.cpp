@@ -50,12 +50,24 @@ TEST(PlanVariants, OverridesSweepsAndLayoutsMakeNamedScenarios) {
   const ExperimentPlan plan = load(R"([
       {"name": "dt-0.3", "overrides": {"/planner/step_s": 0.3, "/planner/goal_tolerance/x_m": 0.07}},
       {"sweep": {"/planner/goal_bias": [0.1, 0.3], "/planner/step_s": [0.25, 0.5]}, "labels": {"/planner/goal_bias": "p"}},
-      {"name": "task3-room", "scenario": "../task3.json"}])");
+      {"name": "task3-room", "scenario": "../task3.json"},
+      {"sweep": {"/planner/goal_bias": [0.2]}, "factor": "goal bias"},
+      {"name": "tight", "overrides": {"/planner/goal_tolerance/x_m": 0.02}, "factor": "tolerance", "level": 0.02}])");
   const PlanTask& t = plan.tasks.at(0);
   std::vector<std::string> names;
   for (const PlanVariant& v : t.variants) names.push_back(v.name);
   EXPECT_EQ(names, (std::vector<std::string>{"base", "dt-0.3", "p-0.1--step_s-0.25", "p-0.1--step_s-0.5",
-                                             "p-0.3--step_s-0.25", "p-0.3--step_s-0.5", "task3-room"}));
+                                             "p-0.3--step_s-0.25", "p-0.3--step_s-0.5", "task3-room", "goal_bias-0.2",
+                                             "tight"}));
+  // What each varies, for studies: given, a one-pointer sweep's label and value, or the name.
+  EXPECT_EQ(t.variants[0].factor, "");
+  EXPECT_EQ(t.variants[1].factor, "dt-0.3");
+  EXPECT_EQ(t.variants[1].level, "dt-0.3");
+  EXPECT_EQ(t.variants[2].factor, "p-0.1--step_s-0.25");
+  EXPECT_EQ(t.variants[7].factor, "goal bias");
+  EXPECT_EQ(t.variants[7].level, 0.2);
+  EXPECT_EQ(t.variants[8].factor, "tolerance");
+  EXPECT_EQ(t.variants[8].level, 0.02);
   const Scenario& base = t.base().scenario;
   EXPECT_EQ(base.model.step.step_s, 0.25);  // task2.json as written
   EXPECT_TRUE(t.base().text.empty());
@@ -78,8 +90,8 @@ TEST(PlanVariants, OverridesSweepsAndLayoutsMakeNamedScenarios) {
     hashes.insert(v.scenario.content_hash);
   }
   EXPECT_EQ(hashes.size(), t.variants.size());
-  EXPECT_EQ(expand_plan(plan).size(), 7u * 2 * 3 * 2);
-  EXPECT_EQ(run_count(plan), 7.0L * 2 * 3 * 2);
+  EXPECT_EQ(expand_plan(plan).size(), 9u * 2 * 3 * 2);
+  EXPECT_EQ(run_count(plan), 9.0L * 2 * 3 * 2);
 }
 
 TEST(PlanVariants, AddingAVariantChangesNoOtherRunsSeed) {
