@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 EXE   := $(BUILD)/runner/rrtbench
 
-.PHONY: all deps configure build reproduce transfer figures report-sample baseline test bench asan clean compare-ompl
+.PHONY: all deps configure build reproduce transfer sensitivity sensitivity-sample figures report-sample baseline test bench asan clean compare-ompl
 
 all: build
 
@@ -92,6 +92,27 @@ figures: build
 	done < $$tmp/jobs; \
 	$(PY) scripts/make_report.py $(RUN_DIR) --figures-dir $$fig || failed=1; \
 	exit $$failed
+
+# Which open choice moves which number (scenarios/experiments/sensitivity.json): one-at-a-time
+# sweeps around every open value of docs/FIDELITY.md, every sampler, 200 runs a cell, into
+# $(SENSITIVITY_DIR)/; then scripts/sensitivity.py (sensitivity.csv, fit.csv, SENSITIVITY.md,
+# figures/sensitivity_taskN.png) and the run's figures and REPORT.md, which includes SENSITIVITY.md.
+# A rerun after an interruption resumes. `make sensitivity-sample` copies the study's tables,
+# report and figures into docs/sensitivity/, the committed sample FIDELITY.md cites.
+SENSITIVITY_DIR ?= results/sensitivity
+sensitivity: build
+	@$(EXE) reproduce --plan scenarios/experiments/sensitivity.json --out $(SENSITIVITY_DIR)
+	@$(PY) scripts/sensitivity.py --run-dir $(SENSITIVITY_DIR) --paper results/paper
+	@$(MAKE) --no-print-directory figures RUN_DIR=$(SENSITIVITY_DIR)
+	@echo $(SENSITIVITY_DIR)/SENSITIVITY.md
+
+sensitivity-sample:
+	@test -f $(SENSITIVITY_DIR)/SENSITIVITY.md || { echo "sensitivity-sample: no $(SENSITIVITY_DIR)/SENSITIVITY.md (run make sensitivity)" >&2; exit 2; }
+	@mkdir -p docs/sensitivity/figures
+	@cp $(SENSITIVITY_DIR)/SENSITIVITY.md $(SENSITIVITY_DIR)/sensitivity.csv $(SENSITIVITY_DIR)/fit.csv \
+	  $(SENSITIVITY_DIR)/table.csv $(SENSITIVITY_DIR)/run_config.json $(SENSITIVITY_DIR)/manifest.json docs/sensitivity/
+	@cp $(SENSITIVITY_DIR)/figures/sensitivity_task*.png docs/sensitivity/figures/
+	@echo docs/sensitivity/SENSITIVITY.md
 
 # Copies $(RUN_DIR)/REPORT.md and $(RUN_DIR)/figures/ into docs/report/ as the committed sample.
 report-sample:

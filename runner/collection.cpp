@@ -87,7 +87,8 @@ CollectionOutcome CollectionRuns::finish() const {
   const std::string shape = std::to_string(s.starts.size()) + " construction queries x " +
                             std::to_string(tests) + " tests";
   if (samples.empty())
-    throw std::runtime_error(scenario.name + ": S is empty: none of the " + std::to_string(runs) +
+    throw std::runtime_error(scenario.name + (s.variant == kBaseVariant ? "" : " variant " + s.variant) +
+                             ": S is empty: none of the " + std::to_string(runs) +
                              " U-PDF construction runs (" + shape + ") succeeded");
 
   const Interval rate = wilson_interval(successes, runs);

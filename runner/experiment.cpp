@@ -9,8 +9,8 @@ namespace rrtbench::cli {
 long double run_count(const ExperimentPlan& plan) {
   long double n = 0;
   for (const PlanTask& task : plan.tasks)
-    n += static_cast<long double>(task.variants.size()) * plan.planners.size() * task.samplers.size() * task.queries *
-         plan.trials;
+    for (const PlanVariant& v : task.variants)
+      n += static_cast<long double>(plan.planners.size()) * v.samplers.size() * task.queries * plan.trials;
   return n;
 }
 
@@ -21,7 +21,7 @@ std::vector<PlannedRun> expand_plan(const ExperimentPlan& plan) {
     for (int v = 0; v < static_cast<int>(task.variants.size()); ++v)
       for (int p = 0; p < static_cast<int>(plan.planners.size()); ++p)
         for (int s = 0; s < static_cast<int>(task.samplers.size()); ++s)
-          for (int q = 0; q < task.queries; ++q)
+          for (int q = 0; q < task.queries && task.variants[v].runs_sampler(task.samplers[s]); ++q)
             for (int k = 0; k < plan.trials; ++k) {
               PlannedRun r{t, v, p, s,
                            RunKey{task.base().scenario.name, task.variants[v].name, plan.planners[p], task.samplers[s], q, k},
@@ -64,6 +64,7 @@ OrderedJson run_config_json(const ExperimentPlan& plan, int shard, int shards) {
       jv["overrides"] = t.variants[v].overrides;
       jv["factor"] = t.variants[v].factor;
       jv["level"] = t.variants[v].level;
+      if (t.variants[v].samplers != t.samplers) jv["samplers"] = t.variants[v].samplers;
       jv["scenario_hash"] = hash_hex(t.variants[v].scenario.content_hash);
       jt["variants"].push_back(jv);
     }

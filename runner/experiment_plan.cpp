@@ -82,7 +82,31 @@ struct VariantSpec {
   Json overrides = Json::object();
   std::string factor;
   Json level;
+  std::optional<std::vector<std::string>> samplers;
 };
+
+// A variant's "samplers": a non-empty subset of the task's, each once.
+std::optional<std::vector<std::string>> read_variant_samplers(ObjectReader& v) {
+  const Json* list = v.get("samplers", false);
+  if (!list) return std::nullopt;
+  const JsonContext& ctx = v.context();
+  std::vector<std::string> names;
+  if (!list->is_array() || list->empty()) {
+    ctx.error(v.child("samplers"), "expected a non-empty array of the task's sampler names");
+    return names;
+  }
+  for (std::size_t k = 0; k < list->size(); ++k) {
+    const Json& n = (*list)[k];
+    if (!n.is_string()) {
+      ctx.error(json_pointer_child(v.child("samplers"), k), "expected a sampler name");
+      continue;
+    }
+    if (std::find(names.begin(), names.end(), n.get<std::string>()) != names.end())
+      ctx.error(json_pointer_child(v.child("samplers"), k), "sampler " + n.get<std::string>() + " appears twice");
+    names.push_back(n.get<std::string>());
+  }
+  return names;
+}
 
 // The entries of /tasks/i/variants: {"name", "scenario"?, "overrides"?} one by one, or
 // {"sweep": {pointer: [values]}, "labels"?: {pointer: label}, "scenario"?} for the product of
@@ -107,6 +131,7 @@ std::vector<VariantSpec> read_variant_specs(const JsonContext& ctx, const Json& 
       if (v.has("name")) ctx.error(v.child("name"), "a sweep's variants are named from its values; give \"labels\" instead");
       if (v.has("level")) ctx.error(v.child("level"), "a sweep's levels are its values");
       const std::optional<std::string> factor = v.string("factor", false);
+      const auto samplers = read_variant_samplers(v);
       if (v.has("overrides")) ctx.error(v.child("overrides"), "a sweep sets its own fields; write fixed ones as a variant of their own");
       v.finish();
       if (labels && !labels->is_object()) {
@@ -169,11 +194,13 @@ std::vector<VariantSpec> read_variant_specs(const JsonContext& ctx, const Json& 
         // One pointer: the factor is its label and the level its value; a grid's cells are levels
         // of the whole grid.
         Json level = one_pointer ? overrides.begin().value() : Json(name);
-        specs.push_back({name, vp, file, std::move(overrides), factor.value_or(one_pointer ? last_label : name), std::move(level)});
+        specs.push_back({name, vp, file, std::move(overrides), factor.value_or(one_pointer ? last_label : name),
+                         std::move(level), samplers});
       }
       continue;
     }
-    VariantSpec spec{"", vp, file, Json::object(), "", Json()};
+    VariantSpec spec{"", vp, file, Json::object(), "", Json(), std::nullopt};
+    spec.samplers = read_variant_samplers(v);
     if (auto n = v.string("name")) spec.name = *n;
     spec.factor = v.string("factor", false).value_or(spec.name);
     if (const Json* l = v.get("level", false)) {
@@ -225,6 +252,15 @@ void make_variants(const JsonContext& ctx, const std::vector<VariantSpec>& specs
     pv.overrides = spec.overrides;
     pv.factor = spec.factor;
     pv.level = spec.level;
+    pv.samplers = task.samplers;
+    if (spec.samplers) {
+      for (const std::string& n : *spec.samplers)
+        if (std::find(task.samplers.begin(), task.samplers.end(), n) == task.samplers.end())
+          ctx.error(spec.at + "/samplers", "sampler " + n + " is not one of the task's");
+      std::erase_if(pv.samplers, [&](const std::string& n) {
+        return std::find(spec.samplers->begin(), spec.samplers->end(), n) == spec.samplers->end();
+      });
+    }
     pv.text = j->dump(2) + "\n";
     ScenarioLoad load = load_scenario_text(pv.text, spec.file + " as variant " + spec.name);
     for (const Diagnostic& d : load.diagnostics) ctx.error(named, "does not load: " + d.str());
@@ -235,6 +271,10 @@ void make_variants(const JsonContext& ctx, const std::vector<VariantSpec>& specs
 }
 
 }  // namespace
+
+bool PlanVariant::runs_sampler(const std::string& name) const {
+  return std::find(samplers.begin(), samplers.end(), name) != samplers.end();
+}
 
 ExperimentPlan load_experiment_plan(const std::string& path) {
   auto file = read_text_file(path);
@@ -328,10 +368,6 @@ ExperimentPlan load_experiment_plan_text(const std::string& text, const std::str
             }
           }
         }
-        if (const Json* list = t.get("variants", false)) {
-          const auto specs = read_variant_specs(ctx, *list, t.child("variants"), base_variant.scenario_file, base);
-          if (scenario_loaded) make_variants(ctx, specs, pt);
-        }
         if (const Json* s = t.get("samplers")) {
           if (!s->is_array() || s->empty()) {
             ctx.error(t.child("samplers"), "expected a non-empty array of sampler names");
@@ -353,6 +389,11 @@ ExperimentPlan load_experiment_plan_text(const std::string& text, const std::str
               pt.samplers.push_back(name);
             }
           }
+        }
+        pt.variants.front().samplers = pt.samplers;
+        if (const Json* list = t.get("variants", false)) {
+          const auto specs = read_variant_specs(ctx, *list, t.child("variants"), pt.base().scenario_file, base);
+          if (scenario_loaded) make_variants(ctx, specs, pt);
         }
         for (const std::string& name : plan.planners) {
           const auto spec = builtin_planners().find(name);

@@ -26,6 +26,10 @@ struct PlanVariant {
   /// and "level", or a one-pointer sweep's label and value; else the name. "" for base.
   std::string factor;
   Json level = "";
+  /// The task's samplers this variant is run with, in the task's order: all of them unless the
+  /// plan names some (e.g. not the learned ones where Algorithm 1 finds no path).
+  std::vector<std::string> samplers;
+  bool runs_sampler(const std::string& name) const;
   /// Every variant but base: the scenario file it amounts to (the file with the overrides, named
   /// as the task's base scenario), whose bytes give scenario.content_hash; `reproduce` writes it
   /// into DIR/variants/NAME/, where `rrtbench plan --scenario` replays the variant's runs.

@@ -185,7 +185,7 @@ Units prepare_units(const Options& o, std::vector<std::string>* base_distributio
       vs.setup = build_setup(sc);
       vs.starts = draw_starts(sc, vs.setup, pt.queries, sc.random_queries.seed);
       bool learned = false;
-      for (const auto& s : pt.samplers) learned = learned || sampler_spec(s).needs_distribution;
+      for (const auto& s : pv.samplers) learned = learned || sampler_spec(s).needs_distribution;
       if (learned) {
         const fs::path dir = variant_dir(o.out / "distributions", pv);
         fs::create_directories(dir);

@@ -10,9 +10,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::array<const char*, 11> kOutputs = {
+constexpr std::array<const char*, 14> kOutputs = {
     "runs.csv",       "table.csv",     "comparison.csv", "claims.csv", "transfer_claims.csv",
-    "collection.csv", "manifest.json", "metrics.json",   "REPORT.md",  "figures", "variants"};
+    "collection.csv", "manifest.json", "metrics.json",   "REPORT.md",  "figures",
+    "variants",       "sensitivity.csv", "fit.csv",      "SENSITIVITY.md"};
 
 bool is_output_name(const std::string& name) {
   return std::find(kOutputs.begin(), kOutputs.end(), name) != kOutputs.end();

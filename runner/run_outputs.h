@@ -2,7 +2,8 @@
 // The outputs of a results directory: what `reproduce` and `table` write there (runs.csv, the
 // tables of runner/tables.h, manifest.json, metrics.json, distributions/*.json, the plan variants'
 // distributions/VARIANT/ and scenarios variants/VARIANT/) and what
-// `make figures` adds (figures/, REPORT.md), with the temporaries an atomic write of one of them
+// `make figures` and `scripts/sensitivity.py` add (figures/, REPORT.md, sensitivity.csv, fit.csv,
+// SENSITIVITY.md), with the temporaries an atomic write of one of them
 // killed midway left (runner/atomic_file.h). Not outputs: run_config.json, the journal and the
 // lock file, which say what the directory is a run of and who writes it.
 #include <filesystem>

@@ -245,6 +245,7 @@ def build(run_dir, figures_dir, repo_root):
             out += ["No text claims for this task.", ""]
 
     out += transfer_section(run_dir, tasks)
+    out += sensitivity_section(run_dir)
 
     collection = os.path.join(run_dir, "collection.csv")
     out += ["## Collection (collection.csv)", ""]
@@ -254,6 +255,20 @@ def build(run_dir, figures_dir, repo_root):
     else:
         out += ["No collection.csv in this run directory.", ""]
     return "\n".join(out)
+
+
+def sensitivity_section(run_dir):
+    """SENSITIVITY.md (scripts/sensitivity.py) as a section of the report, its headings one level
+    down, when the run has one."""
+    path = os.path.join(run_dir, "SENSITIVITY.md")
+    if not os.path.isfile(path):
+        return []
+    try:
+        with open(path) as f:
+            lines = f.read().splitlines()
+    except OSError as e:
+        raise ReportError(f"cannot read {path}: {e.strerror}")
+    return ["#" + line if line.startswith("#") else line for line in lines] + [""]
 
 
 def verdict_counts(claims):

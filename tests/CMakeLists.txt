@@ -289,3 +289,16 @@ if(TARGET rrtbench_ompl)
   target_compile_definitions(ompl_sst_test PRIVATE RRTBENCH_OMPL_EXE="$<TARGET_FILE:rrtbench-ompl>")
   add_dependencies(ompl_sst_test rrtbench-ompl)
 endif()
+
+# scripts/sensitivity.py: moved cells, the paper in our intervals, distances and ranks on a
+# hand-made run directory whose answers are known, then sensitivity.csv, fit.csv, SENSITIVITY.md
+# and the figure of a real tiny reproduce run with variants.
+if(EXISTS /usr/bin/python3)
+  add_test(NAME sensitivity_script
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sensitivity_check.py
+                   ${PROJECT_SOURCE_DIR}/scripts/sensitivity.py $<TARGET_FILE:rrtbench> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/sensitivity_check_out)
+else()
+  add_test(NAME sensitivity_script COMMAND sh -c "echo 'skipped: no /usr/bin/python3'; exit 77")
+endif()
+set_tests_properties(sensitivity_script PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
