@@ -10,7 +10,7 @@ long double run_count(const ExperimentPlan& plan) {
   long double n = 0;
   for (const PlanTask& task : plan.tasks)
     for (const PlanVariant& v : task.variants)
-      n += static_cast<long double>(plan.planners.size()) * v.samplers.size() * task.queries * plan.trials;
+      n += static_cast<long double>(plan.planners.size()) * v.samplers.size() * task.queries * plan.trials_of(task);
   return n;
 }
 
@@ -22,7 +22,7 @@ std::vector<PlannedRun> expand_plan(const ExperimentPlan& plan) {
       for (int p = 0; p < static_cast<int>(plan.planners.size()); ++p)
         for (int s = 0; s < static_cast<int>(task.samplers.size()); ++s)
           for (int q = 0; q < task.queries && task.variants[v].runs_sampler(task.samplers[s]); ++q)
-            for (int k = 0; k < plan.trials; ++k) {
+            for (int k = 0; k < plan.trials_of(task); ++k) {
               PlannedRun r{t, v, p, s,
                            RunKey{task.base().scenario.name, task.variants[v].name, plan.planners[p], task.samplers[s], q, k},
                            0};
@@ -56,6 +56,7 @@ OrderedJson run_config_json(const ExperimentPlan& plan, int shard, int shards) {
     jt["scenario_hash"] = hash_hex(t.base().scenario.content_hash);
     jt["queries"] = t.queries;
     jt["samplers"] = t.samplers;
+    if (t.trials) jt["trials"] = *t.trials;  // only when set, so other plans keep their configuration
     // Only when there are any, so a plan without variants keeps the configuration it had.
     for (std::size_t v = 1; v < t.variants.size(); ++v) {
       OrderedJson jv;

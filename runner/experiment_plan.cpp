@@ -344,6 +344,8 @@ ExperimentPlan load_experiment_plan_text(const std::string& text, const std::str
           if (!seen.insert(pt.task).second) ctx.error(t.child("task"), "task " + std::to_string(pt.task) + " appears twice");
         }
         if (auto v = t.integer("queries", 1, 1'000'000)) pt.queries = static_cast<int>(*v);
+        if (t.has("trials"))
+          if (auto v = t.integer("trials", 1, 1'000'000)) pt.trials = static_cast<int>(*v);
         pt.variants.emplace_back();
         PlanVariant& base_variant = pt.variants.front();
         if (auto v = t.string("scenario")) {

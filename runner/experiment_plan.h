@@ -6,6 +6,7 @@
 // overriding fields by JSON pointer, named one by one or as a grid ("sweep"). Validated whole,
 // every variant as a scenario, before any run starts. Schema: docs/EXPERIMENTS.md.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,8 @@ struct PlanTask {
   std::vector<PlanVariant> variants;  // base first, then in the plan's order
   int queries = 0;                    // the first `queries` random-query starts of the scenario
   std::vector<std::string> samplers;  // registry names, in the plan's order
+  /// The task's own trials per query; unset: the plan's.
+  std::optional<int> trials;
   const PlanVariant& base() const { return variants.front(); }
 };
 
@@ -55,6 +58,7 @@ struct ExperimentPlan {
   int trials = 10;
   DrawMethod draw = DrawMethod::kAlias;
   std::vector<PlanTask> tasks;
+  int trials_of(const PlanTask& t) const { return t.trials.value_or(trials); }
 };
 
 /// Throws std::runtime_error listing every problem ("FILE: /pointer: what"): unknown keys,

@@ -84,7 +84,10 @@ Options parse_options(const std::vector<std::string>& argv) {
     }
     o.plan.tasks = std::move(kept);
   }
-  if (auto t = args.get("trials")) o.plan.trials = static_cast<int>(parse_integer(*t, "--trials", 1, 1'000'000));
+  if (auto t = args.get("trials")) {  // every task's, its own trials included
+    o.plan.trials = static_cast<int>(parse_integer(*t, "--trials", 1, 1'000'000));
+    for (PlanTask& pt : o.plan.tasks) pt.trials.reset();
+  }
   if (auto s = args.get("seed"))
     o.plan.base_seed = static_cast<std::uint64_t>(parse_integer(*s, "--seed", 0, std::numeric_limits<long long>::max()));
   o.jobs = static_cast<int>(parse_integer(args.get("jobs").value_or(std::to_string(default_jobs())), "--jobs", 1, 1024));

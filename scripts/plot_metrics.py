@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Plots a run's per-cell metrics against the paper: one PNG per task, one panel per tabulated run
 metric (their names and labels from metrics.json beside table.csv, which rrtbench writes from its
-metric registry), each (planner, sampler) cell a point with its 95% interval, the paper's value a
-red x beside it where the paper has one.
+metric registry), each (variant, planner, sampler) cell a point with its 95% interval, the paper's
+value a red x beside it where the paper has one. A task with more than three variants (a
+sensitivity study, drawn by scripts/sensitivity.py) has only its base variant's cells drawn.
 
     plot_metrics.py --table DIR/table.csv --paper results/paper --out-dir DIR/figures
 
@@ -27,6 +28,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 
 DPI = 150
+MAX_VARIANTS = 3  # more variants of a task: only its base variant is drawn
 RUN = "#2c7bb6"
 PAPER = "#d7191c"
 
@@ -148,7 +150,12 @@ def main():
     for t in tasks:
         n = t.removeprefix("task")
         out = os.path.join(a.out_dir, f"metrics_task{n}.png")
-        plot_task(n, [r for r in rows if r["task"] == t], paper, metrics, out)
+        mine = [r for r in rows if r["task"] == t]
+        # Beyond a few variants the cells are a study's, which scripts/sensitivity.py draws per
+        # factor; here, the base variant's against the paper.
+        if len({r["variant"] for r in mine}) > MAX_VARIANTS:
+            mine = [r for r in mine if r["variant"] == "base"]
+        plot_task(n, mine, paper, metrics, out)
         print(f"wrote {out}")
 
 

@@ -234,9 +234,22 @@ def csv_text(columns, rows):
     return out.getvalue()
 
 
+def short(v):
+    """Three significant digits, whole numbers from 1000 up: for sentences (the CSV keeps six)."""
+    if v is None:
+        return ""
+    return f"{v:.0f}" if abs(v) >= 1000 else f"{v:.3g}"
+
+
 def change_text(r):
-    return (f"{SAMPLER_NAMES.get(r['sampler'], r['sampler'])} {fmt(r['base'])} → {fmt(r['ours'])} "
-            f"[{fmt(r['ci_low'])}, {fmt(r['ci_high'])}] at {r['level']}")
+    return (f"{SAMPLER_NAMES.get(r['sampler'], r['sampler'])} {short(r['base'])} → {short(r['ours'])} "
+            f"[{short(r['ci_low'])}, {short(r['ci_high'])}] at {r['level']}")
+
+
+def sorted_levels(levels):
+    """Numeric levels in increasing order; others as the plan gives them."""
+    levels = list(dict.fromkeys(levels))
+    return sorted(levels, key=float) if all(number(lv) is not None for lv in levels) else levels
 
 
 def report(tasks, sens, fit, figures_dir):
@@ -269,7 +282,7 @@ def report(tasks, sens, fit, figures_dir):
         table = []
         for fac in factors:
             mine = [r for r in rows if r["factor"] == fac]
-            levels = list(dict.fromkeys(r["level"] for r in mine))
+            levels = sorted_levels(r["level"] for r in mine)
             line = [fac, ", ".join(levels) + f" (base {mine[0]['base_level']})"]
             for m, _ in METRICS:
                 hits = [r for r in mine if r["metric"] == m and r["moved"]]
@@ -292,7 +305,7 @@ def report(tasks, sens, fit, figures_dir):
                                  f"{f'; {len(hits) - 3} more' if len(hits) > 3 else ''})")
             sentence = (f"- **{fac}** moves " + ", ".join(parts) + "." if parts else
                         f"- **{fac}** moves no metric beyond its interval at the levels tried "
-                        f"({', '.join(dict.fromkeys(r['level'] for r in mine))}).")
+                        f"({', '.join(sorted_levels(r['level'] for r in mine))}).")
             out.append(sentence)
         out += [""]
     return "\n".join(out) + "\n"

@@ -118,6 +118,20 @@ TEST(PlanVariants, AVariantMayRunSomeOfTheTasksSamplers) {
             std::string::npos);
 }
 
+TEST(PlanTasks, ATaskMayHaveTrialsOfItsOwn) {
+  std::string text = plan_with_variants("");
+  text.replace(text.find(R"("queries": 3)"), 12, R"("queries": 3, "trials": 5)");
+  const ExperimentPlan plan = load_experiment_plan_text(text, kPlanPath);
+  EXPECT_EQ(plan.trials_of(plan.tasks.at(0)), 5);
+  EXPECT_EQ(expand_plan(plan).size(), 2u * 3 * 5);
+  EXPECT_EQ(run_count(plan), 2.0L * 3 * 5);
+  EXPECT_EQ(run_config_json(plan, 1, 1)["tasks"][0]["trials"], 5);
+  // The first trials are the plan-wide ones: the same runs, the same seeds.
+  std::map<RunKey, std::uint64_t> own = seeds(plan), plain = seeds(load(""));
+  for (const auto& [key, seed] : plain) EXPECT_EQ(own.at(key), seed) << key.text();
+  EXPECT_FALSE(run_config_json(load(""), 1, 1)["tasks"][0].contains("trials"));
+}
+
 TEST(PlanVariants, AddingAVariantChangesNoOtherRunsSeed) {
   const auto none = seeds(load(""));
   const auto one = seeds(load(R"([{"name": "a", "overrides": {"/planner/step_s": 0.3}}])"));
