@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 EXE   := $(BUILD)/runner/rrtbench
 
-.PHONY: all deps configure build reproduce transfer sensitivity sensitivity-sample figures report-sample baseline test bench asan clean compare-ompl
+.PHONY: all deps configure build reproduce transfer calibration decisive sensitivity sensitivity-sample figures report-sample baseline test bench asan clean compare-ompl
 
 all: build
 
@@ -93,12 +93,32 @@ figures: build
 	$(PY) scripts/make_report.py $(RUN_DIR) --figures-dir $$fig || failed=1; \
 	exit $$failed
 
+# docs/FIDELITY.md's calibration (scenarios/experiments/calibration.json: U-PDF on every task's
+# random queries) into $(CALIBRATION_DIR)/; its table.csv becomes docs/calibration/table.csv, from
+# which scripts/fidelity.py regenerates FIDELITY.md's calibration table (ctest checks both).
+CALIBRATION_DIR ?= results/calibration
+calibration: build
+	@$(EXE) reproduce --plan scenarios/experiments/calibration.json --out $(CALIBRATION_DIR)
+	@mkdir -p docs/calibration
+	@cp $(CALIBRATION_DIR)/table.csv docs/calibration/table.csv
+	@$(PY) scripts/fidelity.py update
+
+# The paper's claims decided (scenarios/experiments/decisive.json: the paper's experiments with as
+# many random queries as claims.csv's queries_to_decide asks for) into $(DECISIVE_DIR)/, then its
+# figures and REPORT.md, which counts the text claims decided and says why each other one is not.
+DECISIVE_DIR ?= results/decisive
+decisive: build
+	@$(EXE) reproduce --plan scenarios/experiments/decisive.json --out $(DECISIVE_DIR)
+	@$(MAKE) --no-print-directory figures RUN_DIR=$(DECISIVE_DIR)
+	@grep -m1 "Text claims decided" $(DECISIVE_DIR)/REPORT.md
+
 # Which open choice moves which number (scenarios/experiments/sensitivity.json): one-at-a-time
 # sweeps around every open value of docs/FIDELITY.md, every sampler, 200 runs a cell, into
 # $(SENSITIVITY_DIR)/; then scripts/sensitivity.py (sensitivity.csv, fit.csv, SENSITIVITY.md,
 # figures/sensitivity_taskN.png) and the run's figures and REPORT.md, which includes SENSITIVITY.md.
 # A rerun after an interruption resumes. `make sensitivity-sample` copies the study's tables,
-# report and figures into docs/sensitivity/, the committed sample FIDELITY.md cites.
+# report and figures into docs/sensitivity/, the committed sample FIDELITY.md's generated tables
+# are made from (scripts/fidelity.py update).
 SENSITIVITY_DIR ?= results/sensitivity
 sensitivity: build
 	@$(EXE) reproduce --plan scenarios/experiments/sensitivity.json --out $(SENSITIVITY_DIR)
@@ -112,6 +132,7 @@ sensitivity-sample:
 	@cp $(SENSITIVITY_DIR)/SENSITIVITY.md $(SENSITIVITY_DIR)/sensitivity.csv $(SENSITIVITY_DIR)/fit.csv \
 	  $(SENSITIVITY_DIR)/table.csv $(SENSITIVITY_DIR)/run_config.json $(SENSITIVITY_DIR)/manifest.json docs/sensitivity/
 	@cp $(SENSITIVITY_DIR)/figures/sensitivity_task*.png docs/sensitivity/figures/
+	@$(PY) scripts/fidelity.py update
 	@echo docs/sensitivity/SENSITIVITY.md
 
 # Copies $(RUN_DIR)/REPORT.md and $(RUN_DIR)/figures/ into docs/report/ as the committed sample.

@@ -1,5 +1,6 @@
 #include "core/stats.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -8,8 +9,9 @@ namespace {
 
 constexpr double kZ95 = 1.959963984540054;
 
-// Two-sided 95% quantile of Student's t with `df` degrees of freedom.
-double t95(int df) {
+}  // namespace
+
+double student_t95(int df) {
   static constexpr double table[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306,
                                      2.262, 2.228, 2.201, 2.179, 2.160, 2.145, 2.131, 2.120,
                                      2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
@@ -20,7 +22,24 @@ double t95(int df) {
   return z + (z * z * z + z) / (4 * n) + (5 * std::pow(z, 5) + 16 * z * z * z + 3 * z) / (96 * n * n);
 }
 
-}  // namespace
+long long samples_to_decide(double mean, double sd, long long max_n) {
+  if (!std::isfinite(mean) || !std::isfinite(sd) || mean == 0.0 || max_n < 2) return -1;
+  // The half-width falls as n grows (t95 falls, sqrt(n) rises): bisect for the first n inside.
+  auto decided = [&](long long n) {
+    const int df = static_cast<int>(std::min<long long>(n - 1, std::numeric_limits<int>::max()));
+    return student_t95(df) * sd / std::sqrt(static_cast<double>(n)) < std::fabs(mean);
+  };
+  if (!decided(max_n)) return -1;
+  long long lo = 2, hi = max_n;  // decided(hi)
+  while (lo < hi) {
+    const long long mid = lo + (hi - lo) / 2;
+    if (decided(mid))
+      hi = mid;
+    else
+      lo = mid + 1;
+  }
+  return lo;
+}
 
 Interval wilson_interval(int successes, int n) {
   if (n <= 0) return {0.0, 0.0, 1.0};
@@ -48,7 +67,7 @@ Interval mean_interval(const std::vector<double>& v) {
   double ss = 0.0;
   for (double x : v) ss += (x - mean) * (x - mean);
   const double sd = std::sqrt(ss / static_cast<double>(v.size() - 1));
-  const double half = t95(static_cast<int>(v.size()) - 1) * sd / std::sqrt(static_cast<double>(v.size()));
+  const double half = student_t95(static_cast<int>(v.size()) - 1) * sd / std::sqrt(static_cast<double>(v.size()));
   return {mean, mean - half, mean + half};
 }
 

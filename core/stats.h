@@ -17,6 +17,14 @@ Interval wilson_interval(int successes, int n);
 /// (his method 10: the two Wilson intervals combined). n = 0 or m = 0 gives [-1, 1].
 Interval proportion_difference_interval(int a, int n, int b, int m);
 
+/// The two-sided 95% quantile of Student's t with df >= 1 degrees of freedom.
+double student_t95(int df);
+
+/// The fewest samples n >= 2 at which a mean of `mean` with standard deviation `sd` (both as
+/// observed) has a 95% Student-t interval that excludes 0: the smallest n with
+/// t95(n - 1) * sd / sqrt(n) < |mean|. -1 when no n <= max_n does (a mean of 0 never does).
+long long samples_to_decide(double mean, double sd, long long max_n);
+
 /// Mean with a 95% Student-t interval. Empty input gives NaN; one value gives a zero-width
 /// interval at that value.
 Interval mean_interval(const std::vector<double>& values);

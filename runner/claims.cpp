@@ -1,4 +1,5 @@
 // Claims judged on paired per-query differences (runner/tables.h).
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -17,11 +18,13 @@ ClaimResult evaluate_claim(const std::vector<RunRow>& rows, const Claim& claim) 
   const bool over_successes = metric->summary == MetricSummary::kMeanOverSuccesses;
   const std::string task = paper_task_name(claim.task);
   std::map<int, std::vector<double>> a, b;  // query -> the metric of its (successful) trials
+  std::map<std::pair<bool, int>, int> runs;  // (side a, query) -> its runs
   for (const RunRow& r : rows) {
     if (r.key.task != task || r.key.planner != claim.planner || r.key.variant != kBaseVariant) continue;
     auto* side = r.key.sampler == claim.sampler_a ? &a : r.key.sampler == claim.sampler_b ? &b : nullptr;
     if (!side) continue;
     auto& values = (*side)[r.key.query];
+    ++runs[{side == &a, r.key.query}];
     if (!over_successes || r.success()) values.push_back(r.metric(metric->column));
   }
   ClaimResult out;
@@ -40,6 +43,7 @@ ClaimResult evaluate_claim(const std::vector<RunRow>& rows, const Claim& claim) 
     const auto it = b.find(query);
     if (it == b.end() || va.empty() || it->second.empty()) continue;
     differences.push_back(mean(va) - mean(it->second));
+    out.trials_per_query = std::max({out.trials_per_query, runs[{true, query}], runs[{false, query}]});
   }
   out.n_queries = static_cast<int>(differences.size());
   out.verdict = "inconclusive";
@@ -49,6 +53,10 @@ ClaimResult evaluate_claim(const std::vector<RunRow>& rows, const Claim& claim) 
     out.difference.lower = out.difference.upper = kNaN;
     return out;
   }
+  double ss = 0.0;
+  for (double d : differences) ss += (d - out.difference.estimate) * (d - out.difference.estimate);
+  out.queries_to_decide = samples_to_decide(out.difference.estimate, std::sqrt(ss / static_cast<double>(differences.size() - 1)),
+                                            kMaxQueriesToDecide);
   const bool above = out.difference.lower > 0.0, below = out.difference.upper < 0.0;
   if (claim.direction == '>')
     out.verdict = above ? "holds" : below ? "does not hold" : "inconclusive";
@@ -63,7 +71,7 @@ std::string claims_csv(const std::vector<Claim>& claims, const std::vector<Paper
   for (const PaperCell& c : paper) paper_value[{c.task, c.sampler, c.metric}] = c.value;
   std::string out = csv_line({"id", "task", "planner", "metric", "sampler_a", "direction", "sampler_b",
                               "paper_a", "paper_b", "paper_agrees", "n_queries", "estimate", "ci_low",
-                              "ci_high", "verdict", "description"});
+                              "ci_high", "verdict", "trials_per_query", "queries_to_decide", "description"});
   for (const Claim& c : claims) {
     // The paper's figures are for its planner only.
     const bool papers = c.planner == kDefaultPlanner;
@@ -77,7 +85,9 @@ std::string claims_csv(const std::vector<Claim>& claims, const std::vector<Paper
                      c.sampler_b, a == paper_value.end() ? "" : table_number(a->second),
                      b == paper_value.end() ? "" : table_number(b->second), agrees,
                      r.verdict == "not run" ? "" : std::to_string(r.n_queries), table_number(r.difference.estimate),
-                     table_number(r.difference.lower), table_number(r.difference.upper), r.verdict, c.description});
+                     table_number(r.difference.lower), table_number(r.difference.upper), r.verdict,
+                     r.verdict == "not run" ? "" : std::to_string(r.trials_per_query),
+                     r.queries_to_decide < 0 ? "" : std::to_string(r.queries_to_decide), c.description});
   }
   return out;
 }

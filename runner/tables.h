@@ -23,7 +23,10 @@
 // estimate is the mean of these differences over queries with a 95% Student-t interval.
 // Verdict: "holds" when the interval lies entirely on the claimed side of 0, "does not hold" when
 // entirely on the other, "inconclusive" otherwise or with fewer than 2 paired queries, "not run"
-// when either sampler has no runs on the task with that planner. Pairing needs every run of a
+// when either sampler has no runs on the task with that planner. With the verdict, the number of
+// paired queries (at the same trials per query) that the observed effect would need to be decided
+// either way: (t95 * sd / sqrt(n) < |mean|), sd the observed standard deviation of the per-query
+// differences -- the size a decisive rerun plans for (scenarios/experiments/decisive.json). Pairing needs every run of a
 // (task, variant, query) to start from the same state: write_tables throws std::runtime_error
 // otherwise.
 #include <string>
@@ -39,7 +42,15 @@ struct ClaimResult {
   std::string verdict;  // "holds", "does not hold", "inconclusive", "not run"
   int n_queries = 0;    // queries paired
   Interval difference;  // mean over queries of the per-query a - b; NaN when n_queries == 0
+  int trials_per_query = 0;  // the most runs of one sampler on one paired query
+  /// The fewest paired queries (of trials_per_query trials each) at which the observed mean
+  /// difference, with the observed spread between queries, would be decided at 95%
+  /// (samples_to_decide); -1 when it never would (no difference observed) or with < 2 queries.
+  long long queries_to_decide = -1;
 };
+
+/// The most queries queries_to_decide looks at: beyond it a claim is called undecidable here.
+inline constexpr long long kMaxQueriesToDecide = 1'000'000;
 
 /// The paired comparison above for one claim over `rows` (any tasks, planners and samplers).
 ClaimResult evaluate_claim(const std::vector<RunRow>& rows, const Claim& claim);

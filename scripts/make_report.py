@@ -91,6 +91,37 @@ def read_labels(run_dir):
 LABELS = {}
 
 
+def why_inconclusive(c):
+    """Why a claim is undecided here (claims.csv's queries_to_decide, from the spread between queries)."""
+    n = c.get("n_queries", "")
+    if c["queries_to_decide"] == "":
+        try:
+            half = (float(c["ci_high"]) - float(c["ci_low"])) / 2
+            return (f"; no difference is observed at {n} queries: if there is one, it is smaller than about "
+                    f"{fmt(half)} (half the interval), a finding rather than a gap")
+        except ValueError:
+            return f"; fewer than 2 paired queries ({n})"
+    return (f"; the observed difference would be decided at about {c['queries_to_decide']} paired queries "
+            f"of {c.get('trials_per_query', '?')} trials (this run: {n})")
+
+
+def decided_line(claims):
+    """How many of the paper's text claims this run decides (holds or does not hold)."""
+    text = [c for c in claims if not c["id"].startswith("H-") and c["verdict"] != "not run"]
+    if not text:
+        return "- Text claims decided: none run"
+    decided = sum(c["verdict"] in ("holds", "does not hold") for c in text)
+    return (f"- Text claims decided (holds or does not hold): {decided} of {len(text)} run "
+            f"({100 * decided / len(text):.0f} %); each undecided one says why in its task's section")
+
+
+def claim_columns(claims):
+    """CLAIM_COLUMNS, and the size that would decide each claim when claims.csv has it."""
+    if not (claims and "queries_to_decide" in claims[0]):
+        return CLAIM_COLUMNS
+    return CLAIM_COLUMNS[:-1] + ["queries_to_decide", CLAIM_COLUMNS[-1]]  # the verdict stays last
+
+
 def claim_sentence(c):
     """E.g. "C-PDF has a higher success rate than U-PDF: holds (+0.35 [0.18, 0.52])"."""
     label = LABELS.get(c["metric"], c["metric"])
@@ -103,6 +134,8 @@ def claim_sentence(c):
         text += f" ({fmt(float(c['estimate']), True)} [{fmt(float(c['ci_low']))}, {fmt(float(c['ci_high']))}])"
     except ValueError:
         pass
+    if c["verdict"] == "inconclusive" and c.get("queries_to_decide") is not None:
+        text += why_inconclusive(c)
     if c.get("paper_agrees") == "false":
         text += (f"; the paper's own values ({c['paper_a']} against {c['paper_b']}) "
                  "do not show this direction")
@@ -196,7 +229,8 @@ def build(run_dir, figures_dir, repo_root):
            f"- Runs: {manifest.get('runs', 'unknown')}; wall time: {wall_text}"
            + (f" on {manifest['jobs']} job(s)" if manifest.get("jobs") else ""),
            f"- Machine: {machine_text}",
-           f"- How each choice was made: [docs/FIDELITY.md]({fidelity})", ""]
+           f"- How each choice was made: [docs/FIDELITY.md]({fidelity})",
+           decided_line(claims), ""]
 
     for task in tasks:
         n = "".join(ch for ch in task if ch.isdigit()) or task
@@ -235,7 +269,8 @@ def build(run_dir, figures_dir, repo_root):
         out += [md_table(c_header, rows) if rows else "No rows.", ""]
         out += ["### Text claims (claims.csv)", ""]
         if text_claims:
-            out += [md_table(CLAIM_COLUMNS, [[c[k] for k in CLAIM_COLUMNS] for c in text_claims]), ""]
+            columns = claim_columns(text_claims)
+            out += [md_table(columns, [[c[k] for k in columns] for c in text_claims]), ""]
             descriptions = {}
             for c in text_claims:
                 descriptions.setdefault(c["description"], []).append(c["id"])
@@ -318,7 +353,8 @@ def transfer_section(run_dir, tasks):
             out += [line + "."]
             out += [f"  - {claim_sentence(c)}" for c in mine]
         out += [""]
-    out += [md_table(CLAIM_COLUMNS, [[c[k] for k in CLAIM_COLUMNS] for c in claims]), ""]
+    columns = claim_columns(claims)
+    out += [md_table(columns, [[c[k] for k in columns] for c in claims]), ""]
     return out
 
 

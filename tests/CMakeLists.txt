@@ -302,3 +302,20 @@ else()
   add_test(NAME sensitivity_script COMMAND sh -c "echo 'skipped: no /usr/bin/python3'; exit 77")
 endif()
 set_tests_properties(sensitivity_script PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# docs/FIDELITY.md cites what committed plans regenerate: its calibration table is the one
+# scenarios/experiments/calibration.json produces now (docs/calibration/table.csv, byte for byte),
+# and every generated table of it equals what scripts/fidelity.py makes from the committed CSVs.
+add_test(NAME calibration_plan
+         COMMAND sh -c "rm -rf '${CMAKE_CURRENT_BINARY_DIR}/calibration' && \
+'$<TARGET_FILE:rrtbench>' reproduce --plan '${PROJECT_SOURCE_DIR}/scenarios/experiments/calibration.json' \
+--paper '${PROJECT_SOURCE_DIR}/results/paper' --out '${CMAKE_CURRENT_BINARY_DIR}/calibration' 2>/dev/null && \
+cmp '${CMAKE_CURRENT_BINARY_DIR}/calibration/table.csv' '${PROJECT_SOURCE_DIR}/docs/calibration/table.csv' || \
+{ echo 'the calibration plan no longer gives docs/calibration/table.csv: make calibration regenerates it (and FIDELITY.md)'; exit 1; }")
+set_tests_properties(calibration_plan PROPERTIES TIMEOUT 300 LABELS regression)
+if(EXISTS /usr/bin/python3)
+  add_test(NAME fidelity_tables COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/fidelity.py check)
+else()
+  add_test(NAME fidelity_tables COMMAND sh -c "echo 'skipped: no /usr/bin/python3'; exit 77")
+endif()
+set_tests_properties(fidelity_tables PROPERTIES SKIP_RETURN_CODE 77)

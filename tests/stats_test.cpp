@@ -72,6 +72,24 @@ RunIdentity id(std::string_view task, std::string_view sampler, std::uint64_t qu
   return RunIdentity{.task = task, .sampler = sampler, .query = query, .trial = trial};
 }
 
+// The size a decisive rerun needs: against a brute-force scan of n, and closed-form cases.
+TEST(Stats, SamplesToDecideIsTheFirstSizeWhoseIntervalExcludesZero) {
+  // mean 1, sd 1: n = 6 gives 2.571 / sqrt(6) = 1.05 > 1, n = 7 gives 2.447 / sqrt(7) = 0.92.
+  EXPECT_EQ(samples_to_decide(1.0, 1.0, 1000), 7);
+  EXPECT_EQ(samples_to_decide(-1.0, 1.0, 1000), 7);  // either sign
+  EXPECT_EQ(samples_to_decide(0.0, 1.0, 1000), -1);   // no effect is never decided
+  EXPECT_EQ(samples_to_decide(1.0, 0.0, 1000), 2);    // no spread: decided at once
+  EXPECT_EQ(samples_to_decide(0.01, 1.0, 1000), -1);  // needs about 38,000
+  EXPECT_EQ(samples_to_decide(1.0, NAN, 1000), -1);
+  for (double mean : {0.02, 0.1, 0.37, 2.5})
+    for (double sd : {0.05, 0.5, 3.0}) {
+      long long brute = -1;
+      for (long long n = 2; n <= 200000 && brute < 0; ++n)
+        if (student_t95(static_cast<int>(n - 1)) * sd / std::sqrt(static_cast<double>(n)) < mean) brute = n;
+      EXPECT_EQ(samples_to_decide(mean, sd, 200000), brute) << mean << " " << sd;
+    }
+}
+
 TEST(Seeding, RunSeedDependsOnEveryPartAndNothingElse) {
   const std::uint64_t s = run_seed(1, id("task1", "uniform", 3, 4));
   EXPECT_EQ(s, run_seed(1, id("task1", "uniform", 3, 4)));

@@ -327,6 +327,9 @@ TEST(Tables, SuccessIsZeroOneAndPathMetricsSkipQueriesWithoutASuccessfulRun) {
   EXPECT_NEAR(p.difference.estimate, 9.0, 1e-12);
   EXPECT_NEAR(p.difference.lower, 9.0 - 12.706 * 1.0, 1e-9);  // sd sqrt(2), / sqrt(2)
   EXPECT_EQ(p.verdict, "inconclusive");
+  // Decided at 3 queries: 4.303 * sqrt(2) / sqrt(3) = 3.51 < 9 (at 2, 12.706 > 9); 2 trials each.
+  EXPECT_EQ(p.queries_to_decide, 3);
+  EXPECT_EQ(p.trials_per_query, 2);
   // Success: 0.5 - 1, 0 - 0.5, 1 - 1 = -0.5, -0.5, 0: mean -1/3 over 3 queries.
   const ClaimResult s = evaluate_claim(rows, {"S", "", 2, "success_rate", "custom", "uniform", '>'});
   EXPECT_EQ(s.n_queries, 3);
@@ -364,6 +367,8 @@ TEST(Tables, ClaimsCsvGivesEachClaimItsVerdictAndThePapersValues) {
   EXPECT_EQ(c[2].at("verdict"), "inconclusive");
   EXPECT_EQ(c[3].at("verdict"), "not run");
   EXPECT_EQ(c[3].at("n_queries"), "");
+  EXPECT_EQ(c[3].at("queries_to_decide"), "");
+  EXPECT_EQ(c[0].at("queries_to_decide"), "2");  // -100, -110, -90: decided at any size
   EXPECT_EQ(c[3].at("estimate"), "");
   EXPECT_EQ(c[4].at("verdict"), "not run");
   EXPECT_EQ(c[4].at("paper_agrees"), "true");  // 3718.40 < 4152.63
