@@ -95,13 +95,15 @@ figures: build
 
 # docs/FIDELITY.md's calibration (scenarios/experiments/calibration.json: U-PDF on every task's
 # random queries) into $(CALIBRATION_DIR)/; its table.csv becomes docs/calibration/table.csv, from
-# which scripts/fidelity.py regenerates FIDELITY.md's calibration table (ctest checks both).
+# which scripts/fidelity.py regenerates FIDELITY.md's calibration table (ctest checks both); then
+# the run's figures and REPORT.md.
 CALIBRATION_DIR ?= results/calibration
 calibration: build
 	@$(EXE) reproduce --plan scenarios/experiments/calibration.json --out $(CALIBRATION_DIR)
 	@mkdir -p docs/calibration
 	@cp $(CALIBRATION_DIR)/table.csv docs/calibration/table.csv
 	@$(PY) scripts/fidelity.py update
+	@$(MAKE) --no-print-directory figures RUN_DIR=$(CALIBRATION_DIR)
 
 # The paper's claims decided (scenarios/experiments/decisive.json: the paper's experiments with as
 # many random queries as claims.csv's queries_to_decide asks for) into $(DECISIVE_DIR)/, then its

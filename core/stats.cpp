@@ -46,7 +46,9 @@ Interval wilson_interval(int successes, int n) {
   const double p = static_cast<double>(successes) / n, z2 = kZ95 * kZ95;
   const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
   const double half = kZ95 * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n)) / (1.0 + z2 / n);
-  return {p, std::fmax(0.0, centre - half), std::fmin(1.0, centre + half)};
+  // At 0 (or n) successes the bound is exactly 0 (or 1); computed, it rounds to about 1e-18 off,
+  // which would put the interval beside its own estimate.
+  return {p, successes == 0 ? 0.0 : std::fmax(0.0, centre - half), successes == n ? 1.0 : std::fmin(1.0, centre + half)};
 }
 
 Interval proportion_difference_interval(int a, int n, int b, int m) {

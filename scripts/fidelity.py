@@ -6,7 +6,7 @@
 
 A generated block is
 
-    <!-- generated: KIND SOURCE -->
+    <!-- generated: KIND SOURCE [ARGUMENTS] -->
     ...
     <!-- end generated -->
 
@@ -15,7 +15,12 @@ with SOURCE a path relative to the repository root, and KIND one of
                    copies it to docs/calibration/table.csv), beside the paper's U-PDF row;
   what-moves-what  docs/sensitivity/sensitivity.csv (`make sensitivity sensitivity-sample`): per
                    task and factor, how many cells move up and down off today's choice;
-  best-fit         docs/sensitivity/fit.csv: per task, the variant nearest the paper and today's.
+  best-fit         docs/sensitivity/fit.csv: per task, the variant nearest the paper and today's;
+  collection       results/collection.csv (`make distributions`, the same collections as the
+                   paper's plan): Table 1 beside ours;
+  samplers         a table.csv (docs/sensitivity/table.csv): the base variant's cells per sampler;
+  cells            docs/sensitivity/sensitivity.csv TASK METRIC SAMPLER[,SAMPLER] VARIANT[,VARIANT]:
+                   one line per sampler with the metric at each variant and the paper's value.
 Everything between the markers is the generator's; the text around them is the document's.
 """
 
@@ -29,7 +34,7 @@ import sys
 import sensitivity
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-BLOCK = re.compile(r"(<!-- generated: (\S+) (\S+) -->\n)(.*?)(<!-- end generated -->)", re.S)
+BLOCK = re.compile(r"(<!-- generated: (\S+) (\S+)((?: [^ >]+)*) -->\n)(.*?)(<!-- end generated -->)", re.S)
 TASK_NAMES = {1: "obstacle avoidance", 2: "bay parking", 3: "line parking", 4: "narrow passages", 5: "dynamic, high speed"}
 
 
@@ -105,7 +110,69 @@ def best_fit(source):
     return out
 
 
-GENERATORS = {"calibration": calibration, "what-moves-what": what_moves_what, "best-fit": best_fit}
+def collection(source):
+    rows = rows_of(source, ["task", "construction_queries", "tests", "successes", "runs", "success_rate",
+                            "success_ci95_low", "success_ci95_high", "paper_success_rate", "m", "paper_m"])
+    out = ["| task | construction queries x tests | successes | success (95% Wilson) | paper | m | paper m |",
+           "|---|---|---|---|---|---|---|"]
+    for r in rows:
+        out.append(f"| {r['task']} | {r['construction_queries']} x {r['tests']} | {r['successes']} / {r['runs']} "
+                   f"| {num(r['success_rate'], 2)} [{num(r['success_ci95_low'], 2)}, {num(r['success_ci95_high'], 2)}] "
+                   f"| {paper_text(r['paper_success_rate'])} | {r['m']} | {r['paper_m']} |")
+    return out
+
+
+def samplers(source):
+    """The base variant's cells of a table.csv beside the paper: success, density, connectivity."""
+    rows = rows_of(source, ["task", "variant", "planner", "sampler", "runs"])
+    paper = sensitivity.read_paper(os.path.join(ROOT, "results", "paper"))
+    out = ["| task | sampler | runs | success (95% Wilson) | paper | tree density | paper | connectivity | paper |",
+           "|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        if r["variant"] != "base" or r["planner"] != "rrt":
+            continue
+        n = sensitivity.task_number(r["task"])
+        p = {m: paper.get((n, r["sampler"], m)) for m in ("success_rate", "tree_density", "connectivity")}
+        out.append(f"| {n} | {sensitivity.SAMPLER_NAMES.get(r['sampler'], r['sampler'])} | {r['runs']} "
+                   f"| {num(r['success_rate'], 3)} [{num(r['success_rate_ci_low'], 3)}, {num(r['success_rate_ci_high'], 3)}] "
+                   f"| {paper_value(p['success_rate'])} | {num(r['tree_density'], 0)} | {paper_value(p['tree_density'])} "
+                   f"| {num(r['connectivity'], 3)} | {paper_value(p['connectivity'])} |")
+    return out
+
+
+def paper_value(v):
+    return "—" if v is None else f"{v:g}"
+
+
+def cells(source, task, metric, samplers_arg, variants_arg):
+    """One line per sampler: the metric at each variant with its interval, and the paper's value."""
+    sens = sensitivity.read_sensitivity_csv(source)
+    label = dict(sensitivity.METRICS).get(metric)
+    if label is None:
+        raise InputError(f"cells: unknown metric {metric!r} (known: {', '.join(m for m, _ in sensitivity.METRICS)})")
+    out = []
+    for s in samplers_arg.split(","):
+        parts, paper = [], None
+        for v in variants_arg.split(","):
+            r = next((x for x in sens if x["task"] == task and x["variant"] == v and x["sampler"] == s and x["metric"] == metric), None)
+            if r is None:
+                other = next((x for x in sens if x["task"] == task and x["variant"] == v), None)
+                if other is None:
+                    raise InputError(f"cells: {source} has no variant {v} of {task}")
+                parts.append(f"{other['factor']} {other['level']}: not run with this sampler")
+                continue
+            paper = r["paper"]
+            name = "today's choice" if v == "base" else f"{r['factor']} {r['level']}"
+            parts.append(f"{name}: {sensitivity.short(r['ours'])} [{sensitivity.short(r['ci_low'])}, "
+                         f"{sensitivity.short(r['ci_high'])}]" + (f" ({r['moved']})" if r["moved"] else ""))
+        tail = f"; paper {paper_value(paper)}" if paper is not None else ""
+        out.append(f"- {sensitivity.SAMPLER_NAMES.get(s, s)} {label}: " + "; ".join(parts) + tail + ".")
+    return out
+
+
+# kind -> (generator, its arguments after the source)
+GENERATORS = {"calibration": (calibration, 0), "what-moves-what": (what_moves_what, 0), "best-fit": (best_fit, 0),
+              "collection": (collection, 0), "samplers": (samplers, 0), "cells": (cells, 4)}
 
 
 def regenerate(text, doc):
@@ -113,10 +180,14 @@ def regenerate(text, doc):
     changed = []
 
     def one(m):
-        opening, kind, source, old, closing = m.group(1), m.group(2), m.group(3), m.group(4), m.group(5)
+        opening, kind, source, args, old, closing = (m.group(1), m.group(2), m.group(3), m.group(4).split(),
+                                                    m.group(5), m.group(6))
         if kind not in GENERATORS:
             raise InputError(f"{doc}: unknown generated block kind {kind!r} (known: {', '.join(GENERATORS)})")
-        new = "\n".join(GENERATORS[kind](os.path.join(ROOT, source))) + "\n"
+        generate, arity = GENERATORS[kind]
+        if len(args) != arity:
+            raise InputError(f"{doc}: a {kind} block takes {arity} arguments after its source, found {len(args)}: {opening.strip()}")
+        new = "\n".join(generate(os.path.join(ROOT, source), *args)) + "\n"
         if new != old:
             changed.append((kind, source))
         return opening + new + closing

@@ -12,8 +12,9 @@ sampler). Only the rrt planner is read. Writes, each file atomically:
                         base variant's, whether the interval moved off the base's (no overlap:
                         "up"/"down"), and the paper's value with whether it lies in ours;
   DIR/fit.csv           per (task, variant): the paper's cells in our intervals (a mean of one
-                        value has none: neither in nor moved), and the
-                        normalised distance to the paper (below), ranked within the task;
+                        value has none: neither in nor moved), and the normalised distance to
+                        the paper (below), ranked within the task among the variants run with
+                        every sampler of the task (the others have no rank);
   DIR/SENSITIVITY.md    the best-fitting variant per task, a "what moves what" table, and one
                         sentence per (task, factor) generated from sensitivity.csv;
   DIR/figures/sensitivity_taskN.png  per task, each metric against each factor, the paper's value
@@ -213,8 +214,12 @@ def build(run_dir, paper_dir):
                         distance += abs(ours[0] - p) / scale if scale > 0 else 0.0
             fit.append({"task": task, "variant": variant, "factor": factor, "level": level_text(level),
                         "paper_cells": cells, "in_ci": in_ci,
-                        "distance": distance / cells if cells else None})
-        mine = sorted((f for f in fit if f["task"] == task and f["distance"] is not None), key=lambda f: (f["distance"], -f["in_ci"]))
+                        "distance": distance / cells if cells else None,
+                        "all_samplers": all((task, variant, s) in by_cell for s in samplers)})
+        # Ranked only among the variants run with every sampler: a distance over fewer cells is
+        # another average.
+        mine = sorted((f for f in fit if f["task"] == task and f["distance"] is not None and f["all_samplers"]),
+                      key=lambda f: (f["distance"], -f["in_ci"]))
         for rank, f in enumerate(mine, 1):
             f["rank"] = rank
     return tasks, sens, fit
@@ -365,8 +370,9 @@ def plot(tasks, sens, figures_dir):
                     dx = (k - (len(samplers) - 1) / 2) * (0.004 * (max(xs.values()) - min(xs.values()) or 1) if numeric else 0.08)
                     x = [xs[lv] + dx for lv, _ in pts]
                     y = [r["ours"] for _, r in pts]
-                    lo = [r["ours"] - r["ci_low"] if r["ci_low"] is not None else 0 for _, r in pts]
-                    hi = [r["ci_high"] - r["ours"] if r["ci_high"] is not None else 0 for _, r in pts]
+                    # (max: the CSV's six digits must not turn a zero-width bar negative)
+                    lo = [max(0.0, r["ours"] - r["ci_low"]) if r["ci_low"] is not None else 0 for _, r in pts]
+                    hi = [max(0.0, r["ci_high"] - r["ours"]) if r["ci_high"] is not None else 0 for _, r in pts]
                     ax.errorbar(x, y, yerr=[lo, hi], color=colours.get(s, "grey"), marker="o", ms=3, lw=1, capsize=2,
                                 label=SAMPLER_NAMES.get(s, s))
                     p = pts[0][1]["paper"]

@@ -319,3 +319,15 @@ else()
   add_test(NAME fidelity_tables COMMAND sh -c "echo 'skipped: no /usr/bin/python3'; exit 77")
 endif()
 set_tests_properties(fidelity_tables PROPERTIES SKIP_RETURN_CODE 77)
+
+# FIDELITY.md's Table 1 comes from results/collection.csv: `make distributions`' collections
+# (the same as the paper's plan's) must still give it, line for line.
+add_test(NAME collection_table
+         COMMAND sh -c "d='${CMAKE_CURRENT_BINARY_DIR}/collection_table' && rm -rf \"$d\" && mkdir -p \"$d\" && \
+for t in 1 2 3 4 5; do '$<TARGET_FILE:rrtbench>' collect --scenario '${PROJECT_SOURCE_DIR}'/scenarios/task$t.json \
+--out \"$d\"/task$t.json >/dev/null || exit 1; done && \
+/usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/collection_table.py' '${PROJECT_SOURCE_DIR}/results/paper/table1.csv' \
+\"$d\"/collection.csv \"$d\"/task1.json \"$d\"/task2.json \"$d\"/task3.json \"$d\"/task4.json \"$d\"/task5.json >/dev/null && \
+tr -d '\\r' < \"$d\"/collection.csv > \"$d\"/lf.csv && cmp \"$d\"/lf.csv '${PROJECT_SOURCE_DIR}/results/collection.csv' || \
+{ echo 'the collections no longer give results/collection.csv: make distributions regenerates it'; exit 1; }")
+set_tests_properties(collection_table PROPERTIES TIMEOUT 300 LABELS regression)

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/random.h"
@@ -24,6 +25,21 @@ TEST(Stats, WilsonIntervalMatchesPublishedValues) {
   const Interval empty = wilson_interval(0, 0);
   EXPECT_EQ(empty.lower, 0.0);
   EXPECT_EQ(empty.upper, 1.0);
+}
+
+TEST(Stats, WilsonIntervalHoldsItsEstimateAtTheEnds) {
+  for (int n : {1, 7, 200, 10000}) {
+    const Interval none = wilson_interval(0, n), all = wilson_interval(n, n);
+    EXPECT_EQ(none.lower, 0.0) << n;  // not 1.7e-18 above the estimate 0
+    EXPECT_GT(none.upper, 0.0) << n;
+    EXPECT_EQ(all.upper, 1.0) << n;
+    EXPECT_LT(all.lower, 1.0) << n;
+    for (int k = 0; k <= n; k += std::max(1, n / 13)) {
+      const Interval i = wilson_interval(k, n);
+      EXPECT_LE(i.lower, i.estimate) << k << "/" << n;
+      EXPECT_GE(i.upper, i.estimate) << k << "/" << n;
+    }
+  }
 }
 
 TEST(Stats, ProportionDifferenceMatchesNewcombesExample) {
