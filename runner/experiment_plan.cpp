@@ -19,8 +19,8 @@ namespace {
 
 [[noreturn]] void throw_diagnostics(const Diagnostics& diags) { throw std::runtime_error(diagnostics_text(diags)); }
 
-// The longest sweep a plan may expand to per task: a grid's product grows fast, and every variant
-// holds a scenario (and later a collection).
+// The most variants a task may have, a sweep's included: a grid's product grows fast, and every
+// variant holds a scenario (and later a collection).
 constexpr std::size_t kMaxVariants = 1000;
 
 // A scenario file's JSON, or nothing with the problem recorded at `at`.
@@ -49,6 +49,11 @@ bool apply_overrides(const JsonContext& ctx, Json& scenario, const Json& overrid
       const Json::json_pointer p(pointer);
       if (p.empty()) {
         ctx.error(where, "an override must name a field, not the whole scenario");
+        ok = false;
+        continue;
+      }
+      if (p == Json::json_pointer("/name")) {
+        ctx.error(where, "a variant keeps its task's name (runs are identified by it); name the variant instead");
         ok = false;
         continue;
       }
@@ -395,7 +400,11 @@ ExperimentPlan load_experiment_plan_text(const std::string& text, const std::str
         pt.variants.front().samplers = pt.samplers;
         if (const Json* list = t.get("variants", false)) {
           const auto specs = read_variant_specs(ctx, *list, t.child("variants"), pt.base().scenario_file, base);
-          if (scenario_loaded) make_variants(ctx, specs, pt);
+          if (specs.size() > kMaxVariants)
+            ctx.error(t.child("variants"), std::to_string(specs.size()) + " variants, more than a task may have (" +
+                                               std::to_string(kMaxVariants) + ")");
+          else if (scenario_loaded)
+            make_variants(ctx, specs, pt);
         }
         for (const std::string& name : plan.planners) {
           const auto spec = builtin_planners().find(name);

@@ -173,6 +173,7 @@ TEST(PlanVariants, BadVariantsAreRefusedNamingThePlaceInThePlan) {
                 "/tasks/0/variants/0/overrides/~1plannr~1step_s: no field /plannr/step_s in"},
            Case{R"([{"name": "a", "overrides": {"planner/step_s": 0.3}}])", "is not a JSON pointer to a field"},
            Case{R"([{"name": "a", "overrides": {"": 0.3}}])", "an override must name a field, not the whole scenario"},
+           Case{R"([{"name": "a", "overrides": {"/name": "task9"}}])", "a variant keeps its task's name"},
            Case{R"([{"name": "a", "overrides": {"/planner/step_s": -0.3}}])", "/tasks/0/variants/0 (variant a): does not load: "},
            Case{R"([{"name": "a", "overrides": {"/planner/step_s": "fast"}}])", "(variant a): does not load: "},
            Case{R"([{"name": "a", "scenario": "../no_such_task.json"}])", "(variant a): scenario does not load: "},
