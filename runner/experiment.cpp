@@ -1,5 +1,7 @@
 #include "runner/experiment.h"
 
+#include <algorithm>
+
 #include "core/hashing.h"
 #include "core/samplers/discrete_draw.h"
 #include "core/seeding.h"
@@ -77,6 +79,7 @@ OrderedJson run_config_json(const ExperimentPlan& plan, int shard, int shards) {
 namespace {
 
 std::string value_at(const Json& j, const std::string& pointer) {
+  if (pointer.size() >= 2 && pointer.compare(pointer.size() - 2, 2, "/-") == 0) return "an entry more";  // a diff's append
   const Json::json_pointer p(pointer);
   return j.contains(p) ? j.at(p).dump() : "absent";
 }
@@ -104,7 +107,9 @@ std::vector<std::string> edited_scenarios(const Json& was, const Json& now) {
   for (const std::string& f : differing_fields(was, now)) {
     if (f.size() <= suffix.size() || f.compare(f.size() - suffix.size(), suffix.size(), suffix) != 0) return {};
     const Json::json_pointer file(f.substr(0, f.size() - suffix.size()) + "/scenario");
-    files.push_back(now.contains(file) && now.at(file).is_string() ? now.at(file).get<std::string>() : f);
+    const std::string name = now.contains(file) && now.at(file).is_string() ? now.at(file).get<std::string>() : f;
+    // A task's variants made from one file all change with it: the file is named once.
+    if (std::find(files.begin(), files.end(), name) == files.end()) files.push_back(name);
   }
   return files;
 }

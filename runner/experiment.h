@@ -45,7 +45,7 @@ OrderedJson run_config_json(const ExperimentPlan& plan, int shard, int shards);
 std::string run_config_difference(const Json& a, const Json& b);
 
 /// The scenario files whose contents differ between two configurations that differ in nothing
-/// else (the scenario was edited); empty otherwise.
+/// else (the scenario was edited), each once; empty otherwise.
 std::vector<std::string> edited_scenarios(const Json& was, const Json& now);
 
 }  // namespace rrtbench::cli

@@ -40,32 +40,36 @@ std::optional<Json> scenario_json(const JsonContext& ctx, const std::string& fil
 // Sets each field of `overrides` (JSON pointer -> value) in `scenario`. A pointer must name a
 // field that is there, or a new key of an object that is there (the scenario's own checks then
 // say whether that key is known): a misspelt path must never add a field nobody reads.
+// `reported`: the problems already said, so a sweep's cells do not repeat a pointer's.
 bool apply_overrides(const JsonContext& ctx, Json& scenario, const Json& overrides, const std::string& at,
-                     const std::string& file) {
+                     const std::string& file, std::set<std::string>& reported) {
   bool ok = true;
   for (const auto& [pointer, value] : overrides.items()) {
     const std::string where = json_pointer_child(at, pointer);
+    auto say = [&](const std::string& message) {
+      if (reported.insert(where + ": " + message).second) ctx.error(where, message);
+    };
     try {
       const Json::json_pointer p(pointer);
       if (p.empty()) {
-        ctx.error(where, "an override must name a field, not the whole scenario");
+        say("an override must name a field, not the whole scenario");
         ok = false;
         continue;
       }
       if (p == Json::json_pointer("/name")) {
-        ctx.error(where, "a variant keeps its task's name (runs are identified by it); name the variant instead");
+        say("a variant keeps its task's name (runs are identified by it); name the variant instead");
         ok = false;
         continue;
       }
       if (!scenario.contains(p) && !(scenario.contains(p.parent_pointer()) && scenario.at(p.parent_pointer()).is_object())) {
-        ctx.error(where, "no field " + pointer + " in " + file + ", nor an object " + p.parent_pointer().to_string() +
+        say("no field " + pointer + " in " + file + ", nor an object " + p.parent_pointer().to_string() +
                              " to add it to");
         ok = false;
         continue;
       }
       scenario[p] = value;
     } catch (const Json::exception&) {
-      ctx.error(where, "\"" + pointer + "\" is not a JSON pointer to a field (RFC 6901: \"/planner/step_s\")");
+      say("\"" + pointer + "\" is not a JSON pointer to a field (RFC 6901: \"/planner/step_s\")");
       ok = false;
     }
   }
@@ -83,6 +87,7 @@ std::optional<std::string> value_label(const Json& v) {
 struct VariantSpec {
   std::string name;
   std::string at;    // its place in the plan, for messages
+  std::string overrides_at;  // where its pointers are written: its "overrides", or its sweep's "sweep"
   std::string file;  // the scenario file it is made from
   Json overrides = Json::object();
   std::string factor;
@@ -175,8 +180,10 @@ std::vector<VariantSpec> read_variant_specs(const JsonContext& ctx, const Json& 
           texts.push_back(text.value_or(""));
           ok = ok && text.has_value();
         }
-        if (!ok || grid.size() * values.size() > kMaxVariants) {
-          if (ok) ctx.error(v.child("sweep"), "the sweep makes more than " + std::to_string(kMaxVariants) + " variants");
+        if (!ok || specs.size() + grid.size() * values.size() > kMaxVariants) {
+          if (ok)
+            ctx.error(v.child("sweep"), "the task's variants, this sweep's included, are more than " +
+                                            std::to_string(kMaxVariants));
           ok = false;
           break;
         }
@@ -199,12 +206,16 @@ std::vector<VariantSpec> read_variant_specs(const JsonContext& ctx, const Json& 
         // One pointer: the factor is its label and the level its value; a grid's cells are levels
         // of the whole grid.
         Json level = one_pointer ? overrides.begin().value() : Json(name);
-        specs.push_back({name, vp, file, std::move(overrides), factor.value_or(one_pointer ? last_label : name),
-                         std::move(level), samplers});
+        specs.push_back({name, vp, vp + "/sweep", file, std::move(overrides),
+                         factor.value_or(one_pointer ? last_label : name), std::move(level), samplers});
       }
       continue;
     }
-    VariantSpec spec{"", vp, file, Json::object(), "", Json(), std::nullopt};
+    if (specs.size() >= kMaxVariants) {
+      ctx.error(vp, "the task's variants are more than " + std::to_string(kMaxVariants));
+      break;
+    }
+    VariantSpec spec{"", vp, vp + "/overrides", file, Json::object(), "", Json(), std::nullopt};
     spec.samplers = read_variant_samplers(v);
     if (auto n = v.string("name")) spec.name = *n;
     spec.factor = v.string("factor", false).value_or(spec.name);
@@ -229,14 +240,16 @@ std::vector<VariantSpec> read_variant_specs(const JsonContext& ctx, const Json& 
 void make_variants(const JsonContext& ctx, const std::vector<VariantSpec>& specs, PlanTask& task) {
   const std::string base_name = task.base().scenario.name;  // (variants grows below)
   std::map<std::string, std::string> where;  // name -> place in the plan
+  std::set<std::string> reported;            // override problems said once, not per sweep cell
   for (const VariantSpec& spec : specs) {
     const std::string named = spec.at + " (variant " + spec.name + ")";
-    if (!is_safe_name(spec.name) || spec.name == kBaseVariant) {
+    const bool json_like = spec.name.size() >= 5 && spec.name.compare(spec.name.size() - 5, 5, ".json") == 0;
+    if (!is_safe_name(spec.name) || spec.name == kBaseVariant || json_like) {
       ctx.error(spec.at, "variant name " + Json(spec.name).dump() +
                              (spec.name == kBaseVariant ? " is the task's scenario as written"
-                                                        : " may hold only letters, digits, '_', '.' and '-', at most " +
-                                                              std::to_string(kMaxNameLength) +
-                                                              " of them (it names files and CSV fields)"));
+                              : json_like ? " ends in .json, as the distribution files beside its directory do"
+                                          : " may hold only letters, digits, '_', '.' and '-', at most " +
+                                                std::to_string(kMaxNameLength) + " of them (it names files and CSV fields)"));
       continue;
     }
     if (const auto [it, inserted] = where.emplace(spec.name, spec.at); !inserted) {
@@ -249,7 +262,7 @@ void make_variants(const JsonContext& ctx, const std::vector<VariantSpec>& specs
       ctx.error(named, "scenario does not load: " + spec.file + ": not a JSON object");
       continue;
     }
-    if (!apply_overrides(ctx, *j, spec.overrides, spec.at + "/overrides", spec.file)) continue;
+    if (!apply_overrides(ctx, *j, spec.overrides, spec.overrides_at, spec.file, reported)) continue;
     (*j)["name"] = base_name;  // one task, one name: runs, tables and distributions group by it
     PlanVariant pv;
     pv.name = spec.name;
@@ -400,11 +413,7 @@ ExperimentPlan load_experiment_plan_text(const std::string& text, const std::str
         pt.variants.front().samplers = pt.samplers;
         if (const Json* list = t.get("variants", false)) {
           const auto specs = read_variant_specs(ctx, *list, t.child("variants"), pt.base().scenario_file, base);
-          if (specs.size() > kMaxVariants)
-            ctx.error(t.child("variants"), std::to_string(specs.size()) + " variants, more than a task may have (" +
-                                               std::to_string(kMaxVariants) + ")");
-          else if (scenario_loaded)
-            make_variants(ctx, specs, pt);
+          if (scenario_loaded) make_variants(ctx, specs, pt);
         }
         for (const std::string& name : plan.planners) {
           const auto spec = builtin_planners().find(name);

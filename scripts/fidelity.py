@@ -102,8 +102,10 @@ def best_fit(source):
            "|---|---|---|---|---|---|---|"]
     for task in sorted({r["task"] for r in fit}, key=lambda t: (sensitivity.task_number(t), t)):
         mine = [r for r in fit if r["task"] == task and r["rank"]]
+        base = next((r for r in mine if r["variant"] == "base"), None)
+        if base is None:
+            raise InputError(f"best-fit: {source} ranks no base variant of {task}")
         best = min(mine, key=lambda r: int(r["rank"]))
-        base = next(r for r in mine if r["variant"] == "base")
         out.append(f"| {sensitivity.task_number(task)} | {best['variant']} | {best['in_ci']} of {best['paper_cells']} "
                    f"| {num(best['distance'], 3)} | {base['in_ci']} of {base['paper_cells']} | {num(base['distance'], 3)} "
                    f"| {base['rank']} of {len(mine)} |")

@@ -166,6 +166,8 @@ TEST(PlanVariants, BadVariantsAreRefusedNamingThePlaceInThePlan) {
            Case{R"([{"name": "a"}])", "/tasks/0/variants/0: a variant needs \"overrides\", a \"scenario\" of its own, or both"},
            Case{R"([{"name": "a b", "overrides": {"/planner/step_s": 0.3}}])", "variant name \"a b\" may hold only letters"},
            Case{R"([{"name": "base", "overrides": {"/planner/step_s": 0.3}}])", "variant name \"base\" is the task's scenario as written"},
+           // distributions/task2.json is the base's file: a directory of that name would take its place.
+           Case{R"([{"name": "task2.json", "overrides": {"/planner/step_s": 0.3}}])", "variant name \"task2.json\" ends in .json"},
            Case{R"([{"name": "a", "overrides": {"/planner/step_s": 0.3}}, {"name": "a", "overrides": {"/planner/step_s": 0.5}}])",
                 "/tasks/0/variants/1: variant a is also made at /tasks/0/variants/0"},
            Case{R"([{"name": "a", "overrides": {"/planner/stepsize": 0.3}}])", "unknown key"},
@@ -195,7 +197,20 @@ TEST(PlanVariants, BadVariantsAreRefusedNamingThePlaceInThePlan) {
   for (int i = 1; i <= 40; ++i) values += (i > 1 ? ", " : "") + std::to_string(i);
   const std::string e = error_of(R"([{"sweep": {"/planner/max_iterations": [)" + values + R"(], "/planner/substeps": [)" +
                                  values + "]}}]");
-  EXPECT_NE(e.find("the sweep makes more than 1000 variants"), std::string::npos) << e;
+  EXPECT_NE(e.find("/tasks/0/variants/0/sweep: the task's variants, this sweep's included, are more than 1000"),
+            std::string::npos) << e;
+  // The limit is the task's, checked before a sweep is expanded: two sweeps of 600.
+  std::string v600;
+  for (int i = 1; i <= 600; ++i) v600 += (i > 1 ? ", " : "") + std::to_string(i);
+  const std::string two = error_of(R"([{"sweep": {"/planner/max_iterations": [)" + v600 + R"(]}}, {"sweep": {"/planner/substeps": [)" +
+                                   v600 + "]}}]");
+  EXPECT_NE(two.find("/tasks/0/variants/1/sweep: the task's variants, this sweep's included, are more than 1000"),
+            std::string::npos) << two.substr(0, 300);
+  // A sweep's bad pointer is named where the plan writes it, once for all its cells.
+  const std::string bad = error_of(R"([{"sweep": {"/plannr/step_s": [0.3, 0.4, 0.5]}}])");
+  const std::string at = "/tasks/0/variants/0/sweep/~1plannr~1step_s: no field /plannr/step_s";
+  ASSERT_NE(bad.find(at), std::string::npos) << bad;
+  EXPECT_EQ(bad.find(at, bad.find(at) + 1), std::string::npos) << bad;
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 
 #include "core/run_metrics/run_metric.h"
@@ -330,8 +331,17 @@ TEST_F(Reproduce, VariantsAreRunsOfTheirOwnWhateverTheThreadsShardsOrInterruptio
   EXPECT_EQ(rows_of_variant(root_ / "one", "base"), rows_of_variant(root_ / "plain", "base"));
   for (const char* f : {"distributions/task2.json", "collection.csv"})
     EXPECT_EQ(read(root_ / "one" / f), read(root_ / "plain" / f)) << f;
-  // The replicate is the base scenario but not the base's runs: seeds and S are its own.
-  EXPECT_NE(read(root_ / "one" / "distributions/p-0.05/task2.json"), read(root_ / "one" / "distributions/task2.json"));
+  // The replicate is the base scenario but not the base's runs: its collection's seeds, and so
+  // its S, are its own (every one of its collection seeds differs from every one of the base's).
+  const auto replicate = nlohmann::json::parse(read(root_ / "one" / "distributions/p-0.05/task2.json"));
+  const auto base = nlohmann::json::parse(read(root_ / "one" / "distributions/task2.json"));
+  std::set<std::uint64_t> base_seeds;
+  for (const auto& r : base.at("collection").at("run_list")) base_seeds.insert(r.at("seed").get<std::uint64_t>());
+  ASSERT_EQ(base_seeds.size(), 20u);
+  for (const auto& r : replicate.at("collection").at("run_list"))
+    EXPECT_EQ(base_seeds.count(r.at("seed").get<std::uint64_t>()), 0u) << r.dump();
+  EXPECT_NE(replicate.at("samples"), base.at("samples"));
+  EXPECT_EQ(replicate.at("scenario"), base.at("scenario"));
   const std::string table = read(root_ / "one" / "table.csv");
   for (const char* cell : {"task2,base,rrt,uniform,3,", "task2,dt-0.3,rrt,custom,3,", "task2,p-0.05,rrt,uniform,3,"})
     EXPECT_NE(table.find(cell), std::string::npos) << cell << "\n" << table;
