@@ -18,7 +18,7 @@ with SOURCE a path relative to the repository root, and KIND one of
   best-fit         docs/sensitivity/fit.csv: per task, the variant nearest the paper and today's;
   collection       results/collection.csv (`make distributions`, the same collections as the
                    paper's plan): Table 1 beside ours;
-  samplers         a table.csv (docs/sensitivity/table.csv): the base variant's cells per sampler;
+  samplers         docs/sensitivity/sensitivity.csv: the base variant's cells per sampler;
   cells            docs/sensitivity/sensitivity.csv TASK METRIC SAMPLER[,SAMPLER] VARIANT[,VARIANT]:
                    one line per sampler with the metric at each variant and the paper's value.
 Everything between the markers is the generator's; the text around them is the document's.
@@ -125,20 +125,22 @@ def collection(source):
 
 
 def samplers(source):
-    """The base variant's cells of a table.csv beside the paper: success, density, connectivity."""
-    rows = rows_of(source, ["task", "variant", "planner", "sampler", "runs"])
-    paper = sensitivity.read_paper(os.path.join(ROOT, "results", "paper"))
-    out = ["| task | sampler | runs | success (95% Wilson) | paper | tree density | paper | connectivity | paper |",
+    """The base variant's cells of a sensitivity.csv beside the paper: success, density and
+    connectivity with their intervals over queries."""
+    sens = sensitivity.read_sensitivity_csv(source)
+    out = ["| task | sampler | queries | success (95%, over queries) | paper | tree density | paper | connectivity | paper |",
            "|---|---|---|---|---|---|---|---|---|"]
-    for r in rows:
-        if r["variant"] != "base" or r["planner"] != "rrt":
-            continue
-        n = sensitivity.task_number(r["task"])
-        p = {m: paper.get((n, r["sampler"], m)) for m in ("success_rate", "tree_density", "connectivity")}
-        out.append(f"| {n} | {sensitivity.SAMPLER_NAMES.get(r['sampler'], r['sampler'])} | {r['runs']} "
-                   f"| {num(r['success_rate'], 3)} [{num(r['success_rate_ci_low'], 3)}, {num(r['success_rate_ci_high'], 3)}] "
-                   f"| {paper_value(p['success_rate'])} | {num(r['tree_density'], 0)} | {paper_value(p['tree_density'])} "
-                   f"| {num(r['connectivity'], 3)} | {paper_value(p['connectivity'])} |")
+    base = [r for r in sens if r["variant"] == "base"]
+    keys = list(dict.fromkeys((r["task"], r["sampler"]) for r in base))
+    for task, s in keys:
+        c = {r["metric"]: r for r in base if r["task"] == task and r["sampler"] == s}
+
+        def v(m, digits):
+            r = c[m]
+            ci = f" [{num(r['ci_low'], digits)}, {num(r['ci_high'], digits)}]" if r["ci_low"] is not None else ""
+            return f"{num(r['ours'], digits)}{ci} | {paper_value(r['paper'])}"
+        out.append(f"| {sensitivity.task_number(task)} | {sensitivity.SAMPLER_NAMES.get(s, s)} | {c['success_rate']['queries']} "
+                   f"| {v('success_rate', 3)} | {v('tree_density', 0)} | {v('connectivity', 3)} |")
     return out
 
 

@@ -5,12 +5,22 @@
 
 DIR is a `rrtbench reproduce` output directory of a plan with variants (e.g.
 scenarios/experiments/sensitivity.json). Its run_config.json says each variant's factor and level
-(docs/EXPERIMENTS.md), its table.csv has our estimate and 95% interval per (task, variant, planner,
-sampler). Only the rrt planner is read. Writes, each file atomically:
+(docs/EXPERIMENTS.md); its runs.csv has every run, metrics.json how each metric is summarised.
+Only the rrt planner is read.
+
+The runs of one random query are not independent of each other (they share its start), so every
+interval here is over queries: the estimate is table.csv's (all runs pooled, path metrics over
+successful runs), and its 95% interval is the cluster-robust one of that ratio estimator, with the
+query as the cluster and Student's t with (queries - 1) degrees of freedom (a proportion's is kept
+in [0, 1] and is never narrower than the Wilson interval of its runs pooled). A setting *moves* a metric when the 95% interval of its difference from the base variant
+excludes 0: paired by query (the mean of per-query differences) when both ran the same query
+starts, else the difference of the two estimates with both standard errors and the smaller
+number of queries less one as degrees of freedom. Writes, each file atomically:
 
   DIR/sensitivity.csv   per (task, factor, level, sampler, metric): ours with its interval, the
-                        base variant's, whether the interval moved off the base's (no overlap:
-                        "up"/"down"), and the paper's value with whether it lies in ours;
+                        base variant's, the difference with its interval and whether it is paired,
+                        "up"/"down" when it moved, and the paper's value with whether it lies in
+                        ours;
   DIR/fit.csv           per (task, variant): the paper's cells in our intervals (a mean of one
                         value has none: neither in nor moved), and the normalised distance to
                         the paper (below), ranked within the task among the variants run with
@@ -45,6 +55,131 @@ BASE = "base"
 
 class InputError(Exception):
     pass
+
+
+def t95(df):
+    """Two-sided 95% Student-t quantile: core/stats.cpp's table and expansion, the same values."""
+    table = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145,
+             2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048,
+             2.045, 2.042]
+    if df <= 30:
+        return table[df - 1]
+    z = 1.959963984540054
+    return z + (z ** 3 + z) / (4 * df) + (5 * z ** 5 + 16 * z ** 3 + 3 * z) / (96 * df * df)
+
+
+def wilson(successes, n):
+    """95% Wilson interval, as core/stats.cpp computes it (exactly 0 and 1 at the ends)."""
+    z = 1.959963984540054
+    p, z2 = successes / n, z * z
+    centre = (p + z2 / (2 * n)) / (1 + z2 / n)
+    half = z * math.sqrt(p * (1 - p) / n + z2 / (4 * n * n)) / (1 + z2 / n)
+    return (0.0 if successes == 0 else max(0.0, centre - half)), (1.0 if successes == n else min(1.0, centre + half))
+
+
+class Cell:
+    """One (task, variant, sampler, metric): per query the sum S_q and count n_q of the values that
+    enter the estimate, and the query's start."""
+
+    def __init__(self, proportion):
+        self.proportion = proportion
+        self.sums, self.counts, self.starts = {}, {}, {}
+
+    def add(self, query, start, value):
+        self.starts[query] = start
+        self.sums.setdefault(query, 0.0)
+        self.counts.setdefault(query, 0)
+        if value is not None:
+            self.sums[query] += value
+            self.counts[query] += 1
+
+    def queries(self):
+        return [q for q in sorted(self.counts) if self.counts[q] > 0]
+
+    def estimate(self):
+        n = sum(self.counts.values())
+        return sum(self.sums.values()) / n if n else None
+
+    def interval(self):
+        """(estimate, low, high, standard error, queries); no interval with fewer than 2 queries."""
+        r, qs = self.estimate(), self.queries()
+        if r is None or len(qs) < 2:
+            return r, None, None, None, len(qs)
+        total = sum(self.counts[q] for q in qs)
+        k = len(qs)
+        se = math.sqrt(k / (k - 1) * sum((self.sums[q] - r * self.counts[q]) ** 2 for q in qs)) / total
+        half = t95(k - 1) * se
+        lo, hi = r - half, r + half
+        if self.proportion:
+            # Never narrower than the runs pooled as independent (Wilson): at 0 or all successes
+            # the spread between queries is 0, and the interval must not shrink to a point.
+            wlo, whi = wilson(sum(self.sums[q] for q in qs), total)
+            lo, hi = max(0.0, min(lo, wlo)), min(1.0, max(hi, whi))
+        return r, lo, hi, se, k
+
+    def query_means(self):
+        return {q: self.sums[q] / self.counts[q] for q in self.queries()}
+
+
+def difference(ours, base):
+    """(difference, low, high, paired) of ours - base, or all None when it cannot be told."""
+    if ours is None or base is None:
+        return None, None, None, ""
+    same_starts = ours.starts == base.starts
+    if same_starts:
+        a, b = ours.query_means(), base.query_means()
+        d = [a[q] - b[q] for q in sorted(a) if q in b]
+        if len(d) < 2:
+            return None, None, None, 1
+        mean = sum(d) / len(d)
+        sd = math.sqrt(sum((x - mean) ** 2 for x in d) / (len(d) - 1))
+        half = t95(len(d) - 1) * sd / math.sqrt(len(d))
+        return mean, mean - half, mean + half, 1
+    r1, _, _, se1, k1 = ours.interval()
+    r0, _, _, se0, k0 = base.interval()
+    if None in (r1, r0, se1, se0) or min(k1, k0) < 2:
+        return None, None, None, 0
+    diff, half = r1 - r0, t95(min(k1, k0) - 1) * math.sqrt(se1 ** 2 + se0 ** 2)
+    return diff, diff - half, diff + half, 0
+
+
+def read_metric_kinds(run_dir):
+    """table name -> (runs.csv column, summary) for the paper's metrics, from metrics.json."""
+    path = os.path.join(run_dir, "metrics.json")
+    try:
+        with open(path) as f:
+            specs = {m["table_name"]: (m["column"], m["summary"]) for m in json.load(f) if m["table_name"]}
+    except OSError as e:
+        raise InputError(f"{path}: {e.strerror}")
+    except (ValueError, KeyError, TypeError) as e:
+        raise InputError(f"{path}: not rrtbench's metrics.json ({e})")
+    missing = [m for m, _ in METRICS if m not in specs]
+    if missing:
+        raise InputError(f"{path}: no metric {', '.join(missing)}")
+    return specs
+
+
+def read_cells(run_dir):
+    """(task, variant, sampler, metric) -> Cell, for the rrt planner."""
+    kinds = read_metric_kinds(run_dir)
+    path = os.path.join(run_dir, "runs.csv")
+    columns = {c for c, _ in kinds.values()} | {"task", "variant", "planner", "sampler", "query", "success"}
+    cells = {}
+    for r in read_csv_rows(path, sorted(columns)):
+        if r["planner"] != "rrt":
+            continue
+        start = tuple(v for k, v in r.items() if k.startswith("start_"))
+        success = r["success"] == "1"
+        for m, _ in METRICS:
+            column, summary = kinds[m]
+            cell = cells.get((r["task"], r["variant"], r["sampler"], m))
+            if cell is None:
+                cell = cells[(r["task"], r["variant"], r["sampler"], m)] = Cell(summary == "proportion")
+            value = number(r[column])
+            cell.add(int(r["query"]), start, value if (summary != "mean_over_successes" or success) else None)
+    if not cells:
+        raise InputError(f"{path}: no runs of the rrt planner")
+    return cells
 
 
 def number(s):
@@ -140,28 +275,6 @@ def read_variants(run_dir):
     return out
 
 
-def cell(row, metric):
-    return number(row.get(metric)), number(row.get(metric + "_ci_low")), number(row.get(metric + "_ci_high"))
-
-
-def has_interval(c):
-    """table.csv gives a mean of one value a zero-width interval at it: that is no interval."""
-    v, lo, hi = c
-    return None not in (v, lo, hi) and hi > lo
-
-
-def moved(ours, base):
-    """"up"/"down" when the intervals do not overlap, else ""."""
-    (v, lo, hi), (bv, blo, bhi) = ours, base
-    if not (has_interval(ours) and has_interval(base)):
-        return ""
-    if lo > bhi:
-        return "up"
-    if hi < blo:
-        return "down"
-    return ""
-
-
 def fmt(v):
     if v is None:
         return ""
@@ -177,45 +290,45 @@ def level_text(level):
 def build(run_dir, paper_dir):
     paper = read_paper(paper_dir)
     variants = read_variants(run_dir)
-    table = [r for r in read_csv_rows(os.path.join(run_dir, "table.csv"), ["task", "variant", "planner", "sampler", "runs"])
-             if r["planner"] == "rrt"]
-    by_cell = {(r["task"], r["variant"], r["sampler"]): r for r in table}
-    tasks = sorted({r["task"] for r in table}, key=lambda t: (task_number(t), t))
+    cells = read_cells(run_dir)
+    tasks = sorted({k[0] for k in cells}, key=lambda t: (task_number(t), t))
     sens, fit = [], []
     for task in tasks:
         n = task_number(task)
-        samplers = sorted({r["sampler"] for r in table if r["task"] == task}, key=sampler_rank)
-        names = [BASE] + [v for v in variants.get(task, {}) if any((task, v, s) in by_cell for s in samplers)]
+        samplers = sorted({k[2] for k in cells if k[0] == task}, key=sampler_rank)
+        ran = {(k[1], k[2]) for k in cells if k[0] == task}
+        names = [BASE] + [v for v in variants.get(task, {}) if any((v, s) in ran for s in samplers)]
         for variant in names:
             factor, level, base_level = variants.get(task, {}).get(variant, ("base", "base", "base"))
-            in_ci = cells = 0
+            in_ci = judged_cells = 0
             distance = 0.0
             for s in samplers:
-                row = by_cell.get((task, variant, s))
-                base_row = by_cell.get((task, BASE, s))
-                if row is None:
+                if (variant, s) not in ran:
                     continue
                 for m, _ in METRICS:
-                    ours = cell(row, m)
-                    base = cell(base_row, m) if base_row else (None, None, None)
+                    mine, base_cell = cells[(task, variant, s, m)], cells.get((task, BASE, s, m))
+                    r, lo, hi, _, k = mine.interval()
+                    b = base_cell.interval() if base_cell else (None, None, None, None, 0)
+                    d, dlo, dhi, paired = difference(mine, base_cell) if variant != BASE else (None, None, None, "")
                     p = paper.get((n, s, m))
-                    judged = p is not None and has_interval(ours)
-                    inside = judged and ours[1] <= p <= ours[2]
+                    judged = p is not None and lo is not None
+                    inside = judged and lo <= p <= hi
                     sens.append({"task": task, "factor": factor, "level": level_text(level), "base_level": level_text(base_level),
-                                 "variant": variant, "sampler": s, "metric": m, "runs": row["runs"],
-                                 "ours": ours[0], "ci_low": ours[1], "ci_high": ours[2],
-                                 "base": base[0], "base_ci_low": base[1], "base_ci_high": base[2],
-                                 "moved": "" if variant == BASE else moved(ours, base),
+                                 "variant": variant, "sampler": s, "metric": m, "queries": k,
+                                 "ours": r, "ci_low": lo, "ci_high": hi,
+                                 "base": b[0], "base_ci_low": b[1], "base_ci_high": b[2],
+                                 "difference": d, "difference_ci_low": dlo, "difference_ci_high": dhi, "paired": paired,
+                                 "moved": "" if dlo is None else "up" if dlo > 0 else "down" if dhi < 0 else "",
                                  "paper": p, "paper_in_ci": int(inside) if judged else ""})
-                    if p is not None and ours[0] is not None:
-                        cells += 1
+                    if p is not None and r is not None:
+                        judged_cells += 1
                         in_ci += inside
-                        scale = max(abs(ours[0]), abs(p))
-                        distance += abs(ours[0] - p) / scale if scale > 0 else 0.0
+                        scale = max(abs(r), abs(p))
+                        distance += abs(r - p) / scale if scale > 0 else 0.0
             fit.append({"task": task, "variant": variant, "factor": factor, "level": level_text(level),
-                        "paper_cells": cells, "in_ci": in_ci,
-                        "distance": distance / cells if cells else None,
-                        "all_samplers": all((task, variant, s) in by_cell for s in samplers)})
+                        "paper_cells": judged_cells, "in_ci": in_ci,
+                        "distance": distance / judged_cells if judged_cells else None,
+                        "all_samplers": all((variant, s) in ran for s in samplers)})
         # Ranked only among the variants run with every sampler: a distance over fewer cells is
         # another average.
         mine = sorted((f for f in fit if f["task"] == task and f["distance"] is not None and f["all_samplers"]),
@@ -225,8 +338,9 @@ def build(run_dir, paper_dir):
     return tasks, sens, fit
 
 
-SENS_COLUMNS = ["task", "factor", "level", "base_level", "variant", "sampler", "metric", "runs", "ours", "ci_low", "ci_high",
-                "base", "base_ci_low", "base_ci_high", "moved", "paper", "paper_in_ci"]
+SENS_COLUMNS = ["task", "factor", "level", "base_level", "variant", "sampler", "metric", "queries", "ours", "ci_low",
+                "ci_high", "base", "base_ci_low", "base_ci_high", "difference", "difference_ci_low", "difference_ci_high",
+                "paired", "moved", "paper", "paper_in_ci"]
 FIT_COLUMNS = ["task", "variant", "factor", "level", "paper_cells", "in_ci", "distance", "rank"]
 
 
@@ -247,8 +361,10 @@ def short(v):
 
 
 def change_text(r):
-    return (f"{SAMPLER_NAMES.get(r['sampler'], r['sampler'])} {short(r['base'])} → {short(r['ours'])} "
-            f"[{short(r['ci_low'])}, {short(r['ci_high'])}] at {r['level']}")
+    sign = "+" if (r["difference"] or 0) > 0 else ""
+    return (f"{SAMPLER_NAMES.get(r['sampler'], r['sampler'])} {short(r['base'])} → {short(r['ours'])} at {r['level']} "
+            f"({sign}{short(r['difference'])} [{short(r['difference_ci_low'])}, {short(r['difference_ci_high'])}]"
+            f"{', paired' if str(r['paired']) == '1' else ''})")
 
 
 def sorted_levels(levels):
@@ -280,17 +396,20 @@ def read_sensitivity_csv(path):
     """sensitivity.csv back as build() made it (numbers as floats, empty as None)."""
     out = []
     for r in read_csv_rows(path, SENS_COLUMNS):
-        out.append({k: (number(v) if k in ("ours", "ci_low", "ci_high", "base", "base_ci_low", "base_ci_high", "paper")
-                        else v) for k, v in r.items()})
+        out.append({k: (number(v) if k in ("ours", "ci_low", "ci_high", "base", "base_ci_low", "base_ci_high", "difference",
+                                            "difference_ci_low", "difference_ci_high", "paper") else v)
+                    for k, v in r.items()})
     return out
 
 
 def report(tasks, sens, fit, figures_dir):
     out = ["# What moves what: the sensitivity study", "",
-           "Generated by `scripts/sensitivity.py` from `sensitivity.csv` and `fit.csv` in this directory. A metric "
-           "*moves* when a setting's 95% interval and the base variant's (today's choice) do not overlap; every "
-           "other change is within the noise of the runs. Distances to the paper are defined in `fit.csv`'s script "
-           "(the mean symmetric relative difference over the paper's cells).", ""]
+           "Generated by `scripts/sensitivity.py` from `sensitivity.csv` and `fit.csv` in this directory. Intervals "
+           "are over random queries (the runs of one query are not independent). A metric *moves* when the 95% "
+           "interval of a setting's difference from the base variant (today's choice) excludes 0, paired by query "
+           "where both ran the same queries; every other change is within the noise. With this many comparisons, "
+           "about one in twenty of the moves near the edge of their interval can be chance. Distances to the "
+           "paper are the mean symmetric relative difference over the paper's cells.", ""]
     for task in tasks:
         n = task_number(task)
         out += [f"## Task {n}", ""]
@@ -320,7 +439,7 @@ def report(tasks, sens, fit, figures_dir):
             mine = [r for r in rows if r["factor"] == fac]
             parts = []
             for m, label in METRICS:
-                hits = sorted((r for r in mine if r["metric"] == m and r["moved"]), key=lambda r: -abs((r["ours"] or 0) - (r["base"] or 0)))
+                hits = sorted((r for r in mine if r["metric"] == m and r["moved"]), key=lambda r: -abs(r["difference"] or 0))
                 if hits:
                     parts.append(f"{label} ({'; '.join(change_text(r) for r in hits[:3])}"
                                  f"{f'; {len(hits) - 3} more' if len(hits) > 3 else ''})")
