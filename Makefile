@@ -106,7 +106,8 @@ calibration: build
 	@$(MAKE) --no-print-directory figures RUN_DIR=$(CALIBRATION_DIR)
 
 # The paper's claims decided (scenarios/experiments/decisive.json: the paper's experiments with as
-# many random queries as claims.csv's queries_to_decide asks for) into $(DECISIVE_DIR)/, then its
+# many random queries as claims.csv's queries_to_decide asked for, on a seed of its own) into
+# $(DECISIVE_DIR)/, then its
 # figures and REPORT.md, which counts the text claims decided and says why each other one is not.
 DECISIVE_DIR ?= results/decisive
 decisive: build
