@@ -26,7 +26,6 @@ Everything between the markers is the generator's; the text around them is the d
 
 from atomic_write import write_atomically
 import argparse
-import csv
 import os
 import re
 import sys
