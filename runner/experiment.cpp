@@ -22,8 +22,9 @@ std::vector<PlannedRun> expand_plan(const ExperimentPlan& plan) {
     const PlanTask& task = plan.tasks[t];
     for (int v = 0; v < static_cast<int>(task.variants.size()); ++v)
       for (int p = 0; p < static_cast<int>(plan.planners.size()); ++p)
-        for (int s = 0; s < static_cast<int>(task.samplers.size()); ++s)
-          for (int q = 0; q < task.queries && task.variants[v].runs_sampler(task.samplers[s]); ++q)
+        for (int s = 0; s < static_cast<int>(task.samplers.size()); ++s) {
+          if (!task.variants[v].runs_sampler(task.samplers[s])) continue;
+          for (int q = 0; q < task.queries; ++q)
             for (int k = 0; k < plan.trials_of(task); ++k) {
               PlannedRun r{t, v, p, s,
                            RunKey{task.base().scenario.name, task.variants[v].name, plan.planners[p], task.samplers[s], q, k},
@@ -31,6 +32,7 @@ std::vector<PlannedRun> expand_plan(const ExperimentPlan& plan) {
               r.seed = run_seed(plan.base_seed, r.key.identity());
               runs.push_back(std::move(r));
             }
+        }
   }
   return runs;
 }

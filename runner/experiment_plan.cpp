@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -95,27 +96,34 @@ struct VariantSpec {
   std::optional<std::vector<std::string>> samplers;
 };
 
-// A variant's "samplers": a non-empty subset of the task's, each once.
+// A "samplers" list at `at`: a non-empty array of names, each once; `problem(name)` says what
+// else is wrong with a name ("" for nothing).
+std::vector<std::string> read_sampler_names(const JsonContext& ctx, const Json& list, const std::string& at,
+                                            const std::function<std::string(const std::string&)>& problem) {
+  std::vector<std::string> names;
+  if (!list.is_array() || list.empty()) {
+    ctx.error(at, "expected a non-empty array of sampler names");
+    return names;
+  }
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const std::string sp = json_pointer_child(at, k);
+    if (!list[k].is_string()) {
+      ctx.error(sp, "expected a sampler name");
+      continue;
+    }
+    const std::string name = list[k].get<std::string>();
+    if (const std::string p = problem(name); !p.empty()) ctx.error(sp, p);
+    if (std::find(names.begin(), names.end(), name) != names.end()) ctx.error(sp, "sampler " + name + " appears twice");
+    names.push_back(name);
+  }
+  return names;
+}
+
+// A variant's "samplers", a subset of the task's (checked when the variant is made).
 std::optional<std::vector<std::string>> read_variant_samplers(ObjectReader& v) {
   const Json* list = v.get("samplers", false);
   if (!list) return std::nullopt;
-  const JsonContext& ctx = v.context();
-  std::vector<std::string> names;
-  if (!list->is_array() || list->empty()) {
-    ctx.error(v.child("samplers"), "expected a non-empty array of the task's sampler names");
-    return names;
-  }
-  for (std::size_t k = 0; k < list->size(); ++k) {
-    const Json& n = (*list)[k];
-    if (!n.is_string()) {
-      ctx.error(json_pointer_child(v.child("samplers"), k), "expected a sampler name");
-      continue;
-    }
-    if (std::find(names.begin(), names.end(), n.get<std::string>()) != names.end())
-      ctx.error(json_pointer_child(v.child("samplers"), k), "sampler " + n.get<std::string>() + " appears twice");
-    names.push_back(n.get<std::string>());
-  }
-  return names;
+  return read_sampler_names(v.context(), *list, v.child("samplers"), [](const std::string&) { return std::string(); });
 }
 
 // The entries of /tasks/i/variants: {"name", "scenario"?, "overrides"?} one by one, or
@@ -388,28 +396,13 @@ ExperimentPlan load_experiment_plan_text(const std::string& text, const std::str
             }
           }
         }
-        if (const Json* s = t.get("samplers")) {
-          if (!s->is_array() || s->empty()) {
-            ctx.error(t.child("samplers"), "expected a non-empty array of sampler names");
-          } else {
-            for (std::size_t k = 0; k < s->size(); ++k) {
-              const std::string sp = json_pointer_child(t.child("samplers"), k);
-              if (!(*s)[k].is_string()) {
-                ctx.error(sp, "expected a sampler name");
-                continue;
-              }
-              const std::string name = (*s)[k].get<std::string>();
-              if (!samplers.count(name)) {
-                std::string known;
-                for (const auto& [n, spec] : samplers) known += (known.empty() ? "" : ", ") + n;
-                ctx.error(sp, "unknown sampler \"" + name + "\" (known: " + known + ")");
-              }
-              if (std::find(pt.samplers.begin(), pt.samplers.end(), name) != pt.samplers.end())
-                ctx.error(sp, "sampler " + name + " appears twice");
-              pt.samplers.push_back(name);
-            }
-          }
-        }
+        if (const Json* s = t.get("samplers"))
+          pt.samplers = read_sampler_names(ctx, *s, t.child("samplers"), [&](const std::string& name) {
+            if (samplers.count(name)) return std::string();
+            std::string known;
+            for (const auto& [n, spec] : samplers) known += (known.empty() ? "" : ", ") + n;
+            return "unknown sampler \"" + name + "\" (known: " + known + ")";
+          });
         pt.variants.front().samplers = pt.samplers;
         if (const Json* list = t.get("variants", false)) {
           const auto specs = read_variant_specs(ctx, *list, t.child("variants"), pt.base().scenario_file, base);

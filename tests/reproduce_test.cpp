@@ -139,11 +139,17 @@ fs::path two_planner_plan(const fs::path& root) {
   return p;
 }
 
-std::string rows_of(const fs::path& dir, const std::string& planner) {
+// The rows of dir/runs.csv whose key `keep` accepts, without their timing columns.
+template <class Keep>
+std::string rows_where(const fs::path& dir, Keep keep) {
   std::string out;
   for (const RunRow& r : read_runs_csv((dir / "runs.csv").string()))
-    if (r.key.planner == planner) out += to_csv_line_without_time(r) + "\n";
+    if (keep(r.key)) out += to_csv_line_without_time(r) + "\n";
   return out;
+}
+
+std::string rows_of(const fs::path& dir, const std::string& planner) {
+  return rows_where(dir, [&](const RunKey& k) { return k.planner == planner; });
 }
 
 TEST_F(Reproduce, ASecondPlannerChangesNoRunOfTheFirstAndNothingDependsOnThreads) {
@@ -290,12 +296,6 @@ fs::path variant_plan(const fs::path& root, bool with_variants) {
   return p;
 }
 
-std::string rows_of_variant(const fs::path& dir, const std::string& variant) {
-  std::string out;
-  for (const RunRow& r : read_runs_csv((dir / "runs.csv").string()))
-    if (r.key.variant == variant) out += to_csv_line_without_time(r) + "\n";
-  return out;
-}
 
 TEST_F(Reproduce, VariantsAreRunsOfTheirOwnWhateverTheThreadsShardsOrInterruptions) {
   const fs::path plan = variant_plan(root_, true);
@@ -328,7 +328,8 @@ TEST_F(Reproduce, VariantsAreRunsOfTheirOwnWhateverTheThreadsShardsOrInterruptio
   // those of the plan without variants.
   const std::string runs = runs_without_time(root_ / "one");
   EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 1 + 18);
-  EXPECT_EQ(rows_of_variant(root_ / "one", "base"), rows_of_variant(root_ / "plain", "base"));
+  auto base_rows = [](const RunKey& k) { return k.variant == "base"; };
+  EXPECT_EQ(rows_where(root_ / "one", base_rows), rows_where(root_ / "plain", base_rows));
   for (const char* f : {"distributions/task2.json", "collection.csv"})
     EXPECT_EQ(read(root_ / "one" / f), read(root_ / "plain" / f)) << f;
   // The replicate is the base scenario but not the base's runs: its collection's seeds, and so
