@@ -38,6 +38,7 @@ endif()
 
 # Dependencies: Debian packages only, found through their CMake configs.
 find_package(box2d CONFIG REQUIRED)
+find_package(Eigen3 3.3 CONFIG REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 

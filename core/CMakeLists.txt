@@ -2,7 +2,9 @@ add_library(rrtbench_core
   collect.cpp
   distribution.cpp
   distribution_file.cpp
+  gaussian_mixture.cpp
   json_reader.cpp
+  kernel_density.cpp
   metric.cpp
   nearest_kdtree.cpp
   polygon.cpp
@@ -34,4 +36,4 @@ target_include_directories(rrtbench_core PUBLIC ${PROJECT_SOURCE_DIR})
 # sqrt never sees a negative argument here; without errno to set, loops over it vectorise.
 set_source_files_properties(nearest_kdtree.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 # Box2D is an implementation detail of world.cpp: no public header includes it.
-target_link_libraries(rrtbench_core PRIVATE box2d::box2d PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(rrtbench_core PRIVATE box2d::box2d Eigen3::Eigen PUBLIC nlohmann_json::nlohmann_json)

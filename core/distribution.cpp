@@ -1,5 +1,7 @@
 #include "core/distribution.h"
 
+#include "core/kernel_density.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -142,7 +144,31 @@ Distribution make_distribution(std::string scenario, std::uint64_t hash, const S
     else
       d.joint.push_back({c, 1});
   }
+  d.kde_bandwidth = scott_bandwidth(d.normalised, dim);
   return d;
+}
+
+void fit_distribution_mixture(Distribution& d, const GmmFitOptions& options) {
+  const GmmFit fit = fit_gaussian_mixture(d.normalised, d.dim, options);
+  d.gmm = fit.mixture;
+  OrderedJson info;
+  info["method"] = "EM, full covariances";
+  info["init"] = "k-means++ seeding, then k-means";
+  info["components_range"] = {options.min_components, options.max_components};
+  info["chosen_by"] = "BIC";
+  OrderedJson bic = OrderedJson::array();
+  for (double b : fit.bic) bic.push_back(std::isfinite(b) ? OrderedJson(b) : OrderedJson(nullptr));
+  info["bic"] = std::move(bic);
+  info["components"] = fit.mixture.components.size();
+  info["inits"] = options.inits;
+  info["max_iterations"] = options.max_iterations;
+  info["tolerance"] = options.tolerance;
+  info["reg_covar"] = options.reg_covar;
+  info["seed"] = options.seed;
+  info["iterations"] = fit.iterations;
+  info["converged"] = fit.converged;
+  info["mean_log_likelihood"] = fit.mean_log_likelihood;
+  d.gmm_fit = std::move(info);
 }
 
 }  // namespace rrtbench

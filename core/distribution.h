@@ -15,7 +15,7 @@
 // Only non-empty cells are stored, as (cell, count) sorted by cell. B^dim is limited to 2^53
 // so every cell index is exact in any JSON reader.
 //
-// File format ("rrtbench-distribution/1"), one JSON object, keys in this order:
+// File format ("rrtbench-distribution/2"), one JSON object, keys in this order:
 //   "format":        "rrtbench-distribution/1"
 //   "scenario":      scenario name;  "scenario_hash": its content hash, 16 lower-case hex digits
 //   "state_names":   [dim names];  "lower", "upper": [dim numbers], the state bounds used
@@ -28,19 +28,30 @@
 //   "normalised":    [[dim numbers] x m], eq. 10 of each sample
 //   "histograms":    [[bins counts] x dim], the marginal histograms
 //   "joint":         [[cell, count], ...], the non-empty joint cells, increasing cell
-// Everything after "samples" is redundant: reading rebuilds it from the samples and rejects a
-// file whose stored copy disagrees (counts exactly; normalised values within 1e-12), and rejects
-// a file written for another scenario name or content hash, or other state names or bounds.
+//   "kde":           {"space": "normalised", "rule": "scott", "bandwidth": [dim numbers]}, the
+//                    kernel density's bandwidth on the normalised samples (core/kernel_density.h)
+//   "gmm":           (optional) {"space": "normalised", "components": [{"weight", "mean": [dim],
+//                    "covariance": [[dim] x dim]}, ...], "fit": {how it was fitted}}, the Gaussian
+//                    mixture fitted to the normalised samples (core/gaussian_mixture.h)
+// Everything from "normalised" to "kde" is redundant: reading rebuilds it from the samples and
+// rejects a file whose stored copy disagrees (counts exactly; normalised values and bandwidths
+// within 1e-12), and rejects a file written for another scenario name or content hash, or other
+// state names or bounds. The mixture is not refitted on reading (EM takes up to seconds): it must
+// be a proper mixture (make_gaussian_mixture's checks) with every mean inside the unit box and
+// every variance at most 1, which keeps the sampler's redraws of out-of-bounds points bounded.
+// "/1" files (no "kde", no "gmm") are refused with a message to collect again.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/gaussian_mixture.h"
 #include "core/json_reader.h"
 #include "core/state.h"
 
 namespace rrtbench {
 
-inline constexpr const char* kDistributionFormat = "rrtbench-distribution/1";
+inline constexpr const char* kDistributionFormat = "rrtbench-distribution/2";
 
 struct JointCell {
   std::uint64_t cell = 0;  // flat index, first coordinate most significant
@@ -65,6 +76,9 @@ struct Distribution {
   std::vector<State> normalised;  // eq. 10, in [0, 1]
   std::vector<std::vector<std::uint64_t>> histograms;  // [dim][bins], C-PDF
   std::vector<JointCell> joint;                         // C*-PDF, sparse
+  State kde_bandwidth{};                   // Scott's rule on `normalised`
+  std::optional<GaussianMixture> gmm;      // fitted on `normalised`; nothing when not fitted
+  OrderedJson gmm_fit = OrderedJson::object();  // how it was fitted ("fit" in the file)
   OrderedJson collection = OrderedJson::object();       // "collection" of the file it came from
 
   std::size_t m() const { return samples.size(); }
@@ -84,12 +98,16 @@ std::uint64_t joint_cell_of(const State& r, int dim, int joint_bins);
 /// The inverse of joint_cell_of on the bins: bins_out[i] = b_i for i < dim.
 void decode_joint_cell(std::uint64_t cell, int dim, int joint_bins, int* bins_out);
 
-/// Builds S's normalisation and histograms. Throws std::invalid_argument when S is empty
+/// Builds S's normalisation, histograms and kernel bandwidth (not the mixture: see
+/// fit_distribution_mixture). Throws std::invalid_argument when S is empty
 /// ("S is empty: no successful construction run"), a sample is outside the bounds (naming the
 /// sample and coordinate), a coordinate past space.dim is non-zero, bins or joint_bins < 1, or
 /// joint_bins^dim > 2^53.
 Distribution make_distribution(std::string scenario, std::uint64_t hash, const StateSpace& space,
                                std::vector<State> samples, int bins, int joint_bins);
+
+/// Fits d.gmm to d.normalised (fit_gaussian_mixture) and records how in d.gmm_fit.
+void fit_distribution_mixture(Distribution& d, const GmmFitOptions& options = {});
 
 
 }  // namespace rrtbench

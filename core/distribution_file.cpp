@@ -47,6 +47,30 @@ OrderedJson distribution_to_json(const Distribution& d, const OrderedJson& colle
   OrderedJson joint = OrderedJson::array();
   for (const JointCell& c : d.joint) joint.push_back(OrderedJson::array({c.cell, c.count}));
   j["joint"] = std::move(joint);
+  OrderedJson kde;
+  kde["space"] = "normalised";
+  kde["rule"] = "scott";
+  kde["bandwidth"] = coords(d.kde_bandwidth);
+  j["kde"] = std::move(kde);
+  if (d.gmm) {
+    OrderedJson gmm, components = OrderedJson::array();
+    gmm["space"] = "normalised";
+    for (const GaussianComponent& g : d.gmm->components) {
+      OrderedJson c, cov = OrderedJson::array();
+      c["weight"] = g.weight;
+      c["mean"] = coords(g.mean);
+      for (int r = 0; r < d.dim; ++r) {
+        OrderedJson row = OrderedJson::array();
+        for (int col = 0; col < d.dim; ++col) row.push_back(g.covariance[static_cast<std::size_t>(r * kMaxStateDim + col)]);
+        cov.push_back(std::move(row));
+      }
+      c["covariance"] = std::move(cov);
+      components.push_back(std::move(c));
+    }
+    gmm["components"] = std::move(components);
+    gmm["fit"] = d.gmm_fit;
+    j["gmm"] = std::move(gmm);
+  }
   return j;
 }
 
@@ -128,6 +152,59 @@ std::optional<std::vector<std::uint64_t>> counts(const JsonContext& ctx, const J
   return out;
 }
 
+// The "gmm" object: a proper mixture (make_gaussian_mixture) in the unit box, variances <= 1.
+GaussianMixture read_mixture(const JsonContext& ctx, FileErrors& errors, Diagnostics& diags, const Json& j, int dim,
+                             OrderedJson& fit_out) {
+  ObjectReader r(ctx, j, "/gmm");
+  const auto space_name = r.string("space");
+  const Json* comps = r.get("components");
+  const Json* fit = r.get("fit");
+  r.finish();
+  if (space_name && *space_name != "normalised") ctx.error("/gmm/space", "expected \"normalised\", found \"" + *space_name + "\"");
+  if (fit && !fit->is_object()) ctx.error("/gmm/fit", std::string("expected an object, found ") + json_type_name(*fit));
+  if (comps && (!comps->is_array() || comps->empty()))
+    ctx.error("/gmm/components", "expected a non-empty array of components");
+  errors.add(diags);
+  errors.throw_if_any();
+  std::vector<GaussianComponent> out;
+  for (std::size_t c = 0; c < comps->size(); ++c) {
+    const std::string p = json_pointer_child("/gmm/components", c);
+    ObjectReader cr(ctx, (*comps)[c], p);
+    GaussianComponent g;
+    if (auto w = cr.number("weight")) g.weight = *w;
+    if (const Json* m = cr.get("mean"))
+      if (auto v = numbers(ctx, *m, p + "/mean", dim)) std::copy(v->begin(), v->end(), g.mean.begin());
+    if (const Json* cov = cr.get("covariance")) {
+      if (!cov->is_array() || static_cast<int>(cov->size()) != dim) {
+        ctx.error(p + "/covariance", "expected " + std::to_string(dim) + " rows of " + std::to_string(dim) + " numbers");
+      } else {
+        for (int row = 0; row < dim; ++row)
+          if (auto v = numbers(ctx, (*cov)[static_cast<std::size_t>(row)], json_pointer_child(p + "/covariance", static_cast<std::size_t>(row)), dim))
+            for (int col = 0; col < dim; ++col) g.covariance[static_cast<std::size_t>(row * kMaxStateDim + col)] = (*v)[static_cast<std::size_t>(col)];
+      }
+    }
+    cr.finish();
+    errors.add(diags);
+    errors.throw_if_any();
+    for (int i = 0; i < dim; ++i) {
+      if (!(g.mean[i] >= 0.0 && g.mean[i] <= 1.0))
+        errors.fail(json_pointer_child(p + "/mean", static_cast<std::size_t>(i)),
+                    "is " + num(g.mean[i]) + ", outside the normalised bounds [0, 1]");
+      const double var = g.covariance[static_cast<std::size_t>(i * kMaxStateDim + i)];
+      if (!(var <= 1.0))
+        errors.fail(p + "/covariance", "variance " + num(var) + " of coordinate " + std::to_string(i) +
+                                           " exceeds 1 (the normalised bounds' width)");
+    }
+    out.push_back(g);
+  }
+  fit_out = OrderedJson::parse(fit->dump());
+  try {
+    return make_gaussian_mixture(dim, std::move(out));
+  } catch (const std::invalid_argument& e) {
+    errors.fail("/gmm/components", e.what());
+  }
+}
+
 std::string coords_text(const std::vector<double>& v) {
   std::string s = "[";
   for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + num(v[i]);
@@ -148,6 +225,10 @@ Distribution distribution_from_json(const Json& j, const std::string& file,
     if (it == j.end())
       errors.fail("", "missing key \"format\" (expected \"" + std::string(kDistributionFormat) +
                           "\"): not an rrtbench distribution file");
+    if (it->is_string() && it->get<std::string>() == "rrtbench-distribution/1")
+      errors.fail("/format", "format is \"rrtbench-distribution/1\", written before the kernel density and the "
+                             "Gaussian mixture were part of a distribution: collect it again (rrtbench collect), "
+                             "which writes \"" + std::string(kDistributionFormat) + "\"");
     if (!it->is_string() || it->get<std::string>() != kDistributionFormat)
       errors.fail("/format", "format is " + it->dump() + ", expected \"" +
                                  std::string(kDistributionFormat) + "\"");
@@ -202,6 +283,11 @@ Distribution distribution_from_json(const Json& j, const std::string& file,
   const Json* normalised_j = r.get("normalised");
   const Json* histograms_j = r.get("histograms");
   const Json* joint_j = r.get("joint");
+  const Json* kde_j = r.get("kde");
+  const Json* gmm_j = r.get("gmm", false);
+  for (const auto& [p, key] : {std::pair{kde_j, "kde"}, std::pair{gmm_j, "gmm"}})
+    if (p && !p->is_object())
+      ctx.error(std::string("/") + key, std::string("expected an object, found ") + json_type_name(*p));
   const std::pair<const Json*, const char*> arrays[] = {
       {samples_j, "samples"}, {normalised_j, "normalised"}, {histograms_j, "histograms"},
       {joint_j, "joint"}};
@@ -302,6 +388,24 @@ Distribution distribution_from_json(const Json& j, const std::string& file,
                     std::to_string(joint.size()) + " vs " + std::to_string(d.joint.size()) +
                     " non-empty cells)");
   }
+
+  {
+    ObjectReader kde(ctx, *kde_j, "/kde");
+    const auto space_name = kde.string("space");
+    const auto rule = kde.string("rule");
+    std::optional<std::vector<double>> h;
+    if (const Json* b = kde.get("bandwidth")) h = numbers(ctx, *b, "/kde/bandwidth", dim);
+    kde.finish();
+    if (space_name && *space_name != "normalised") ctx.error("/kde/space", "expected \"normalised\", found \"" + *space_name + "\"");
+    if (rule && *rule != "scott") ctx.error("/kde/rule", "expected \"scott\", found \"" + *rule + "\"");
+    errors.add(diags);
+    errors.throw_if_any();
+    for (int i = 0; i < dim; ++i)
+      if (!(std::fabs((*h)[i] - d.kde_bandwidth[i]) <= 1e-12 * d.kde_bandwidth[i]))
+        errors.fail(json_pointer_child("/kde/bandwidth", static_cast<std::size_t>(i)),
+                    "is " + num((*h)[i]) + " but Scott's rule on the samples gives " + num(d.kde_bandwidth[i]));
+  }
+  if (gmm_j) d.gmm = read_mixture(ctx, errors, diags, *gmm_j, dim, d.gmm_fit);
   return d;
 }
 

@@ -15,6 +15,7 @@ OrderedJson record_to_json(const RunRecord& r, const StateSpace& space) {
   j["sampler"] = r.sampler;
   if (!r.distribution.empty()) j["distribution"] = r.distribution;
   for (const auto& [key, value] : r.sampler_params.items()) j[key] = value;
+  if (!r.sampler_counters.empty()) j["sampler_counters"] = r.sampler_counters;
   j["seed"] = r.seed;
   if (r.query >= 0) j["query"] = r.query;
   if (r.trial >= 0) j["trial"] = r.trial;

@@ -20,6 +20,7 @@ struct RunRecord {
   std::string sampler;
   std::string distribution;     // the learned samplers' distribution file
   Json sampler_params = Json::object();  // the sampler's resolved parameters
+  Json sampler_counters = Json::object();  // Sampler::counters() after the run
   std::uint64_t seed = 0;
   int query = -1;  // index of the random query, -1 for the construction query or a given start
   int trial = -1;

@@ -106,6 +106,7 @@ CollectionOutcome CollectionRuns::finish() const {
   Distribution dist = make_distribution(scenario.name, scenario.content_hash, scenario.space,
                                               samples, scenario.collection.bins,
                                               scenario.collection.joint_bins);
+  fit_distribution_mixture(dist);
 
   return CollectionOutcome{std::move(dist), std::move(info), runs, successes, shape};
 }

@@ -19,7 +19,8 @@ int plan_command(const std::vector<std::string>& argv) {
   auto planner = request.build_planner();
   Rng rng(request.seed());
   const PlanOutcome outcome = planner->plan(request.problem().start, *sampler, rng);
-  const RunRecord record = request.record(outcome, planner->tree());
+  RunRecord record = request.record(outcome, planner->tree());
+  record.sampler_counters = sampler->counters();
   if (auto tree_out = args.get("tree-out"))
     write_file_atomically(*tree_out, tree_csv(planner->tree(), request.scenario().space, outcome.path));
   std::cout << record_to_json(record, request.scenario().space).dump() << "\n";

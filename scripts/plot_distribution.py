@@ -5,7 +5,7 @@ and optionally the joint (C*-PDF) histogram.
 
     plot_distribution.py [--rrtbench EXE --scenario SCENARIO.json] [--joint] DIST.json OUT.png
 
-DIST.json is an "rrtbench-distribution/1" file (`rrtbench collect`; format in
+DIST.json is an "rrtbench-distribution/2" file (`rrtbench collect`; format in
 core/distribution.h). With --rrtbench and --scenario the workspace panel shows the world's walls
 and obstacles and the goal, from `EXE describe --scenario SCENARIO.json`; the scenario must be
 the one the distribution was collected for (same name and content hash). Without them the panel
@@ -36,7 +36,7 @@ from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Patch, Polygon, Rectangle  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
 
-FORMAT = "rrtbench-distribution/1"
+FORMAT = "rrtbench-distribution/2"
 DPI = 150
 
 WALL = "#4a4a4a"

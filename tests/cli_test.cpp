@@ -99,7 +99,7 @@ TEST(Cli, BadArgumentsExitTwoWithAClearMessage) {
   struct Case {
     std::string args, message;
   };
-  for (const Case& c : {Case{base + " --sampler bogus", "unknown sampler \"bogus\" (known: custom, custom-joint, goal-bias, uniform)"},
+  for (const Case& c : {Case{base + " --sampler bogus", "unknown sampler \"bogus\" (known: custom, custom-joint, gmm, goal-bias, halton, kde, uniform)"},
                         Case{base + " --sampler uniform --seed abc", "--seed: \"abc\" is not an integer"},
                         Case{base + " --sampler uniform --seed -3", "--seed: -3 is outside"},
                         Case{base + " --sampler uniform --start 1,2", "--start: expected 3 comma-separated numbers, got 2"},

@@ -310,6 +310,7 @@ void expect_same(const Distribution& a, const Distribution& b) {
   EXPECT_EQ(a.normalised, b.normalised);
   EXPECT_EQ(a.histograms, b.histograms);
   EXPECT_EQ(a.joint, b.joint);
+  EXPECT_EQ(a.kde_bandwidth, b.kde_bandwidth);
 }
 
 struct FileFixture {
@@ -338,14 +339,14 @@ struct FileFixture {
 TEST(DistributionFile, RoundTrip) {
   FileFixture f;
   const OrderedJson written = distribution_to_json(f.d, f.info);
-  EXPECT_EQ(written["format"], "rrtbench-distribution/1");
+  EXPECT_EQ(written["format"], "rrtbench-distribution/2");
   EXPECT_EQ(written["scenario_hash"], "0123456789abcdef");
   EXPECT_EQ(written["m"], 120);
   std::vector<std::string> keys;
   for (const auto& [k, v] : written.items()) keys.push_back(k);
   EXPECT_EQ(keys, (std::vector<std::string>{"format", "scenario", "scenario_hash", "state_names", "lower", "upper",
                                             "bins", "joint_bins", "m", "collection", "samples", "normalised",
-                                            "histograms", "joint"}));
+                                            "histograms", "joint", "kde"}));
   const ScratchDir scratch;
   const std::string path = scratch.path("round_trip.json");
   write_text(path, written.dump(2));
@@ -417,8 +418,10 @@ TEST(DistributionFile, RejectsInconsistentContent) {
 TEST(DistributionFile, RejectsWrongShape) {
   FileFixture f;
   Json j = f.json();
-  j["format"] = "rrtbench-distribution/2";
-  EXPECT_CONTAINS(f.error(j), "dist.json: /format: format is \"rrtbench-distribution/2\", expected");
+  j["format"] = "rrtbench-distribution/3";
+  EXPECT_CONTAINS(f.error(j), "dist.json: /format: format is \"rrtbench-distribution/3\", expected");
+  j["format"] = "rrtbench-distribution/1";
+  EXPECT_CONTAINS(f.error(j), "dist.json: /format: format is \"rrtbench-distribution/1\", written before the kernel density");
   j.erase("format");
   EXPECT_CONTAINS(f.error(j), "dist.json: missing key \"format\"");
   EXPECT_CONTAINS(f.error(Json::array()), "dist.json: expected a distribution object, found an array");

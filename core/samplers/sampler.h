@@ -2,6 +2,7 @@
 // The sampling distribution a planner draws x_rand from: the interface only. One class per
 // distribution, registered by name with what it needs and its own parameters in
 // sampler_registry.h.
+#include "core/json_reader.h"
 #include "core/random.h"
 #include "core/state.h"
 
@@ -12,6 +13,9 @@ class Sampler {
   virtual ~Sampler() = default;
   /// One draw; every random number comes from `rng`. Must not allocate.
   virtual State sample(Rng& rng) = 0;
+  /// What the sampler counted over its draws (e.g. draws redrawn because they fell outside the
+  /// state bounds), for the run's record; empty for a sampler that counts nothing.
+  virtual Json counters() const { return Json::object(); }
 };
 
 }  // namespace rrtbench

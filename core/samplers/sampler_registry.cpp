@@ -4,7 +4,10 @@
 #include "core/distribution.h"
 #include "core/samplers/custom_joint_sampler.h"
 #include "core/samplers/custom_sampler.h"
+#include "core/samplers/gmm_sampler.h"
 #include "core/samplers/goal_bias_sampler.h"
+#include "core/samplers/halton_sampler.h"
+#include "core/samplers/kde_sampler.h"
 #include "core/samplers/sampler_registry.h"
 #include "core/samplers/uniform_sampler.h"
 
@@ -114,6 +117,30 @@ const std::map<std::string, SamplerSpec>& builtin_samplers() {
                                *in.space, *in.distribution, draw_of(in),
                                in.params.at("uniform_mix").get<double>());
                          }};
+    s["halton"] = {.name = "halton",
+                   .description = "U-PDF's support by a scrambled Halton sequence (a low-discrepancy baseline; "
+                                  "beyond the paper)",
+                   .needs_distribution = false,
+                   .params = {uniform_mix_param()},
+                   .build = [](const SamplerInputs& in) -> std::unique_ptr<Sampler> {
+                     return std::make_unique<HaltonSampler>(*in.space, in.params.at("uniform_mix").get<double>());
+                   }};
+    s["gmm"] = {.name = "gmm",
+                .description = "the Gaussian mixture fitted to the collected samples S by EM, components by BIC "
+                               "(beyond the paper)",
+                .needs_distribution = true,
+                .params = {uniform_mix_param()},
+                .build = [](const SamplerInputs& in) -> std::unique_ptr<Sampler> {
+                  return std::make_unique<GmmSampler>(*in.space, *in.distribution, in.params.at("uniform_mix").get<double>());
+                }};
+    s["kde"] = {.name = "kde",
+                .description = "a Gaussian kernel density on the collected samples S, Scott's bandwidth "
+                               "(beyond the paper)",
+                .needs_distribution = true,
+                .params = {uniform_mix_param()},
+                .build = [](const SamplerInputs& in) -> std::unique_ptr<Sampler> {
+                  return std::make_unique<KdeSampler>(*in.space, *in.distribution, in.params.at("uniform_mix").get<double>());
+                }};
     return s;
   }();
   return samplers;

@@ -10,6 +10,9 @@
 // command builds them. items/s is draws per second; "accept" is draws / proposals (1 for the
 // alias table), "cells" the non-empty cells, "domain" all cells.
 //
+// BM_LearnedSampler: the samplers beyond the paper (halton, gmm, kde) on the tasks' own
+// distributions.
+//
 // BM_CustomSampler / BM_CustomJointSampler time whole x_rand samples through the Sampler
 // interface, as Rrt::plan calls them, for comparison with an RRT iteration (~6.6 us on task 1).
 #include <benchmark/benchmark.h>
@@ -21,6 +24,9 @@
 #include <vector>
 
 #include "core/distribution.h"
+#include "core/distribution_file.h"
+#include "core/samplers/sampler_registry.h"
+#include "core/scenario.h"
 #include "core/random.h"
 #include "core/samplers/custom_joint_sampler.h"
 #include "core/samplers/custom_sampler.h"
@@ -160,6 +166,43 @@ BENCHMARK_CAPTURE(BM_CustomJointSampler, 6d_b10_rejection, std::string("6d_b10")
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_CustomJointSampler, 6d_b4_alias, std::string("6d_b4"), DrawMethod::kAlias);
 BENCHMARK_CAPTURE(BM_CustomJointSampler, 6d_b4_rejection, std::string("6d_b4"), DrawMethod::kRejection);
+
+// One x_rand from each sampler beyond the paper, through the registry and the Sampler interface
+// as Rrt::plan calls it, on the committed distribution of task 1 (3-D, m = 769) or task 5 (6-D,
+// m = 107). "redrawn" is the share of draws that fell outside the bounds and were drawn again.
+void BM_LearnedSampler(benchmark::State& state, const std::string& name, int task) {
+  const std::string root = RRTBENCH_SOURCE_DIR;
+  static std::map<int, std::pair<Scenario, Distribution>> loaded;
+  if (!loaded.count(task)) {
+    ScenarioLoad load = load_scenario_file(root + "/scenarios/task" + std::to_string(task) + ".json");
+    if (!load.scenario) {
+      state.SkipWithError("the task's scenario does not load");
+      return;
+    }
+    Distribution d = load_distribution_file(root + "/results/distributions/task" + std::to_string(task) + ".json", *load.scenario);
+    loaded.emplace(task, std::pair{std::move(*load.scenario), std::move(d)});
+  }
+  const auto& [scenario, dist] = loaded.at(task);
+  const SamplerSpec& spec = sampler_spec(name);
+  auto sampler = spec.make({&scenario.space, scenario.goal, 0.05, spec.needs_distribution ? &dist : nullptr, Json::object()});
+  Rng rng(779);
+  for (auto _ : state) {
+    const State s = sampler->sample(rng);
+    benchmark::DoNotOptimize(s);
+  }
+  state.SetItemsProcessed(state.iterations());
+  const Json counted = sampler->counters();
+  if (counted.contains("redrawn"))
+    state.counters["redrawn"] = counted["redrawn"].get<double>() / counted["draws"].get<double>();
+}
+BENCHMARK_CAPTURE(BM_LearnedSampler, halton_task1, std::string("halton"), 1);
+BENCHMARK_CAPTURE(BM_LearnedSampler, gmm_task1, std::string("gmm"), 1);
+BENCHMARK_CAPTURE(BM_LearnedSampler, kde_task1, std::string("kde"), 1);
+BENCHMARK_CAPTURE(BM_LearnedSampler, halton_task5, std::string("halton"), 5);
+BENCHMARK_CAPTURE(BM_LearnedSampler, gmm_task5, std::string("gmm"), 5);
+BENCHMARK_CAPTURE(BM_LearnedSampler, kde_task5, std::string("kde"), 5);
+BENCHMARK_CAPTURE(BM_LearnedSampler, uniform_task5, std::string("uniform"), 5);
+BENCHMARK_CAPTURE(BM_LearnedSampler, custom_task5, std::string("custom"), 5);
 
 }  // namespace
 }  // namespace rrtbench

@@ -1,0 +1,68 @@
+#pragma once
+// A Gaussian mixture over the first `dim` coordinates of a State, and its fit by EM: k-means++
+// seeding, then Lloyd's k-means, then EM with full covariances, each covariance plus
+// reg_covar on its diagonal (as scikit-learn's GaussianMixture does, so the fit can be checked
+// against it), the number of components chosen by BIC over [min_components, max_components].
+//
+// The fit is a function of the points and the options only: its random choices (the k-means++
+// seeds) come from options.seed, so the same S always gives the same mixture.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/state.h"
+
+namespace rrtbench {
+
+using StateMatrix = std::array<double, kMaxStateDim * kMaxStateDim>;  // row-major, dim x dim used
+
+struct GaussianComponent {
+  double weight = 0.0;
+  State mean{};
+  StateMatrix covariance{};
+  StateMatrix cholesky{};  // lower-triangular L with L L^T = covariance (derived)
+  double log_det = 0.0;    // log |covariance| (derived)
+};
+
+struct GaussianMixture {
+  int dim = 0;
+  std::vector<GaussianComponent> components;
+  /// log of the mixture's density at x (the unbounded mixture: no truncation, no wrapping).
+  double log_density(const State& x) const;
+};
+
+/// The mixture of these weights, means and covariances with each covariance's Cholesky factor
+/// and log-determinant filled in. Throws std::invalid_argument naming the component and what is
+/// wrong unless 1 <= dim <= kMaxStateDim, there is at least one component, every weight is
+/// positive and finite, the weights sum to 1 within 1e-9, and every mean and covariance is
+/// finite, symmetric (within 1e-12 relative) and positive definite.
+GaussianMixture make_gaussian_mixture(int dim, std::vector<GaussianComponent> components);
+
+struct GmmFitOptions {
+  int min_components = 1;
+  int max_components = 8;
+  int inits = 3;             // k-means++ seedings per component count; the most likely fit is kept
+  int max_iterations = 500;  // EM iterations per seeding
+  double tolerance = 1e-6;   // stop when the mean log-likelihood per point changes by less
+  double reg_covar = 1e-6;   // added to every covariance's diagonal (scikit-learn's default)
+  std::uint64_t seed = 1;    // the k-means++ seeds' generator
+};
+
+struct GmmFit {
+  GaussianMixture mixture;
+  GmmFitOptions options;
+  std::vector<double> bic;       // per component count from options.min_components; inf when skipped
+  double mean_log_likelihood = 0.0;  // of the points under `mixture`
+  int iterations = 0;            // EM iterations of the kept seeding
+  bool converged = false;
+};
+
+/// EM with exactly k components (the best of options.inits seedings). Throws
+/// std::invalid_argument when k < 1, there are fewer than k points, or a point is not finite.
+GmmFit fit_gaussian_mixture_k(const std::vector<State>& points, int dim, int k, const GmmFitOptions& options);
+
+/// The fit of least BIC = -2 log L + p log n (p = k - 1 + k dim + k dim (dim + 1) / 2) over the
+/// options' component counts (counts above the number of points are skipped).
+GmmFit fit_gaussian_mixture(const std::vector<State>& points, int dim, const GmmFitOptions& options = {});
+
+}  // namespace rrtbench

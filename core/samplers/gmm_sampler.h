@@ -1,0 +1,77 @@
+#pragma once
+// GMM (beyond the paper): x_rand from the Gaussian mixture fitted to the normalised samples S
+// (core/gaussian_mixture.h, stored in the distribution file). A draw: a component c with
+// probability weight_c (one uniform01 against the cumulative weights), then r = mean_c + L_c z
+// with z standard normal (core/normal_draw.h) and L_c the covariance's Cholesky factor, then
+// r mapped to a state by UnitBox: the heading wraps, a point outside the other bounds is
+// redrawn whole (counted: "redrawn" in the record). uniform_mix as for CustomSampler.
+#include <algorithm>
+#include <stdexcept>
+#include <vector>
+
+#include "core/distribution.h"
+#include "core/normal_draw.h"
+#include "core/samplers/custom_sampler.h"
+#include "core/samplers/unit_box.h"
+
+namespace rrtbench {
+
+class GmmSampler final : public Sampler {
+ public:
+  /// Throws std::invalid_argument when d does not fit space, has no fitted mixture, or
+  /// uniform_mix is not in [0, 1].
+  GmmSampler(const StateSpace& space, const Distribution& d, double uniform_mix)
+      : space_(space), uniform_(space), box_(space), mix_(uniform_mix) {
+    detail::check_custom_inputs("gmm", space, d, uniform_mix);
+    if (!d.gmm)
+      throw std::invalid_argument("sampler gmm: the distribution has no fitted Gaussian mixture (\"gmm\"): "
+                                  "collect it again with rrtbench collect");
+    components_ = d.gmm->components;
+    double run = 0.0;
+    for (const GaussianComponent& g : components_) cumulative_.push_back(run += g.weight);
+  }
+
+  State sample(Rng& rng) override {
+    if (mix_ > 0.0 && rng.uniform01() < mix_) {
+      ++uniform_draws_;
+      return uniform_.sample(rng);
+    }
+    ++draws_;
+    const int dim = space_.dim;
+    for (;;) {
+      // The last component takes whatever rounding leaves above its cumulative weight.
+      const double u = rng.uniform01();
+      std::size_t c = 0;
+      while (c + 1 < components_.size() && u >= cumulative_[c]) ++c;
+      const GaussianComponent& g = components_[c];
+      double z[kMaxStateDim];
+      for (int i = 0; i < dim; ++i) z[i] = normal_.draw(rng);
+      State r{};
+      for (int i = 0; i < dim; ++i) {
+        double v = g.mean[i];
+        for (int j = 0; j <= i; ++j) v += g.cholesky[static_cast<std::size_t>(i * kMaxStateDim + j)] * z[j];
+        r[i] = v;
+      }
+      State s{};
+      if (box_.to_state(r, s)) return s;
+      ++redrawn_;
+    }
+  }
+
+  Json counters() const override {
+    return {{"draws", draws_}, {"redrawn", redrawn_}, {"uniform_draws", uniform_draws_}};
+  }
+  std::uint64_t redrawn() const { return redrawn_; }
+
+ private:
+  const StateSpace& space_;
+  UniformSampler uniform_;
+  UnitBox box_;
+  double mix_;
+  std::vector<GaussianComponent> components_;
+  std::vector<double> cumulative_;
+  NormalDraw normal_;
+  std::uint64_t draws_ = 0, redrawn_ = 0, uniform_draws_ = 0;
+};
+
+}  // namespace rrtbench
