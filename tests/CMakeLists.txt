@@ -144,6 +144,17 @@ rrtbench_test(dynamic_bicycle_test)
 rrtbench_test(collect_test)
 rrtbench_test(distribution_test)
 rrtbench_test(density_test)
+# The C++ density fits against scikit-learn (python3-sklearn, installed by scripts/install-deps.sh).
+add_executable(density_oracle_tool density_oracle_tool.cpp)
+target_link_libraries(density_oracle_tool PRIVATE rrtbench_core)
+if(EXISTS /usr/bin/python3)
+  add_test(NAME density_oracle
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/density_oracle.py $<TARGET_FILE:density_oracle_tool>
+                   ${CMAKE_CURRENT_BINARY_DIR}/density_oracle_out ${PROJECT_SOURCE_DIR})
+else()
+  add_test(NAME density_oracle COMMAND sh -c "echo 'skipped: no /usr/bin/python3'; exit 77")
+endif()
+set_tests_properties(density_oracle PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 rrtbench_test(tables_test)
 rrtbench_test(reproduce_test)
 rrtbench_test(results_directory_test)
