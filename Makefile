@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 EXE   := $(BUILD)/runner/rrtbench
 
-.PHONY: all deps configure build reproduce transfer calibration decisive sensitivity sensitivity-sample figures report-sample baseline test bench asan clean compare-ompl
+.PHONY: all deps configure build reproduce transfer calibration decisive sensitivity sensitivity-sample samplers samplers-sample figures report-sample baseline test bench asan clean compare-ompl
 
 all: build
 
@@ -137,6 +137,29 @@ sensitivity-sample:
 	@cp $(SENSITIVITY_DIR)/figures/sensitivity_task*.png docs/sensitivity/figures/
 	@$(PY) scripts/fidelity.py update
 	@echo docs/sensitivity/SENSITIVITY.md
+
+# Learned samplers the paper did not try (scenarios/experiments/samplers.json): every task with
+# U-PDF, GB-PDF, Halton, C-PDF, C*-PDF, gmm and kde at the paper's queries and trials, and the
+# learned ones' learning curve over 5/10/20/40 collection runs per construction query, into
+# $(SAMPLERS_DIR)/; then scripts/learning_curve.py (learning_curve.csv, LEARNING.md,
+# figures/learning_curve_*.png), the run's figures and REPORT.md (with sampler_claims.csv's
+# verdicts and LEARNING.md). A rerun after an interruption resumes. `make samplers-sample` copies
+# the study's tables, report and figures into docs/samplers/, the committed sample the README cites.
+SAMPLERS_DIR ?= results/samplers
+samplers: build
+	@$(EXE) reproduce --plan scenarios/experiments/samplers.json --out $(SAMPLERS_DIR)
+	@$(PY) scripts/learning_curve.py --run-dir $(SAMPLERS_DIR)
+	@$(MAKE) --no-print-directory figures RUN_DIR=$(SAMPLERS_DIR)
+	@cut -d, -f1,12-15 $(SAMPLERS_DIR)/sampler_claims.csv | column -s, -t
+	@echo $(SAMPLERS_DIR)/LEARNING.md
+
+samplers-sample:
+	@test -f $(SAMPLERS_DIR)/LEARNING.md || { echo "samplers-sample: no $(SAMPLERS_DIR)/LEARNING.md (run make samplers)" >&2; exit 2; }
+	@mkdir -p docs/samplers/figures
+	@cp $(SAMPLERS_DIR)/LEARNING.md $(SAMPLERS_DIR)/learning_curve.csv $(SAMPLERS_DIR)/sampler_claims.csv \
+	  $(SAMPLERS_DIR)/table.csv $(SAMPLERS_DIR)/run_config.json $(SAMPLERS_DIR)/manifest.json docs/samplers/
+	@cp $(SAMPLERS_DIR)/figures/learning_curve_*.png docs/samplers/figures/
+	@echo docs/samplers/LEARNING.md
 
 # Copies $(RUN_DIR)/REPORT.md and $(RUN_DIR)/figures/ into docs/report/ as the committed sample.
 report-sample:

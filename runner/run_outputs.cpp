@@ -10,10 +10,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::array<const char*, 14> kOutputs = {
-    "runs.csv",       "table.csv",     "comparison.csv", "claims.csv", "transfer_claims.csv",
+constexpr std::array<const char*, 17> kOutputs = {
+    "runs.csv",       "table.csv",     "comparison.csv", "claims.csv", "transfer_claims.csv", "sampler_claims.csv",
     "collection.csv", "manifest.json", "metrics.json",   "REPORT.md",  "figures",
-    "variants",       "sensitivity.csv", "fit.csv",      "SENSITIVITY.md"};
+    "variants",       "sensitivity.csv", "fit.csv",      "SENSITIVITY.md",
+    "learning_curve.csv", "LEARNING.md"};
 
 bool is_output_name(const std::string& name) {
   return std::find(kOutputs.begin(), kOutputs.end(), name) != kOutputs.end();

@@ -79,6 +79,8 @@ void check_paper_files(const std::string& paper_dir) {
   (void)read_claims(paper_dir + "/claims.csv");
   const std::string transfer_file = paper_dir + "/transfer_claims.csv";
   if (std::filesystem::exists(transfer_file)) (void)read_claims(transfer_file);
+  const std::string sampler_file = paper_dir + "/sampler_claims.csv";
+  if (std::filesystem::exists(sampler_file)) (void)read_claims(sampler_file);
   (void)collection_csv(paper_dir + "/table1.csv", {});
 }
 
@@ -102,6 +104,17 @@ void write_tables(const std::vector<RunRow>& rows, const std::string& paper_dir,
   const std::string comparison = comparison_csv(paper, rows);
   const std::string claim_table = claims_csv(claims, paper, rows);
   const std::string transfer_table = transfer ? claims_csv(read_claims(transfer_file), paper, rows) : "";
+  // The claims about samplers beyond the paper, when the run compares any of their pairs.
+  const std::string sampler_file = paper_dir + "/sampler_claims.csv";
+  std::vector<Claim> sampler_claims;
+  if (std::filesystem::exists(sampler_file)) sampler_claims = read_claims(sampler_file);
+  std::set<std::pair<std::string, std::string>> ran;  // (task, sampler)
+  for (const RunRow& r : rows) ran.emplace(r.key.task, r.key.sampler);
+  const bool compares = std::any_of(sampler_claims.begin(), sampler_claims.end(), [&](const Claim& c) {
+    const std::string task = paper_task_name(c.task);
+    return ran.count({task, c.sampler_a}) && ran.count({task, c.sampler_b});
+  });
+  const std::string sampler_table = compares ? claims_csv(sampler_claims, paper, rows) : "";
   const std::string collection = collection_csv(paper_dir + "/table1.csv", distribution_files);
   write_file_atomically(out_dir + "/table.csv", table);
   write_file_atomically(out_dir + "/comparison.csv", comparison);
@@ -110,6 +123,10 @@ void write_tables(const std::vector<RunRow>& rows, const std::string& paper_dir,
     write_file_atomically(out_dir + "/transfer_claims.csv", transfer_table);
   else
     std::filesystem::remove(out_dir + "/transfer_claims.csv");  // another configuration's
+  if (compares)
+    write_file_atomically(out_dir + "/sampler_claims.csv", sampler_table);
+  else
+    std::filesystem::remove(out_dir + "/sampler_claims.csv");
   write_file_atomically(out_dir + "/collection.csv", collection);
 }
 

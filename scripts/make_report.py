@@ -7,7 +7,9 @@ Reads manifest.json, table.csv, comparison.csv, claims.csv and (when present) co
 transfer_claims.csv and metrics.json (the run metrics' labels); embeds the figures found in the
 figures directory (default RUN_DIR/figures). Every table cell is copied verbatim from its CSV.
 With transfer_claims.csv (a run of several planners) a section says, task by task, whether the
-paper's method transfers to each planner other than rrt. Standard library only; the report is written atomically. Errors
+paper's method transfers to each planner other than rrt; with sampler_claims.csv (a run of the
+samplers beyond the paper) a section gives their claims' verdicts; LEARNING.md and SENSITIVITY.md,
+when there, are included as sections. Standard library only; the report is written atomically. Errors
 (missing or malformed input) exit 2 with a message.
 """
 from atomic_write import write_atomically
@@ -17,7 +19,8 @@ import json
 import os
 import sys
 
-SAMPLER_NAMES = {"uniform": "U-PDF", "goal-bias": "GB-PDF", "custom": "C-PDF", "custom-joint": "C*-PDF"}
+SAMPLER_NAMES = {"uniform": "U-PDF", "goal-bias": "GB-PDF", "custom": "C-PDF", "custom-joint": "C*-PDF",
+                 "halton": "Halton", "gmm": "GMM", "kde": "KDE"}
 VERDICTS = ("holds", "does not hold", "inconclusive", "not run")
 VERDICT_LABELS = {"holds": "hold", "does not hold": "do not hold", "inconclusive": "inconclusive",
                   "not run": "not run"}
@@ -280,7 +283,9 @@ def build(run_dir, figures_dir, repo_root):
             out += ["No text claims for this task.", ""]
 
     out += transfer_section(run_dir, tasks)
-    out += sensitivity_section(run_dir)
+    out += sampler_section(run_dir, tasks)
+    out += included_section(run_dir, "LEARNING.md")
+    out += included_section(run_dir, "SENSITIVITY.md")
 
     collection = os.path.join(run_dir, "collection.csv")
     out += ["## Collection (collection.csv)", ""]
@@ -292,10 +297,11 @@ def build(run_dir, figures_dir, repo_root):
     return "\n".join(out)
 
 
-def sensitivity_section(run_dir):
-    """SENSITIVITY.md (scripts/sensitivity.py) as a section of the report, its headings one level
-    down, when the run has one."""
-    path = os.path.join(run_dir, "SENSITIVITY.md")
+def included_section(run_dir, name):
+    """A study's own report (SENSITIVITY.md from scripts/sensitivity.py, LEARNING.md from
+    scripts/learning_curve.py) as a section of the report, its headings one level down, when the
+    run has one."""
+    path = os.path.join(run_dir, name)
     if not os.path.isfile(path):
         return []
     try:
@@ -324,6 +330,27 @@ def transfer_verdict(claims):
     if holds and fails:
         return "transfers in part"
     return "undecided"
+
+
+def sampler_section(run_dir, tasks):
+    """sampler_claims.csv: the samplers beyond the paper against the paper's, task by task."""
+    path = os.path.join(run_dir, "sampler_claims.csv")
+    if not os.path.exists(path):
+        return []
+    header, rows = read_csv(path, CLAIM_COLUMNS + ["task", "description"])
+    claims = [dict(zip(header, r)) for r in rows]
+    out = ["## Samplers beyond the paper (sampler_claims.csv)", "",
+           "GMM and KDE are learned from the same S as C-PDF; Halton covers U-PDF's support with a scrambled "
+           "low-discrepancy sequence. Each claim is the paired per-query comparison of the paper's claims, on "
+           "the base variant (the scenario's own collection).", ""]
+    for task in tasks:
+        mine = [c for c in claims if c["task"] == task and c["verdict"] != "not run"]
+        if mine:
+            n = "".join(ch for ch in task if ch.isdigit()) or task
+            out += [f"- **Task {n}** ({verdict_counts(mine)})"] + [f"  - {claim_sentence(c)}" for c in mine]
+    columns = claim_columns(claims)
+    out += ["", md_table(columns, [[c[k] for k in columns] for c in claims]), ""]
+    return out
 
 
 def transfer_section(run_dir, tasks):

@@ -47,8 +47,9 @@ import sys
 
 METRICS = [("success_rate", "success rate"), ("tree_density", "tree density"), ("connectivity", "connectivity"),
            ("path_vertices", "path vertices"), ("path_m", "path length (m)")]
-SAMPLER_NAMES = {"uniform": "U-PDF", "goal-bias": "GB-PDF", "custom": "C-PDF", "custom-joint": "C*-PDF"}
-SAMPLER_ORDER = ["uniform", "goal-bias", "custom", "custom-joint"]
+SAMPLER_NAMES = {"uniform": "U-PDF", "goal-bias": "GB-PDF", "custom": "C-PDF", "custom-joint": "C*-PDF",
+                 "halton": "Halton", "gmm": "GMM", "kde": "KDE"}
+SAMPLER_ORDER = ["uniform", "goal-bias", "halton", "custom", "custom-joint", "gmm", "kde"]
 PAPER_TABLES = ["table2.csv", "table3.csv", "table4.csv"]
 BASE = "base"
 
