@@ -315,6 +315,17 @@ else()
 endif()
 set_tests_properties(sensitivity_script PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
+# scripts/learning_curve.py on a real tiny samplers run, its numbers recomputed from runs.csv.
+if(EXISTS /usr/bin/python3)
+  add_test(NAME learning_curve_script
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/learning_curve_check.py
+                   ${PROJECT_SOURCE_DIR}/scripts/learning_curve.py $<TARGET_FILE:rrtbench> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/learning_curve_check_out)
+else()
+  add_test(NAME learning_curve_script COMMAND sh -c "echo 'skipped: no /usr/bin/python3'; exit 77")
+endif()
+set_tests_properties(learning_curve_script PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
 # docs/FIDELITY.md cites what committed plans regenerate: its calibration table is the one
 # scenarios/experiments/calibration.json produces now (docs/calibration/table.csv, byte for byte),
 # and every generated table of it equals what scripts/fidelity.py makes from the committed CSVs.
