@@ -4,6 +4,13 @@
 // per coordinate, h_i = sigma_i n^(-1 / (dim + 4)) with sigma_i the sample standard deviation
 // (n - 1 in the denominator), floored at kMinBandwidth so that a coordinate without spread
 // still has a density.
+//
+// Why Scott's rule and not likelihood cross-validation: it needs no tuning and no held-out data,
+// and S is not independent draws but whole paths of correlated samples, so a leave-one-out
+// likelihood would find each sample's path neighbours and choose a bandwidth too small (holding
+// out whole collection paths would fix that, with only 5-40 paths per task to hold out). Scott's
+// rule assumes independence too, so its bandwidth is, if anything, small for S; the
+// learning curve (make samplers) shows what that costs.
 #include <vector>
 
 #include "core/state.h"

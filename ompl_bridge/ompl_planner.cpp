@@ -67,6 +67,7 @@ PlanOutcome OmplPlanner::plan(std::uint64_t seed, double goal_bias) {
 PlanOutcome OmplPlanner::plan(Sampler& sampler, Rng& rng) {
   sampler_ = &sampler;
   rng_ = &rng;
+  sampler.begin_run();
   planner_->setGoalBias(0.0);  // an rrtbench sampler does its own goal biasing
   planner_->clear();
   PlanOutcome r = solve();

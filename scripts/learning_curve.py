@@ -181,7 +181,7 @@ def plot(tasks, rows, figures_dir):
     written = []
     os.makedirs(figures_dir, exist_ok=True)
     for metric, label in CURVE_METRICS:
-        fig, axes = plt.subplots(1, len(shown), figsize=(3.3 * len(shown), 3.0), squeeze=False)
+        fig, axes = plt.subplots(1, len(shown), figsize=(3.3 * len(shown), 3.2), squeeze=False)
         for j, task in enumerate(shown):
             ax = axes[0][j]
             mine = [r for r in rows if r["task"] == task and r["metric"] == metric and r["estimate"] is not None]
@@ -212,9 +212,10 @@ def plot(tasks, rows, figures_dir):
             if j == 0:
                 ax.set_ylabel(label, fontsize=8)
         handles, names = axes[0][0].get_legend_handles_labels()
-        fig.legend(handles, names, loc="upper center", ncol=len(names), fontsize=7, bbox_to_anchor=(0.5, 1.0))
-        fig.suptitle(f"{label.capitalize()} against the size of S (95 % intervals over queries; dashed: samplers that "
-                     "learn nothing)", fontsize=9, y=0.91)
+        fig.suptitle(f"{label.capitalize()} against the size of S (95 % intervals over queries; dashed, with their "
+                     "intervals shaded: the samplers that learn nothing)", fontsize=9, y=0.995)
+        fig.legend(handles, names, loc="upper center", ncol=len(names), fontsize=7, bbox_to_anchor=(0.5, 0.94),
+                   frameon=False)
         fig.tight_layout(rect=(0, 0, 1, 0.86))
         path = os.path.join(figures_dir, f"learning_curve_{metric.split('_')[0] if metric != 'tree_density' else 'density'}.png")
         save_png(fig, path, 120)

@@ -74,9 +74,11 @@ def read_runs(run_dir, task, planner):
 
 
 def learned_samplers(exe):
-    """The samplers that need a distribution, as rrtbench's registry declares them."""
+    """The samplers that need a distribution, as rrtbench's registry declares them, each with the
+    names of its parameters (the plan's draw method goes to those that declare "draw", as in
+    reproduce)."""
     listing = json.loads(run([exe, "list"]))
-    return {s["name"] for s in listing["samplers"] if s["needs_distribution"]}
+    return {s["name"]: {p["name"] for p in s["params"]} for s in listing["samplers"] if s["needs_distribution"]}
 
 
 def pick_query(rows, samplers, query):
@@ -106,7 +108,7 @@ def replay(exe, scenario, row, names, run_dir, task, draw, learned, tmp):
     cmd = [exe, "plan", "--scenario", scenario, "--planner", row["planner"], "--sampler", row["sampler"],
            "--seed", row["seed"], "--start", start, "--tree-out", out]
     if row["sampler"] in learned:
-        if draw:
+        if draw and "draw" in learned[row["sampler"]]:
             cmd += ["--draw", draw]
         dist = os.path.join(run_dir, "distributions", f"task{task}.json")
         if not os.path.isfile(dist):

@@ -189,11 +189,18 @@ TEST(Cli, CollectIsDeterministicWhateverTheThreadCount) {
   for (const auto& r : dist["collection"]["run_list"])
     if (r["success"].get<bool>()) expected_m += r["path_vertices"].get<int>() - 1;
   EXPECT_EQ(dist["m"].get<int>(), expected_m);
-  // The file plans: custom and custom-joint read it back for the same scenario.
-  for (const char* sampler : {"custom", "custom-joint"}) {
+  // The file plans: every learned sampler reads it back for the same scenario.
+  for (const char* sampler : {"custom", "custom-joint", "gmm", "kde"}) {
     const CliRun p = run("plan --scenario " + task2 + " --sampler " + sampler + " --distribution " + (dir / "a.json").string() +
                          " --max-iterations 300");
     EXPECT_EQ(p.status, 0) << sampler << ": " << p.err;
+    // gmm and kde count their draws, and those that fell outside the bounds, in the record.
+    if (std::string(sampler) == "gmm" || std::string(sampler) == "kde") {
+      const auto record = nlohmann::json::parse(p.out);
+      ASSERT_TRUE(record.contains("sampler_counters")) << p.out;
+      EXPECT_EQ(record["sampler_counters"]["draws"], record["iterations"]) << sampler;
+      EXPECT_TRUE(record["sampler_counters"].contains("redrawn")) << sampler;
+    }
   }
   // ... and refuses it for another scenario.
   const CliRun wrong = run("plan --scenario " + kTask1 + " --sampler custom --distribution " + (dir / "a.json").string());

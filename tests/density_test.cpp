@@ -18,6 +18,7 @@
 #include "core/gaussian_mixture.h"
 #include "core/kernel_density.h"
 #include "core/normal_draw.h"
+#include "core/planning/rrt.h"
 #include "core/samplers/gmm_sampler.h"
 #include "core/samplers/halton_sampler.h"
 #include "core/samplers/kde_sampler.h"
@@ -495,6 +496,35 @@ TEST(DistributionFile, TheCommittedDistributionsCarryTheirFits) {
     ASSERT_EQ(refit.gmm->components.size(), d.gmm->components.size()) << "task " << t;
     for (std::size_t c = 0; c < d.gmm->components.size(); ++c)
       for (int i = 0; i < d.dim; ++i) EXPECT_NEAR(refit.gmm->components[c].mean[i], d.gmm->components[c].mean[i], 1e-9);
+  }
+}
+
+// reproduce and batch keep one sampler per worker for many runs: every registered sampler must then
+// give each run what a new sampler would (Halton's index and scramble restart at begin_run).
+TEST(EverySampler, ReusedForAnotherRunGivesWhatANewOneWould) {
+  const Scenario sc = testing::load_or_die("scenarios/task1.json");
+  const Distribution d = load_distribution_file(testing::source_path("results/distributions/task1.json"), sc);
+  const ScenarioSetup setup = build_setup(sc);
+  Problem problem = setup.problem(sc);
+  problem.max_iterations = 1500;
+  for (const auto& [name, spec] : builtin_samplers()) {
+    const SamplerInputs in{&sc.space, sc.goal, sc.planner.goal_bias, spec.needs_distribution ? &d : nullptr, Json::object()};
+    Rrt rrt(problem);
+    std::vector<PlanOutcome> fresh;
+    std::vector<std::uint64_t> fresh_trees;
+    for (std::uint64_t seed : {11, 12}) {
+      auto sampler = spec.make(in);
+      Rng rng(seed);
+      fresh.push_back(rrt.plan(sc.start, *sampler, rng));
+      fresh_trees.push_back(testing::tree_hash(rrt.tree()));
+    }
+    auto reused = spec.make(in);
+    for (int k : {1, 0, 1}) {  // another run first, then the same run again
+      Rng rng(11 + static_cast<std::uint64_t>(k));
+      SCOPED_TRACE(name + ", seed " + std::to_string(11 + k));
+      testing::expect_same_run(rrt.plan(sc.start, *reused, rng), fresh[static_cast<std::size_t>(k)]);
+      EXPECT_EQ(testing::tree_hash(rrt.tree()), fresh_trees[static_cast<std::size_t>(k)]);
+    }
   }
 }
 

@@ -1,5 +1,7 @@
 #include "core/planning/planner.h"
 
+#include "core/samplers/sampler.h"
+
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -31,6 +33,7 @@ PlanOutcome Planner::plan(const State& start, Sampler& sampler, Rng& rng) {
     throw std::invalid_argument("the start is outside the state bounds or in collision");
   const auto t0 = std::chrono::steady_clock::now();
   tree_.clear();
+  sampler.begin_run();
   PlanOutcome outcome = do_plan(start, sampler, rng);
   outcome.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return outcome;

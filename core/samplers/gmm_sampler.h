@@ -5,6 +5,10 @@
 // with z standard normal (core/normal_draw.h) and L_c the covariance's Cholesky factor, then
 // r mapped to a state by UnitBox: the heading wraps, a point outside the other bounds is
 // redrawn whole (counted: "redrawn" in the record). uniform_mix as for CustomSampler.
+//
+// The mixture is fitted on the normalised coordinates as S stores them, the heading as its value
+// wrapped to [-pi, pi) (a cluster that straddles +-pi becomes two components, one at each end);
+// its draws wrap back onto the circle, so the two halves meet again.
 #include <algorithm>
 #include <stdexcept>
 #include <vector>
@@ -58,6 +62,7 @@ class GmmSampler final : public Sampler {
     }
   }
 
+  void begin_run() override { draws_ = redrawn_ = uniform_draws_ = 0; }
   Json counters() const override {
     return {{"draws", draws_}, {"redrawn", redrawn_}, {"uniform_draws", uniform_draws_}};
   }

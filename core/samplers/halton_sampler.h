@@ -6,7 +6,8 @@
 //     u_i(n) = sum_{j < D} pi_j(d_j(n)) b^-(j+1),   D: the least with b^D >= 2^53,
 // which keeps the sequence's stratification (the first b^m values fall one in each interval of
 // width b^-m) while making every run's sequence different. The permutations are drawn from the
-// run's generator at the run's first Halton draw (so runs stay independent and replayable);
+// run's generator at the run's first Halton draw (so runs stay independent and replayable; a
+// sampler reused for another run starts over at begin_run);
 // after that a draw takes no random number, only uniform_mix's decision when it is > 0.
 //
 // A draw costs O(digits of n): the digits of n are kept and incremented with a carry, and the
@@ -61,6 +62,13 @@ class HaltonSampler final : public Sampler {
     return s;
   }
 
+  /// A new run: index 0 again, and a new scramble at its first draw.
+  void begin_run() override {
+    scrambled_ = false;
+    std::fill(&digits_[0][0], &digits_[0][0] + kMaxStateDim * kMaxDigits, std::uint8_t{0});
+    std::fill(top_, top_ + kMaxStateDim, 0);
+    draws_ = uniform_draws_ = 0;
+  }
   Json counters() const override { return {{"draws", draws_}, {"uniform_draws", uniform_draws_}}; }
 
   /// u_i(n) of the sum above for any n, straight from the definition (the tests' reference for

@@ -45,6 +45,7 @@ class KdeSampler final : public Sampler {
     return s;
   }
 
+  void begin_run() override { draws_ = redrawn_ = uniform_draws_ = 0; }
   Json counters() const override {
     return {{"draws", draws_}, {"redrawn", redrawn_}, {"uniform_draws", uniform_draws_}};
   }
