@@ -511,7 +511,8 @@ def render(d, out, desc, dist_path, scenario_path, joint):
     handles.append(Line2D([], [], color=UNIFORM, ls="--", lw=1.3, label="uniform density (U-PDF)"))
     if "gmm" in d:
         handles.append(Line2D([], [], color=GMM, lw=1.4,
-                              label=f"Gaussian mixture (gmm, {len(d['gmm']['components'])} components by BIC)"))
+                              label=f"Gaussian mixture (gmm, {len(d['gmm']['components'])} "
+                                    f"component{'' if len(d['gmm']['components']) == 1 else 's'} by BIC)"))
     if "kde" in d:
         handles.append(Line2D([], [], color=KDE, lw=1.2, ls=(0, (4, 1.5)), label="kernel density (kde, Scott's bandwidth)"))
     def make_legend(ncol):
