@@ -141,7 +141,7 @@ sensitivity-sample:
 # Learned samplers the paper did not try (scenarios/experiments/samplers.json): every task with
 # U-PDF, GB-PDF, Halton, C-PDF, C*-PDF, gmm and kde at the paper's queries and trials, and the
 # learned ones' learning curve over 5/10/20/40 collection runs per construction query, into
-# $(SAMPLERS_DIR)/; then scripts/learning_curve.py (learning_curve.csv, LEARNING.md,
+# $(SAMPLERS_DIR)/; then scripts/learning_curve.py (learning_curve.csv, learning_pairs.csv, LEARNING.md,
 # figures/learning_curve_*.png), the run's figures and REPORT.md (with sampler_claims.csv's
 # verdicts and LEARNING.md). A rerun after an interruption resumes. `make samplers-sample` copies
 # the study's tables, report and figures into docs/samplers/, the committed sample the README cites.
@@ -156,7 +156,7 @@ samplers: build
 samplers-sample:
 	@test -f $(SAMPLERS_DIR)/LEARNING.md || { echo "samplers-sample: no $(SAMPLERS_DIR)/LEARNING.md (run make samplers)" >&2; exit 2; }
 	@mkdir -p docs/samplers/figures
-	@cp $(SAMPLERS_DIR)/LEARNING.md $(SAMPLERS_DIR)/learning_curve.csv $(SAMPLERS_DIR)/sampler_claims.csv \
+	@cp $(SAMPLERS_DIR)/LEARNING.md $(SAMPLERS_DIR)/learning_curve.csv $(SAMPLERS_DIR)/learning_pairs.csv $(SAMPLERS_DIR)/sampler_claims.csv \
 	  $(SAMPLERS_DIR)/table.csv $(SAMPLERS_DIR)/run_config.json $(SAMPLERS_DIR)/manifest.json docs/samplers/
 	@cp $(SAMPLERS_DIR)/figures/learning_curve_*.png docs/samplers/figures/
 	@echo docs/samplers/LEARNING.md

@@ -144,7 +144,9 @@ Distribution make_distribution(std::string scenario, std::uint64_t hash, const S
     else
       d.joint.push_back({c, 1});
   }
-  d.kde_bandwidth = scott_bandwidth(d.normalised, dim);
+  std::array<bool, kMaxStateDim> circular{};
+  for (int i = 0; i < dim; ++i) circular[static_cast<std::size_t>(i)] = space.spans_circle(i);
+  d.kde_bandwidth = scott_bandwidth(d.normalised, dim, circular);
   return d;
 }
 
@@ -160,6 +162,8 @@ void fit_distribution_mixture(Distribution& d, const GmmFitOptions& options) {
   for (double b : fit.bic) bic.push_back(std::isfinite(b) ? OrderedJson(b) : OrderedJson(nullptr));
   info["bic"] = std::move(bic);
   info["components"] = fit.mixture.components.size();
+  // BIC's choice at the top of the range may mean the range, not the data, set the size.
+  info["chosen_at_range_top"] = static_cast<int>(fit.mixture.components.size()) == options.max_components;
   info["inits"] = options.inits;
   info["max_iterations"] = options.max_iterations;
   info["tolerance"] = options.tolerance;

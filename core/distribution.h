@@ -16,7 +16,7 @@
 // so every cell index is exact in any JSON reader.
 //
 // File format ("rrtbench-distribution/2"), one JSON object, keys in this order:
-//   "format":        "rrtbench-distribution/1"
+//   "format":        "rrtbench-distribution/2"
 //   "scenario":      scenario name;  "scenario_hash": its content hash, 16 lower-case hex digits
 //   "state_names":   [dim names];  "lower", "upper": [dim numbers], the state bounds used
 //   "bins":          bins per dimension of the marginals (the paper: 10)
@@ -37,8 +37,9 @@
 // rejects a file whose stored copy disagrees (counts exactly; normalised values and bandwidths
 // within 1e-12), and rejects a file written for another scenario name or content hash, or other
 // state names or bounds. The mixture is not refitted on reading (EM takes up to seconds): it must
-// be a proper mixture (make_gaussian_mixture's checks) with every mean inside the unit box and
-// every variance at most 1, which keeps the sampler's redraws of out-of-bounds points bounded.
+// be a proper mixture (make_gaussian_mixture's checks) with every mean inside the unit box, every
+// variance at most 1, and at least 0.001 of its mass inside the bounds (estimated from 16,384
+// draws), so that the gmm sampler's redraws of out-of-bounds points end.
 // "/1" files (no "kde", no "gmm") are refused with a message to collect again.
 #include <cstdint>
 #include <optional>

@@ -14,6 +14,7 @@ namespace rrtbench {
 namespace {
 
 constexpr int kMaxBins = 1'000'000;
+constexpr double kMinMassInside = 1e-3;  // of a stored mixture: see read_mixture
 
 std::string num(double v) { return Json(v).dump(); }
 
@@ -153,8 +154,9 @@ std::optional<std::vector<std::uint64_t>> counts(const JsonContext& ctx, const J
 }
 
 // The "gmm" object: a proper mixture (make_gaussian_mixture) in the unit box, variances <= 1.
-GaussianMixture read_mixture(const JsonContext& ctx, FileErrors& errors, Diagnostics& diags, const Json& j, int dim,
-                             OrderedJson& fit_out) {
+GaussianMixture read_mixture(const JsonContext& ctx, FileErrors& errors, Diagnostics& diags, const Json& j,
+                             const StateSpace& space, OrderedJson& fit_out) {
+  const int dim = space.dim;
   ObjectReader r(ctx, j, "/gmm");
   const auto space_name = r.string("space");
   const Json* comps = r.get("components");
@@ -198,11 +200,21 @@ GaussianMixture read_mixture(const JsonContext& ctx, FileErrors& errors, Diagnos
     out.push_back(g);
   }
   fit_out = OrderedJson::parse(fit->dump());
+  GaussianMixture m;
   try {
-    return make_gaussian_mixture(dim, std::move(out));
+    m = make_gaussian_mixture(dim, std::move(out));
   } catch (const std::invalid_argument& e) {
     errors.fail("/gmm/components", e.what());
   }
+  // The gmm sampler redraws a point outside the bounds: a mixture with almost no mass inside
+  // (a fit always has plenty, its data are inside) would make it redraw for ever.
+  std::array<bool, kMaxStateDim> circular{};
+  for (int i = 0; i < dim; ++i) circular[static_cast<std::size_t>(i)] = space.spans_circle(i);
+  const double inside = mass_inside_unit_box(m, circular);
+  if (inside < kMinMassInside)
+    errors.fail("/gmm/components", "only " + num(inside) + " of the mixture's mass lies inside the state bounds (at least " +
+                                       num(kMinMassInside) + " is needed for drawing from it to end)");
+  return m;
 }
 
 std::string coords_text(const std::vector<double>& v) {
@@ -405,7 +417,7 @@ Distribution distribution_from_json(const Json& j, const std::string& file,
         errors.fail(json_pointer_child("/kde/bandwidth", static_cast<std::size_t>(i)),
                     "is " + num((*h)[i]) + " but Scott's rule on the samples gives " + num(d.kde_bandwidth[i]));
   }
-  if (gmm_j) d.gmm = read_mixture(ctx, errors, diags, *gmm_j, dim, d.gmm_fit);
+  if (gmm_j) d.gmm = read_mixture(ctx, errors, diags, *gmm_j, space, d.gmm_fit);
   return d;
 }
 

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/normal_draw.h"
 #include "core/random.h"
 #include "core/samplers/discrete_draw.h"
 
@@ -125,8 +126,10 @@ struct Em {
 
   // Weights, means and covariances from responsibilities r (n x k), as scikit-learn's M-step
   // (10 * machine epsilon added to every component's mass keeps an empty one defined).
+  // False when the responsibilities or a covariance are not usable (NaN, not positive definite).
   bool m_step(const Matrix& r) {
     const double n = static_cast<double>(x.cols());
+    if (!r.allFinite()) return false;
     const Vector mass = r.colwise().sum().transpose().array() + 10.0 * std::numeric_limits<double>::epsilon();
     weight = mass / n;
     mean = (x * r).array().rowwise() / mass.transpose().array();
@@ -190,6 +193,30 @@ double GaussianMixture::log_density(const State& x) const {
   return log_sum_exp(terms, k);
 }
 
+double mass_inside_unit_box(const GaussianMixture& m, const std::array<bool, kMaxStateDim>& circular, int draws,
+                            std::uint64_t seed) {
+  Rng rng(seed);
+  NormalDraw normal;
+  int inside = 0;
+  for (int j = 0; j < draws; ++j) {
+    const double u = rng.uniform01();
+    std::size_t c = 0;
+    double run = m.components[0].weight;
+    while (c + 1 < m.components.size() && u >= run) run += m.components[++c].weight;
+    const GaussianComponent& g = m.components[c];
+    double z[kMaxStateDim];
+    bool in = true;
+    for (int i = 0; i < m.dim; ++i) {
+      z[i] = normal.draw(rng);
+      double v = g.mean[i];
+      for (int k = 0; k <= i; ++k) v += g.cholesky[static_cast<std::size_t>(i * kMaxStateDim + k)] * z[k];
+      in = in && (circular[static_cast<std::size_t>(i)] || (v >= 0.0 && v <= 1.0));
+    }
+    inside += in;
+  }
+  return static_cast<double>(inside) / draws;
+}
+
 GaussianMixture make_gaussian_mixture(int dim, std::vector<GaussianComponent> components) {
   if (dim < 1 || dim > kMaxStateDim)
     throw std::invalid_argument("Gaussian mixture: dimension " + std::to_string(dim) + " is not in [1, " +
@@ -232,7 +259,8 @@ GmmFit fit_gaussian_mixture_k(const std::vector<State>& points, int dim, int k, 
                                 std::to_string(k) + " components");
   const Matrix x = as_matrix(points, dim);
   const Eigen::Index n = x.cols();
-  // Every (k, seeding) has its own generator, so a count's fit does not depend on the others.
+  // Every component count has its own generator (its seedings draw from it in turn), so a count's
+  // fit does not depend on which other counts were fitted.
   std::uint64_t stream = options.seed ^ (static_cast<std::uint64_t>(k) * 0x9e3779b97f4a7c15ULL);
   Rng rng(splitmix64(stream));
   GmmFit best;
@@ -293,6 +321,10 @@ GmmFit fit_gaussian_mixture_k(const std::vector<State>& points, int dim, int k, 
   return best;
 }
 
+namespace {
+int mixture_parameters(int k, int dim) { return (k - 1) + k * dim + k * dim * (dim + 1) / 2; }
+}  // namespace
+
 GmmFit fit_gaussian_mixture(const std::vector<State>& points, int dim, const GmmFitOptions& options) {
   if (options.min_components < 1 || options.max_components < options.min_components)
     throw std::invalid_argument("fit_gaussian_mixture: component range [" + std::to_string(options.min_components) +
@@ -302,13 +334,21 @@ GmmFit fit_gaussian_mixture(const std::vector<State>& points, int dim, const Gmm
   double chosen_bic = INFINITY;
   std::vector<double> bic;
   for (int k = options.min_components; k <= options.max_components; ++k) {
-    if (points.size() < static_cast<std::size_t>(k)) {
+    // Beyond the first count, one with as many parameters as points is not fitted: its
+    // likelihood is unbounded but for the regulariser, and BIC would choose it on a small S.
+    if (points.size() < static_cast<std::size_t>(k) ||
+        (k > options.min_components && mixture_parameters(k, dim) >= static_cast<int>(points.size()))) {
       bic.push_back(INFINITY);
       continue;
     }
-    GmmFit fit = fit_gaussian_mixture_k(points, dim, k, options);
-    const double params = (k - 1) + k * dim + k * dim * (dim + 1) / 2.0;
-    const double b = -2.0 * fit.mean_log_likelihood * n + params * std::log(n);
+    GmmFit fit;
+    try {
+      fit = fit_gaussian_mixture_k(points, dim, k, options);
+    } catch (const std::invalid_argument&) {  // no seeding of this count converged to a usable fit
+      bic.push_back(INFINITY);
+      continue;
+    }
+    const double b = -2.0 * fit.mean_log_likelihood * n + mixture_parameters(k, dim) * std::log(n);
     bic.push_back(b);
     if (b < chosen_bic) {
       chosen_bic = b;
@@ -316,7 +356,8 @@ GmmFit fit_gaussian_mixture(const std::vector<State>& points, int dim, const Gmm
     }
   }
   if (chosen.mixture.components.empty())
-    throw std::invalid_argument("fit_gaussian_mixture: no points to fit");
+    throw std::invalid_argument("fit_gaussian_mixture: no component count gave a usable fit of " +
+                                std::to_string(points.size()) + " points");
   chosen.bic = std::move(bic);
   return chosen;
 }

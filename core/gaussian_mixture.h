@@ -38,6 +38,11 @@ struct GaussianMixture {
 /// finite, symmetric (within 1e-12 relative) and positive definite.
 GaussianMixture make_gaussian_mixture(int dim, std::vector<GaussianComponent> components);
 
+/// The share of the mixture's mass inside [0, 1] on every coordinate that is not `circular`
+/// (period 1, never out of bounds), estimated from `draws` draws of a generator of its own.
+double mass_inside_unit_box(const GaussianMixture& m, const std::array<bool, kMaxStateDim>& circular, int draws = 16384,
+                            std::uint64_t seed = 1);
+
 struct GmmFitOptions {
   int min_components = 1;
   int max_components = 8;
@@ -62,7 +67,9 @@ struct GmmFit {
 GmmFit fit_gaussian_mixture_k(const std::vector<State>& points, int dim, int k, const GmmFitOptions& options);
 
 /// The fit of least BIC = -2 log L + p log n (p = k - 1 + k dim + k dim (dim + 1) / 2) over the
-/// options' component counts (counts above the number of points are skipped).
+/// options' component counts. Skipped (BIC inf): counts above the first with p >= n (more
+/// parameters than points), and counts none of whose seedings gave a usable fit. Throws
+/// std::invalid_argument when no count is left.
 GmmFit fit_gaussian_mixture(const std::vector<State>& points, int dim, const GmmFitOptions& options = {});
 
 }  // namespace rrtbench

@@ -8,7 +8,7 @@
 
 namespace rrtbench {
 
-State scott_bandwidth(const std::vector<State>& points, int dim) {
+State scott_bandwidth(const std::vector<State>& points, int dim, const std::array<bool, kMaxStateDim>& circular) {
   if (points.empty()) throw std::invalid_argument("scott_bandwidth: no points");
   const double n = static_cast<double>(points.size());
   const double factor = std::pow(n, -1.0 / (dim + 4));
@@ -21,6 +21,17 @@ State scott_bandwidth(const std::vector<State>& points, int dim) {
       mean += points[j][i];
     }
     mean /= n;
+    if (circular[static_cast<std::size_t>(i)]) {
+      double c = 0.0, s = 0.0;
+      for (const State& p : points) {
+        c += std::cos(2.0 * std::numbers::pi * p[i]);
+        s += std::sin(2.0 * std::numbers::pi * p[i]);
+      }
+      const double r = std::min(std::hypot(c, s) / n, 1.0);
+      const double sigma = r > 0.0 ? std::sqrt(-2.0 * std::log(r)) / (2.0 * std::numbers::pi) : INFINITY;
+      h[i] = std::clamp(sigma * factor, kMinBandwidth, 1.0);
+      continue;
+    }
     double ss = 0.0;
     for (const State& p : points) ss += (p[i] - mean) * (p[i] - mean);
     const double sigma = points.size() > 1 ? std::sqrt(ss / (n - 1.0)) : 0.0;

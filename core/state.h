@@ -42,6 +42,12 @@ struct StateSpace {
   State lower{};
   State upper{};
 
+  /// Whether coordinate i is an angle whose bounds are the whole circle (then a learned density
+  /// on it wraps rather than being cut at its bounds).
+  bool spans_circle(int i) const {
+    return is_angle[static_cast<std::size_t>(i)] && upper[i] - lower[i] >= 2.0 * std::numbers::pi - 1e-9;
+  }
+
   /// Non-angle coordinates inside [lower, upper]; angles are always inside once wrapped.
   bool contains(const State& s) const {
     for (int i = 0; i < dim; ++i) {

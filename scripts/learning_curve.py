@@ -19,6 +19,8 @@ Writes, each file atomically:
                            |S|, the estimate with its interval, and the paired difference from
                            C-PDF at the same level with its interval (U-PDF, GB-PDF and Halton,
                            which learn nothing, at the base level only);
+  DIR/learning_pairs.csv   per (task, level) and every pair of learners: the paired difference in
+                           success rate with its interval, and which is ahead when it excludes 0;
   DIR/LEARNING.md          per task, each learner's success and density at each |S|, and which
                            learner wins at which |S| (the highest estimate; "ahead" only when its
                            paired difference from every other learner excludes 0);
@@ -40,6 +42,13 @@ CURVE_METRICS = [("success_rate", "success rate"), ("tree_density", "tree densit
 REFERENCE = "custom"
 COLUMNS = ["task", "sampler", "collection_runs", "variant", "S", "metric", "queries", "estimate", "ci_low", "ci_high",
            "vs_custom", "vs_custom_ci_low", "vs_custom_ci_high"]
+PAIR_COLUMNS = ["task", "collection_runs", "variant", "S", "sampler_a", "sampler_b", "difference", "ci_low", "ci_high",
+                "ahead"]
+
+
+def clean(v):
+    """A difference of means as the CSV shows it: rounding noise (e.g. -1.1e-17 for 0) dropped."""
+    return None if v is None else round(v, 12) + 0.0
 
 
 def sample_count(run_dir, task, variant):
@@ -84,9 +93,26 @@ def build(run_dir):
                     rows.append({"task": task, "sampler": s, "collection_runs": level if s in LEARNERS else "",
                                  "variant": variant, "S": m if s in LEARNERS else "", "metric": metric, "queries": k,
                                  "estimate": r, "ci_low": lo, "ci_high": hi,
-                                 "vs_custom": d[0], "vs_custom_ci_low": d[1], "vs_custom_ci_high": d[2],
-                                 "_cell": cell})
+                                 "vs_custom": clean(d[0]), "vs_custom_ci_low": clean(d[1]),
+                                 "vs_custom_ci_high": clean(d[2]), "_cell": cell})
     return tasks, rows
+
+
+def pairs(rows):
+    """Every pair of learners at every level of every task, on success rate."""
+    out = []
+    for task in dict.fromkeys(r["task"] for r in rows):
+        mine = [r for r in rows if r["task"] == task and r["metric"] == "success_rate" and r["sampler"] in LEARNERS]
+        for variant in dict.fromkeys(r["variant"] for r in mine):
+            at = sorted((r for r in mine if r["variant"] == variant), key=lambda r: LEARNERS.index(r["sampler"]))
+            for i, a in enumerate(at):
+                for b in at[i + 1:]:
+                    d, lo, hi, _ = difference(a["_cell"], b["_cell"])
+                    ahead = "" if lo is None else a["sampler"] if lo > 0 else b["sampler"] if hi < 0 else ""
+                    out.append({"task": task, "collection_runs": a["collection_runs"], "variant": variant, "S": a["S"],
+                                "sampler_a": a["sampler"], "sampler_b": b["sampler"], "difference": clean(d),
+                                "ci_low": clean(lo), "ci_high": clean(hi), "ahead": ahead})
+    return out
 
 
 def interval_text(r):
@@ -158,6 +184,25 @@ def report(tasks, rows, figures_dir, run_dir):
                 table.append([SAMPLER_NAMES.get(s, s)] + cols)
             out += [f"{label.capitalize()}:", "", "| " + " | ".join(header) + " |",
                     "|" + "---|" * len(header)] + ["| " + " | ".join(r) + " |" for r in table] + [""]
+        header = ["pair (a − b)"] + [f"{lv} runs" for _, lv, _ in levels]
+        table = []
+        task_pairs = [p for p in pairs(task_rows)]
+        for a_name, b_name in dict.fromkeys((p["sampler_a"], p["sampler_b"]) for p in task_pairs):
+            cols = []
+            for variant, _, _ in levels:
+                hit = [p for p in task_pairs if p["variant"] == variant and p["sampler_a"] == a_name and p["sampler_b"] == b_name]
+                p = hit[0] if hit else None
+                if not p or p["difference"] is None:
+                    cols.append("–")
+                elif p["ci_low"] is None:
+                    cols.append(f"{p['difference']:+.2f}")
+                else:
+                    mark = " **" + SAMPLER_NAMES.get(p["ahead"], p["ahead"]) + "**" if p["ahead"] else ""
+                    cols.append(f"{p['difference']:+.2f} [{p['ci_low']:+.2f}, {p['ci_high']:+.2f}]{mark}")
+            table.append([f"{SAMPLER_NAMES.get(a_name, a_name)} − {SAMPLER_NAMES.get(b_name, b_name)}"] + cols)
+        out += ["Success differences between learners, paired by query (bold: the one ahead, when the interval "
+                "excludes 0; learning_pairs.csv):", "", "| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+        out += ["| " + " | ".join(r) + " |" for r in table] + [""]
         out += ["Which learner wins:", ""]
         for variant, lv, m in levels:
             s = winner_sentence(task_rows, variant, lv, m)
@@ -239,6 +284,8 @@ def main():
     figures_dir = os.path.join(a.run_dir, "figures")
     write_atomically(os.path.join(a.run_dir, "learning_curve.csv"),
                      lambda f: f.write(csv_text(COLUMNS, [{k: v for k, v in r.items() if k != "_cell"} for r in rows])),
+                     binary=False)
+    write_atomically(os.path.join(a.run_dir, "learning_pairs.csv"), lambda f: f.write(csv_text(PAIR_COLUMNS, pairs(rows))),
                      binary=False)
     for path in plot(tasks, rows, figures_dir):
         print(path)

@@ -274,7 +274,7 @@ def marginal(r, means, sds, weights, wrapped, per_kernel):
         else:
             y += w * normal_pdf(r, mu, sd)
     if not wrapped and not per_kernel:
-        y /= max(np.trapz(y, r), 1e-300)
+        y /= max(float(((y[1:] + y[:-1]) / 2 * np.diff(r)).sum()), 1e-300)  # trapezoid rule
     return y
 
 

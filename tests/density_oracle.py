@@ -8,7 +8,8 @@ committed S (normalised):
     per point, and (known mixture) the same means and weights;
   - BIC: the same component count as sklearn's bic() minimum over 1-8, and BIC values within
     0.1 % where both fits reach the same optimum (K up to the true count);
-  - KDE: Scott's bandwidth as numpy computes it, and log densities equal to
+  - KDE: Scott's bandwidth as numpy computes the same formula (a second implementation of the
+    rule, not scikit-learn's), and log densities equal to
     sklearn.neighbors.KernelDensity's (isotropic, so the data are scaled by 1 / h per coordinate
     first and the log-Jacobian taken off) within 1e-8 (its tree sums in another order).
 Exit 0 when all hold, 1 with the failures listed, 77 (skipped, loudly) without scikit-learn.

@@ -125,6 +125,24 @@ TEST(NormalDraw, MatchesTheStandardNormal) {
   EXPECT_LT(ks_statistic(v, normal_cdf), kKs999 / std::sqrt(v.size()));
 }
 
+// The tail beyond the base layer's edge r (about 1 draw in 1,700) is drawn by its own method:
+// enough draws to see it, its share and its shape.
+TEST(NormalDraw, TheTailBeyondTheBaseLayerIsRight) {
+  Rng rng(5);
+  NormalDraw normal;
+  const double r = NormalDraw::kR;
+  const long n = 10'000'000;
+  std::vector<double> tail;
+  for (long j = 0; j < n; ++j) {
+    const double z = normal.draw(rng);
+    if (std::fabs(z) > r) tail.push_back(std::fabs(z));
+  }
+  const double p = 2.0 * normal_cdf(-r);  // 5.77e-4
+  EXPECT_NEAR(static_cast<double>(tail.size()) / n, p, 5.0 * std::sqrt(p / n));
+  auto cdf = [&](double x) { return (normal_cdf(x) - normal_cdf(r)) / (1.0 - normal_cdf(r)); };  // |z| given |z| > r
+  EXPECT_LT(ks_statistic(tail, cdf), kKs999 / std::sqrt(static_cast<double>(tail.size())));
+}
+
 TEST(GaussianMixture, LogDensityIsTheClosedForm) {
   const GaussianMixture one = make_gaussian_mixture(2, {component(1.0, {0.5, 0.5}, {0.1, 0.2})});
   State x{};
@@ -198,6 +216,18 @@ TEST(GaussianMixtureFit, HandlesDegenerateData) {
   // Fewer points than components: the larger counts are skipped.
   const GmmFit three = fit_gaussian_mixture({State{0.1, 0.1}, State{0.9, 0.9}, State{0.5, 0.2}}, 2);
   EXPECT_TRUE(std::isinf(three.bic.back()));
+  // 19 points in 6-D: two full-covariance components have 55 parameters, so only one is fitted.
+  std::vector<State> few;
+  Rng rng(3);
+  for (int j = 0; j < 19; ++j) {
+    State p{};
+    for (int i = 0; i < 6; ++i) p[i] = rng.uniform01();
+    few.push_back(p);
+  }
+  const GmmFit small = fit_gaussian_mixture(few, 6);
+  EXPECT_EQ(small.mixture.components.size(), 1u);
+  EXPECT_TRUE(std::isfinite(small.bic[0]));
+  for (std::size_t k = 1; k < small.bic.size(); ++k) EXPECT_TRUE(std::isinf(small.bic[k])) << k + 1 << " components";
   EXPECT_THROW(fit_gaussian_mixture({State{NAN, 0.0}}, 2), std::invalid_argument);
 }
 
@@ -213,6 +243,17 @@ TEST(KernelDensity, ScottsRuleAndTheDensityAreTheClosedForms) {
   EXPECT_NEAR(kernel_log_density({State{0.5, 0.5}}, 2, bw, x), -std::log(2.0 * std::numbers::pi * 0.1 * 0.2) - 2.5, 1e-12);
   // No spread: the floor.
   EXPECT_EQ(scott_bandwidth({State{0.3}, State{0.3}}, 1)[0], kMinBandwidth);
+  // On the circle a cluster across the seam is as tight as one elsewhere: the circular standard
+  // deviation sqrt(-2 ln R) / (2 pi), the same for the points shifted by half a period.
+  const std::vector<State> seam = {State{0.98}, State{0.99}, State{0.01}, State{0.02}};
+  const std::vector<State> middle = {State{0.48}, State{0.49}, State{0.51}, State{0.52}};
+  std::array<bool, kMaxStateDim> circular{};
+  circular[0] = true;
+  const double h_seam = scott_bandwidth(seam, 1, circular)[0];
+  EXPECT_NEAR(h_seam, scott_bandwidth(middle, 1, circular)[0], 1e-12);
+  // A tight cluster's circular deviation is its linear one (over n, not n - 1, for R's mean).
+  EXPECT_NEAR(h_seam, scott_bandwidth(middle, 1)[0] * std::sqrt(3.0 / 4.0), 0.01 * h_seam);
+  EXPECT_GT(scott_bandwidth(seam, 1)[0], 10.0 * h_seam);             // the linear rule sees a spread-out set
 }
 
 TEST(GmmSampler, DrawsFollowTheMixture) {
@@ -474,7 +515,18 @@ TEST(DistributionFile, KeepsTheFitsAndChecksThem) {
   refused([](Json& b) { b["gmm"]["components"][0]["covariance"][0][1] = 0.3; }, "/gmm/components");
   refused([](Json& b) { b["gmm"]["components"][0]["covariance"].erase(1); }, "/gmm/components/0/covariance");
   refused([](Json& b) { b["gmm"]["space"] = "state"; }, "/gmm/space");
-  refused([](Json& b) { b.erase("kde"); }, "");
+  refused([](Json& b) { b.erase("kde"); }, "missing key \"kde\"");
+  // A mixture squeezed onto the line x = -y through the corner (0, 0) has almost no mass in the
+  // box: the gmm sampler would redraw for ever, so the reader refuses it.
+  refused(
+      [](Json& b) {
+        Json& comps = b["gmm"]["components"];
+        comps = Json::array({comps[0]});
+        comps[0]["weight"] = 1.0;
+        comps[0]["mean"] = {0.0, 0.0};
+        comps[0]["covariance"] = {{1.0, -0.999999999999}, {-0.999999999999, 1.0}};
+      },
+      "/gmm/components: only ");
   refused([](Json& b) { b["format"] = "rrtbench-distribution/1"; }, "/format");
   // A distribution without a mixture reads, and its gmm sampler says what is missing.
   Json no_gmm = Json::parse(j.dump());

@@ -86,10 +86,45 @@ for x in curve:
     if s in ("custom", "uniform"):
         check(x["vs_custom"] == "", f"{v} {s}: no difference from itself or for a sampler that learns nothing")
 
+def per_query(variant, sampler):
+    out = {}
+    for run in runs:
+        if run["variant"] == variant and run["sampler"] == sampler:
+            out.setdefault(int(run["query"]), []).append(float(run["success"]))
+    return {q: sum(vals) / len(vals) for q, vals in out.items()}
+
+
+# Every pair of learners: the mean of per-query differences with Student's t on 2 degrees of
+# freedom (3 queries: 4.303), and "ahead" exactly when that interval excludes 0.
+pair_rows = rows(os.path.join(run_dir, "learning_pairs.csv"))
+check(len(pair_rows) == 3 * 3, f"3 levels x 3 pairs of learners, found {len(pair_rows)}")
+for p in pair_rows:
+    a, b = per_query(p["variant"], p["sampler_a"]), per_query(p["variant"], p["sampler_b"])
+    d = [a[q] - b[q] for q in a]
+    mean = sum(d) / len(d)
+    sd = (sum((x - mean) ** 2 for x in d) / (len(d) - 1)) ** 0.5
+    half = 4.303 * sd / len(d) ** 0.5
+    where = f"{p['variant']} {p['sampler_a']} - {p['sampler_b']}"
+    check(abs(float(p["difference"]) - mean) < 1e-5, f"{where}: difference {p['difference']}, recomputed {mean}")
+    check(abs(float(p["ci_low"]) - (mean - half)) < 1e-4 and abs(float(p["ci_high"]) - (mean + half)) < 1e-4,
+          f"{where}: interval [{p['ci_low']}, {p['ci_high']}], recomputed [{mean - half}, {mean + half}]")
+    expected = p["sampler_a"] if mean - half > 1e-9 else p["sampler_b"] if mean + half < -1e-9 else ""
+    check(p["ahead"] == expected, f"{where}: ahead \"{p['ahead']}\", expected \"{expected}\"")
+
 with open(os.path.join(run_dir, "LEARNING.md")) as f:
     md = f.read()
 check("## Task 2" in md, "LEARNING.md has task 2's section")
-check(md.count("|S| = ") >= 3, "LEARNING.md names a winner at each of the three levels")
+# Each level's winner is a learner with the highest success there.
+names = {"C-PDF": "custom", "C*-PDF": "custom-joint", "GMM": "gmm", "KDE": "kde"}
+winners = [line for line in md.splitlines() if line.startswith("- |S| = ")]
+check(len(winners) == 3, f"LEARNING.md names a winner at each of the three levels, found {len(winners)}")
+for line in winners:
+    runs_at = int(line.split("(")[1].split(" runs")[0])
+    name = line.split("**")[1]
+    success = {x["sampler"]: float(x["estimate"]) for x in curve
+               if x["metric"] == "success_rate" and x["collection_runs"] == str(runs_at)}
+    check(names.get(name) in success and success[names[name]] == max(success.values()),
+          f"{runs_at} runs: {name} is not a learner with the highest success {success}")
 for name in ("learning_curve_success.png", "learning_curve_density.png"):
     path = os.path.join(run_dir, "figures", name)
     check(os.path.isfile(path) and os.path.getsize(path) > 10000, f"{name} written")

@@ -56,7 +56,7 @@ class KdeSampler final : public Sampler {
   UniformSampler uniform_;
   UnitBox box_;
   double mix_;
-  const std::vector<State>& centres_;
+  const std::vector<State>& centres_;  // d's samples, not a copy: SamplerInputs' distribution outlives the sampler
   State bandwidth_;
   NormalDraw normal_;
   std::uint64_t draws_ = 0, redrawn_ = 0, uniform_draws_ = 0;

@@ -6,7 +6,6 @@
 // draws follow the density truncated to the bounds).
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "core/state.h"
 
@@ -15,8 +14,7 @@ namespace rrtbench {
 class UnitBox {
  public:
   explicit UnitBox(const StateSpace& space) : space_(space) {
-    for (int i = 0; i < space.dim; ++i)
-      wraps_[i] = space.is_angle[i] && space.upper[i] - space.lower[i] >= 2.0 * std::numbers::pi - 1e-9;
+    for (int i = 0; i < space.dim; ++i) wraps_[i] = space.spans_circle(i);
   }
 
   /// Whether coordinate i's value v is in bounds (always, for a wrapping heading).
