@@ -40,7 +40,8 @@
 // be a proper mixture (make_gaussian_mixture's checks) with every mean inside the unit box, every
 // variance at most 1, and at least 0.001 of its mass inside the bounds (estimated from 16,384
 // draws), so that the gmm sampler's redraws of out-of-bounds points end.
-// "/1" files (no "kde", no "gmm") are refused with a message to collect again.
+// "/1" files (written before the fitted densities: no "kde", no "gmm") still read, with the
+// bandwidth derived from their samples and no mixture; everything is written as "/2".
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -53,6 +54,7 @@
 namespace rrtbench {
 
 inline constexpr const char* kDistributionFormat = "rrtbench-distribution/2";
+inline constexpr const char* kDistributionFormatV1 = "rrtbench-distribution/1";  // read, never written
 
 struct JointCell {
   std::uint64_t cell = 0;  // flat index, first coordinate most significant

@@ -237,14 +237,13 @@ Distribution distribution_from_json(const Json& j, const std::string& file,
     if (it == j.end())
       errors.fail("", "missing key \"format\" (expected \"" + std::string(kDistributionFormat) +
                           "\"): not an rrtbench distribution file");
-    if (it->is_string() && it->get<std::string>() == "rrtbench-distribution/1")
-      errors.fail("/format", "format is \"rrtbench-distribution/1\", written before the kernel density and the "
-                             "Gaussian mixture were part of a distribution: collect it again (rrtbench collect), "
-                             "which writes \"" + std::string(kDistributionFormat) + "\"");
-    if (!it->is_string() || it->get<std::string>() != kDistributionFormat)
-      errors.fail("/format", "format is " + it->dump() + ", expected \"" +
-                                 std::string(kDistributionFormat) + "\"");
+    if (!it->is_string() || (it->get<std::string>() != kDistributionFormat && it->get<std::string>() != kDistributionFormatV1))
+      errors.fail("/format", "format is " + it->dump() + ", expected \"" + std::string(kDistributionFormat) +
+                                 "\" (or the older \"" + kDistributionFormatV1 + "\")");
   }
+  // A /1 file (before the fitted densities) reads: its kernel bandwidth is derived from the
+  // samples like the histograms, and it has no mixture (the gmm sampler says so).
+  const bool v1 = j.at("format").get<std::string>() == kDistributionFormatV1;
 
   Diagnostics diags;
   const JsonContext ctx(file, diags);
@@ -295,8 +294,8 @@ Distribution distribution_from_json(const Json& j, const std::string& file,
   const Json* normalised_j = r.get("normalised");
   const Json* histograms_j = r.get("histograms");
   const Json* joint_j = r.get("joint");
-  const Json* kde_j = r.get("kde");
-  const Json* gmm_j = r.get("gmm", false);
+  const Json* kde_j = v1 ? nullptr : r.get("kde");
+  const Json* gmm_j = v1 ? nullptr : r.get("gmm", false);
   for (const auto& [p, key] : {std::pair{kde_j, "kde"}, std::pair{gmm_j, "gmm"}})
     if (p && !p->is_object())
       ctx.error(std::string("/") + key, std::string("expected an object, found ") + json_type_name(*p));
@@ -401,7 +400,7 @@ Distribution distribution_from_json(const Json& j, const std::string& file,
                     " non-empty cells)");
   }
 
-  {
+  if (kde_j) {
     ObjectReader kde(ctx, *kde_j, "/kde");
     const auto space_name = kde.string("space");
     const auto rule = kde.string("rule");

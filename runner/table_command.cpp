@@ -44,7 +44,8 @@ DistributionFile read_distribution(const fs::path& path, const fs::path& dir) {
   DistributionFile d{path.string(), path.lexically_relative(dir).generic_string(), "", read_text_file_or_throw(path.string()), {}};
   d.json = parse_json_or_throw(d.bytes, d.path);
   try {
-    if (!d.json.is_object() || !d.json.contains("format") || d.json["format"] != kDistributionFormat)
+    if (!d.json.is_object() || !d.json.contains("format") ||
+        (d.json["format"] != kDistributionFormat && d.json["format"] != kDistributionFormatV1))
       throw std::runtime_error(std::string("not a distribution file (no \"format\": \"") +
                                kDistributionFormat + "\")");
     if (!d.json.contains("scenario") || !d.json["scenario"].is_string())

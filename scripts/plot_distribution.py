@@ -39,6 +39,7 @@ from matplotlib.patches import Patch, Polygon, Rectangle  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
 
 FORMAT = "rrtbench-distribution/2"
+FORMAT_V1 = "rrtbench-distribution/1"  # before the fitted densities: no "kde", no "gmm"
 DPI = 150
 
 WALL = "#4a4a4a"
@@ -74,10 +75,10 @@ def load_distribution(path):
         raise InputError(f"{path}: not JSON: {e}")
     if not isinstance(d, dict):
         raise InputError(f"{path}: expected a distribution object")
-    if d.get("format") != FORMAT:
+    if d.get("format") not in (FORMAT, FORMAT_V1):
         raise InputError(f"{path}: /format: expected \"{FORMAT}\", found {json.dumps(d.get('format'))}")
     for key in ("scenario", "scenario_hash", "state_names", "lower", "upper", "bins", "joint_bins", "m",
-                "collection", "samples", "normalised", "histograms", "joint", "kde"):
+                "collection", "samples", "normalised", "histograms", "joint") + (("kde",) if d["format"] == FORMAT else ()):
         if key not in d:
             raise InputError(f"{path}: missing key \"{key}\"")
     names = d["state_names"]
@@ -97,9 +98,10 @@ def load_distribution(path):
         raise InputError(f"{path}: /joint counts sum to {joint[:, 1].sum()}, not m = {m}")
     if not isinstance(d["collection"], dict):
         raise InputError(f"{path}: /collection must be an object")
-    bw = d["kde"].get("bandwidth") if isinstance(d["kde"], dict) else None
-    if not (isinstance(bw, list) and len(bw) == dim and all(isinstance(v, (int, float)) and v > 0 for v in bw)):
-        raise InputError(f"{path}: /kde/bandwidth must be {dim} positive numbers")
+    if "kde" in d:
+        bw = d["kde"].get("bandwidth") if isinstance(d["kde"], dict) else None
+        if not (isinstance(bw, list) and len(bw) == dim and all(isinstance(v, (int, float)) and v > 0 for v in bw)):
+            raise InputError(f"{path}: /kde/bandwidth must be {dim} positive numbers")
     if "gmm" in d:
         comps = d["gmm"].get("components") if isinstance(d["gmm"], dict) else None
         try:

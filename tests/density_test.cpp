@@ -527,7 +527,7 @@ TEST(DistributionFile, KeepsTheFitsAndChecksThem) {
         comps[0]["covariance"] = {{1.0, -0.999999999999}, {-0.999999999999, 1.0}};
       },
       "/gmm/components: only ");
-  refused([](Json& b) { b["format"] = "rrtbench-distribution/1"; }, "/format");
+  refused([](Json& b) { b["format"] = "rrtbench-distribution/9"; }, "/format");
   // A distribution without a mixture reads, and its gmm sampler says what is missing.
   Json no_gmm = Json::parse(j.dump());
   no_gmm.erase("gmm");

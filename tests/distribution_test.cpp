@@ -420,8 +420,14 @@ TEST(DistributionFile, RejectsWrongShape) {
   Json j = f.json();
   j["format"] = "rrtbench-distribution/3";
   EXPECT_CONTAINS(f.error(j), "dist.json: /format: format is \"rrtbench-distribution/3\", expected");
-  j["format"] = "rrtbench-distribution/1";
-  EXPECT_CONTAINS(f.error(j), "dist.json: /format: format is \"rrtbench-distribution/1\", written before the kernel density");
+  // A /1 file, written before the fitted densities, still reads (without "kde": it is derived).
+  Json v1 = f.json();
+  v1["format"] = "rrtbench-distribution/1";
+  EXPECT_CONTAINS(f.error(v1), "dist.json: /kde: unknown key \"kde\"");
+  v1.erase("kde");
+  const Distribution old = distribution_from_json(v1, "dist.json", f.scenario);
+  EXPECT_EQ(old.kde_bandwidth, f.d.kde_bandwidth);
+  EXPECT_FALSE(old.gmm);
   j.erase("format");
   EXPECT_CONTAINS(f.error(j), "dist.json: missing key \"format\"");
   EXPECT_CONTAINS(f.error(Json::array()), "dist.json: expected a distribution object, found an array");

@@ -28,7 +28,8 @@ class GmmSampler final : public Sampler {
       : space_(space), uniform_(space), box_(space), mix_(uniform_mix) {
     detail::check_custom_inputs("gmm", space, d, uniform_mix);
     if (!d.gmm)
-      throw std::invalid_argument("sampler gmm: the distribution has no fitted Gaussian mixture (\"gmm\"): "
+      throw std::invalid_argument("sampler gmm: the distribution has no fitted Gaussian mixture (\"gmm\"; an "
+                                  "rrtbench-distribution/1 file, written before mixtures were fitted, has none): "
                                   "collect it again with rrtbench collect");
     components_ = d.gmm->components;
     double run = 0.0;
