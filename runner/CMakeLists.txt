@@ -11,9 +11,11 @@ add_library(rrtbench_cli STATIC
   command_table.cpp
   experiment.cpp
   experiment_plan.cpp
+  export_ompl_command.cpp
   journal.cpp
   list_command.cpp
   manifest.cpp
+  ompl_log.cpp
   paper_files.cpp
   describe_command.cpp
   plan_command.cpp
@@ -31,7 +33,8 @@ add_library(rrtbench_cli STATIC
 )
 target_link_libraries(rrtbench_cli PUBLIC rrtbench_core Threads::Threads)
 # The manifest records the commit of the source tree the binary was built from.
-target_compile_definitions(rrtbench_cli PRIVATE RRTBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(rrtbench_cli PRIVATE RRTBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                RRTBENCH_VERSION="${PROJECT_VERSION}")
 
 add_executable(rrtbench main.cpp)
 target_link_libraries(rrtbench PRIVATE rrtbench_cli)

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
         "[--max-iterations N] [--jobs N] [--out RUNS.jsonl]",
         batch_command}},
       {"table", {"rrtbench table DIR... --out DIR [--paper results/paper]", table_command}},
+      {"export-ompl", {"rrtbench export-ompl DIR [--out DIR/ompl]", export_ompl_command}},
   };
   return dispatch("rrtbench",
                   "rrtbench - kinodynamic RRT experiments (Custom Distribution for Sampling-Based "

@@ -30,6 +30,7 @@
 #include "runner/experiment.h"
 #include "runner/journal.h"
 #include "runner/manifest.h"
+#include "runner/ompl_log.h"
 #include "runner/parallel.h"
 #include "runner/progress.h"
 #include "runner/run_outputs.h"
@@ -403,6 +404,8 @@ int reproduce_command(const std::vector<std::string>& argv) {
   for (const RunRow& r : rows) m.planner_time_s += r.metric("time_s");
   m.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   write_manifest(o.out.string(), m, same_config);
+  // The same runs as OMPL benchmark logs, for ompl_benchmark_statistics and Planner Arena.
+  write_ompl_logs(rows, ompl_log_header(o.out), o.out / "ompl");
   fs::remove(journal_file);
   std::fprintf(stderr, "%zu runs in %.1f s (%.1f runs/s) -> %s\n", pending.size(), m.wall_s,
                m.wall_s > 0 ? pending.size() / m.wall_s : 0.0, o.out.c_str());

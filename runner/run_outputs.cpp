@@ -10,11 +10,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::array<const char*, 18> kOutputs = {
+constexpr std::array<const char*, 19> kOutputs = {
     "runs.csv",       "table.csv",     "comparison.csv", "claims.csv", "transfer_claims.csv", "sampler_claims.csv",
     "collection.csv", "manifest.json", "metrics.json",   "REPORT.md",  "figures",
     "variants",       "sensitivity.csv", "fit.csv",      "SENSITIVITY.md",
-    "learning_curve.csv", "learning_pairs.csv", "LEARNING.md"};
+    "learning_curve.csv", "learning_pairs.csv", "LEARNING.md", "ompl"};
 
 bool is_output_name(const std::string& name) {
   return std::find(kOutputs.begin(), kOutputs.end(), name) != kOutputs.end();

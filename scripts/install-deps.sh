@@ -2,7 +2,8 @@
 # Installs, with apt-get, the Debian packages rrtbench needs that are missing. Idempotent and
 # silent when everything is there; uses sudo only when not root.
 #   --with-ompl  also OMPL 1.5 for rrtbench-ompl (the side-by-side comparison), with the Boost
-#                libraries its CMake config links by path without depending on them.
+#                libraries its CMake config links by path without depending on them, and
+#                ompl-demos (ompl_benchmark_statistics, which reads rrtbench's benchmark logs).
 #   --with-fuzz  also clang 14 and its libFuzzer runtime (libclang_rt.fuzzer-x86_64.a, shipped by
 #                libclang-rt-14-dev) for `make fuzz` (tests/fuzz/).
 set -euo pipefail
@@ -28,6 +29,8 @@ packages+=(bsdextrautils)
 packages+=(strace)
 if [[ $with_ompl -eq 1 ]]; then
   packages+=(libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev)
+  # ompl_benchmark_statistics, which the ompl_export test feeds rrtbench's benchmark logs.
+  packages+=(ompl-demos)
 fi
 if [[ $with_fuzz -eq 1 ]]; then
   packages+=(clang-14 libclang-rt-14-dev)

@@ -315,6 +315,16 @@ else()
 endif()
 set_tests_properties(sensitivity_script PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
+# OMPL benchmark logs read by OMPL's ompl_benchmark_statistics (ompl-demos), checked against table.csv.
+if(EXISTS /usr/bin/python3)
+  add_test(NAME ompl_export
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ompl_export_check.py $<TARGET_FILE:rrtbench>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ompl_export_out)
+else()
+  add_test(NAME ompl_export COMMAND sh -c "echo 'skipped: no /usr/bin/python3'; exit 77")
+endif()
+set_tests_properties(ompl_export PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
 # scripts/learning_curve.py on a real tiny samplers run, its numbers recomputed from runs.csv.
 if(EXISTS /usr/bin/python3)
   add_test(NAME learning_curve_script

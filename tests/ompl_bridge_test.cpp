@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include <ompl/base/PlannerStatus.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/control/spaces/DiscreteControlSpace.h>
 #include <ompl/util/Console.h>
@@ -18,6 +19,7 @@
 #include "ompl_bridge/space_information.h"
 #include "ompl_bridge/state_space.h"
 #include "runner/csv.h"
+#include "runner/ompl_log.h"
 #include "runner/runs_csv.h"
 #include "tests/shell_run.h"
 #include "tests/test_support.h"
@@ -321,6 +323,17 @@ TEST(OmplCli, CompareWritesItsTablesAndFindsTheSameTrees) {
   EXPECT_EQ(summary.rows[2][planner], "ompl-rrt-same-draws");
   EXPECT_EQ(summary.rows[2][same], "3");
   std::filesystem::remove_all(dir);
+}
+
+// The benchmark logs' status enum (runner/ompl_log.h) is OMPL's, value for value.
+TEST(OmplLog, TheStatusEnumIsOmplsOwn) {
+  const auto& names = cli::ompl_status_names();
+  ASSERT_EQ(names.size(), static_cast<std::size_t>(ompl::base::PlannerStatus::TYPE_COUNT));
+  for (int i = 0; i < ompl::base::PlannerStatus::TYPE_COUNT; ++i)
+    EXPECT_EQ(names[static_cast<std::size_t>(i)],
+              ompl::base::PlannerStatus(static_cast<ompl::base::PlannerStatus::StatusType>(i)).asString());
+  EXPECT_EQ(names[ompl::base::PlannerStatus::EXACT_SOLUTION], "Exact solution");
+  EXPECT_EQ(names[ompl::base::PlannerStatus::TIMEOUT], "Timeout");
 }
 
 }  // namespace

@@ -1,0 +1,217 @@
+#include "runner/ompl_log.h"
+
+#include <algorithm>
+#include <ctime>
+#include <set>
+#include <stdexcept>
+
+#include <sys/stat.h>
+
+#include "core/json_reader.h"
+#include "core/text_file.h"
+#include "runner/atomic_file.h"
+#include "runner/csv.h"
+
+namespace rrtbench::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kTimeout = 4;
+constexpr int kExactSolution = 6;
+
+// runs.csv columns that OMPL has a name of its own for.
+struct Renamed {
+  const char* column;
+  const char* property;  // OMPL's "name TYPE"
+};
+constexpr Renamed kRenamed[] = {{"success", "solved BOOLEAN"},
+                                {"time_s", "time REAL"},
+                                {"tree_vertices", "graph states INTEGER"},
+                                {"path_length_m", "path length REAL"}};
+
+std::string property_of(const RunMetricSpec& m) {
+  for (const Renamed& r : kRenamed)
+    if (m.column == r.column) return r.property;
+  std::string name = m.column;
+  std::replace(name.begin(), name.end(), '_', ' ');
+  switch (m.kind) {
+    case MetricKind::kBoolean: return name + " BOOLEAN";
+    case MetricKind::kInteger: return name + " INTEGER";
+    case MetricKind::kReal: return name + " REAL";
+  }
+  return name;
+}
+
+std::string value_text(const RunMetricSpec& m, double v) {
+  switch (m.kind) {
+    case MetricKind::kBoolean: return v != 0.0 ? "1" : "0";
+    case MetricKind::kInteger: return std::to_string(static_cast<long long>(v));
+    case MetricKind::kReal: return exact_number(v);
+  }
+  return "";
+}
+
+struct Block {
+  std::string planner, sampler;
+  std::vector<const RunRow*> runs;
+};
+
+std::string log_text(const std::string& task, const std::string& variant, const std::vector<Block>& blocks,
+                     const OmplLogHeader& h) {
+  const auto& metrics = run_metrics();
+  // The properties of every run, sorted by name as OMPL writes them; each a metric index, or a
+  // negative code for the run's status, query, trial and seed.
+  enum Extra { kStatus = -1, kQuery = -2, kTrial = -3, kSeed = -4 };
+  std::vector<std::pair<std::string, int>> props = {
+      {"status ENUM", kStatus}, {"query INTEGER", kQuery}, {"trial INTEGER", kTrial}, {"seed INTEGER", kSeed}};
+  for (std::size_t i = 0; i < metrics.size(); ++i) props.emplace_back(property_of(metrics[i]), static_cast<int>(i));
+  std::sort(props.begin(), props.end());
+
+  std::size_t runs_per_planner = 0;
+  double total_time = 0.0;
+  const int time_index = run_metric_index("time_s");
+  for (const Block& b : blocks) {
+    runs_per_planner = std::max(runs_per_planner, b.runs.size());
+    for (const RunRow* r : b.runs) total_time += r->metrics[static_cast<std::size_t>(time_index)];
+  }
+  const auto hash = h.scenario_hash.find(task);
+  std::string out = "rrtbench version " RRTBENCH_VERSION "\n";
+  // One token: ompl_benchmark_statistics reads the name as the line's last word.
+  out += "Experiment " + h.plan + "_" + task + (variant == kBaseVariant ? "" : "_" + variant) + "\n";
+  const std::vector<std::pair<std::string, std::string>> experiment = {
+      {"task TEXT", task},
+      {"variant TEXT", variant},
+      {"scenario_hash TEXT", hash == h.scenario_hash.end() ? "" : hash->second},
+      {"plan_name TEXT", h.plan},
+      {"plan_hash TEXT", h.plan_hash},
+      {"git_commit TEXT", h.commit},
+      {"draw TEXT", h.draw}};
+  out += std::to_string(experiment.size()) + " experiment properties\n";
+  for (const auto& [name, value] : experiment) out += name + " = " + value + "\n";
+  out += "Running on " + (h.host.empty() ? std::string("UNKNOWN") : h.host) + "\n";
+  out += "Starting at " + h.date + "\n";
+  out += "<<<|\nrrtbench reproduce of plan " + h.plan + " (hash " + h.plan_hash + "), scenario " + task +
+         (variant == kBaseVariant ? std::string() : ", variant " + variant) +
+         ". Each run is one random query's start and one trial's seed; it ends at the first solution (MSL's goal "
+         "test) or when the scenario's iteration budget (planner.max_iterations) is spent: no time or memory "
+         "limit.\n|>>>\n";
+  out += "<<<|\n" + h.cpu + "\n|>>>\n";
+  out += std::to_string(h.base_seed) + " is the random seed\n";
+  out += "inf seconds per run\n";
+  out += "inf MB per run\n";
+  out += std::to_string(runs_per_planner) + " runs per planner\n";
+  out += exact_number(total_time) + " seconds spent to collect the data\n";
+  out += "1 enum type\nstatus";
+  for (const std::string& s : ompl_status_names()) out += "|" + s;
+  out += "\n" + std::to_string(blocks.size()) + " planners\n";
+  for (const Block& b : blocks) {
+    out += "control_" + b.planner + "_" + b.sampler + "\n";
+    const std::vector<std::pair<std::string, std::string>> common = {
+        {"implementation", "rrtbench"}, {"planner", b.planner}, {"sampler", b.sampler}};
+    out += std::to_string(common.size()) + " common properties\n";
+    for (const auto& [name, value] : common) out += name + " = " + value + "\n";
+    out += std::to_string(props.size()) + " properties for each run\n";
+    for (const auto& p : props) out += p.first + "\n";
+    out += std::to_string(b.runs.size()) + " runs\n";
+    for (const RunRow* r : b.runs) {
+      for (const auto& [name, index] : props) {
+        switch (index) {
+          case kStatus: out += std::to_string(r->success() ? kExactSolution : kTimeout); break;
+          case kQuery: out += std::to_string(r->key.query); break;
+          case kTrial: out += std::to_string(r->key.trial); break;
+          case kSeed: out += std::to_string(r->seed); break;
+          default: {
+            const RunMetricSpec& m = metrics[static_cast<std::size_t>(index)];
+            // A path metric of a failed run is no value (table.csv leaves it out too).
+            if (m.summary != MetricSummary::kMeanOverSuccesses || r->success())
+              out += value_text(m, r->metrics[static_cast<std::size_t>(index)]);
+          }
+        }
+        out += "; ";
+      }
+      out += "\n";
+    }
+    out += ".\n";
+  }
+  return out;
+}
+
+std::string file_name(const std::string& task, const std::string& variant) {
+  return task + (variant == kBaseVariant ? "" : "." + variant) + ".log";
+}
+
+}  // namespace
+
+const std::vector<std::string>& ompl_status_names() {
+  static const std::vector<std::string> names = {"Unknown status", "Invalid start",  "Invalid goal",
+                                                 "Unrecognized goal type", "Timeout", "Approximate solution",
+                                                 "Exact solution", "Crash",
+                                                 // OMPL 1.5's asString() has no case for ABORT: its default
+                                                 "Unknown status"};
+  return names;
+}
+
+std::map<std::string, std::string> ompl_logs(const std::vector<RunRow>& rows, const OmplLogHeader& header) {
+  // (task, variant) -> its blocks in (planner, sampler) order, runs in run order.
+  std::map<std::pair<std::string, std::string>, std::map<std::pair<std::string, std::string>, Block>> groups;
+  std::vector<const RunRow*> ordered;
+  for (const RunRow& r : rows) ordered.push_back(&r);
+  std::sort(ordered.begin(), ordered.end(), [](const RunRow* a, const RunRow* b) { return a->key < b->key; });
+  for (const RunRow* r : ordered) {
+    Block& b = groups[{r->key.task, r->key.variant}][{r->key.planner, r->key.sampler}];
+    b.planner = r->key.planner;
+    b.sampler = r->key.sampler;
+    b.runs.push_back(r);
+  }
+  std::map<std::string, std::string> out;
+  for (const auto& [tv, blocks] : groups) {
+    std::vector<Block> list;
+    for (const auto& [ps, b] : blocks) list.push_back(b);
+    out[file_name(tv.first, tv.second)] = log_text(tv.first, tv.second, list, header);
+  }
+  return out;
+}
+
+OmplLogHeader ompl_log_header(const fs::path& dir) {
+  const std::string path = (dir / "manifest.json").string();
+  const Json m = parse_json_or_throw(read_text_file_or_throw(path), path);
+  OmplLogHeader h;
+  try {
+    const Json& config = m.at("config");
+    h.plan = config.at("plan").get<std::string>();
+    h.plan = fs::path(h.plan).stem().string();
+    h.plan_hash = config.at("plan_hash").get<std::string>();
+    h.base_seed = config.at("base_seed").get<std::uint64_t>();
+    h.draw = config.at("draw").get<std::string>();
+    for (const Json& t : config.at("tasks"))
+      h.scenario_hash[fs::path(t.at("scenario").get<std::string>()).stem().string()] = t.at("scenario_hash").get<std::string>();
+    h.commit = m.at("git_commit").get<std::string>() + (m.value("git_dirty", false) ? " (with uncommitted changes)" : "");
+    const Json& machine = m.at("machine");
+    h.host = machine.value("host", "");
+    h.cpu = machine.value("cpu", "") + ", " + std::to_string(machine.value("hardware_threads", 0)) + " hardware threads, " +
+            machine.value("system", "");
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path + ": not an rrtbench manifest (" + e.what() + ")");
+  }
+  // The date the experiment's runs.csv was last written, in UTC.
+  struct stat st {};
+  if (::stat((dir / "runs.csv").c_str(), &st) != 0) throw std::runtime_error((dir / "runs.csv").string() + ": cannot stat");
+  const std::time_t t = st.st_mtime;
+  std::tm utc{};
+  gmtime_r(&t, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &utc);
+  h.date = text;
+  return h;
+}
+
+void write_ompl_logs(const std::vector<RunRow>& rows, const OmplLogHeader& header, const fs::path& out_dir) {
+  const auto logs = ompl_logs(rows, header);
+  fs::create_directories(out_dir);
+  for (const auto& e : fs::directory_iterator(out_dir))
+    if (e.path().extension() == ".log" && !logs.count(e.path().filename().string())) fs::remove(e.path());
+  for (const auto& [name, text] : logs) write_file_atomically((out_dir / name).string(), text);
+}
+
+}  // namespace rrtbench::cli

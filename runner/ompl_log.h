@@ -1,0 +1,55 @@
+#pragma once
+// A results directory's runs as OMPL benchmark logs, the text format of
+// ompl::tools::Benchmark::saveResultsToStream (OMPL 1.5) that `ompl_benchmark_statistics` turns
+// into the SQLite database Planner Arena plots. One log per (task, variant): DIR/ompl/TASK.log,
+// or TASK.VARIANT.log for a plan variant.
+//
+// The header: "rrtbench version V", the experiment (plan name, task, variant), its properties
+// (task, variant, scenario hash, plan hash, commit, draw), the host, the date
+// runs.csv was written, the setup text, the CPU, the base seed, no time or memory limit ("inf":
+// the budget is iterations), the runs per planner, the planner time summed, and OMPL's status enum.
+// Then one block per planner configuration, named control_PLANNER_SAMPLER, with its common
+// properties and one line per run. Each run's properties are OMPL's where one means the same:
+//   solved BOOLEAN (success), time REAL (time_s), graph states INTEGER (tree_vertices),
+//   path length REAL (path_length_m), status ENUM (Exact solution, or Timeout when the budget ran
+//   out), iterations INTEGER, path vertices INTEGER, collision checks INTEGER, connectivity REAL,
+// then every other run metric by its runs.csv column (underscores as spaces) and the run's
+// query, trial and seed. A metric summarised over successful runs (the path's) is empty on a
+// failed run, so the database's averages are table.csv's.
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "runner/runs_csv.h"
+
+namespace rrtbench::cli {
+
+struct OmplLogHeader {
+  std::string plan;       // the plan's name (run_config.json / manifest.json "config")
+  std::string plan_hash;
+  std::string commit;
+  std::string host;
+  std::string cpu;
+  std::string date;       // ISO 8601, UTC
+  std::string draw;       // the plan's bin draw method
+  std::uint64_t base_seed = 0;
+  std::map<std::string, std::string> scenario_hash;  // per task
+};
+
+/// OMPL 1.5's ompl::base::PlannerStatus::StatusType values in order, as asString() spells them
+/// (the ompl_bridge test checks them against OMPL itself): the log's status enum.
+const std::vector<std::string>& ompl_status_names();
+
+/// File name (TASK.log or TASK.VARIANT.log) -> the log's text, for every (task, variant) of rows.
+std::map<std::string, std::string> ompl_logs(const std::vector<RunRow>& rows, const OmplLogHeader& header);
+
+/// The header of results directory `dir`, from its manifest.json and the modification time of
+/// its runs.csv. Throws std::runtime_error naming the file when one is missing or malformed.
+OmplLogHeader ompl_log_header(const std::filesystem::path& dir);
+
+/// Writes ompl_logs(rows, header) into out_dir (created), each file atomically, and removes the
+/// *.log files there that this set does not have (an earlier configuration's).
+void write_ompl_logs(const std::vector<RunRow>& rows, const OmplLogHeader& header, const std::filesystem::path& out_dir);
+
+}  // namespace rrtbench::cli

@@ -1,0 +1,101 @@
+#!/usr/bin/python3
+"""OMPL benchmark logs (rrtbench export-ompl, and reproduce's DIR/ompl/) read by OMPL's own
+consumer, ompl_benchmark_statistics (Debian's ompl-demos), into SQLite.
+
+    ompl_export_check.py RRTBENCH SOURCE_DIR WORK_DIR
+
+Runs a tiny reproduce (task 2: 3 queries x 2 trials, U-PDF and C-PDF, and one variant), builds
+the database from the logs reproduce wrote, and checks, for every (task, variant) experiment and
+planner configuration, that the run count, the success rate (mean of `solved`; table.csv's
+successes / runs), the mean
+`graph_states` and the mean `path_length` over solved runs equal table.csv's runs, success_rate,
+tree_density and path_m; that `export-ompl` writes the same logs again; and that a directory
+without runs.csv is a usage error. Exit 0 on success, 1 on a failed check, 77 (skipped, loudly)
+without ompl_benchmark_statistics.
+"""
+import csv
+import filecmp
+import glob
+import json
+import os
+import shutil
+import sqlite3
+import subprocess
+import sys
+
+STATS = "/usr/bin/ompl_benchmark_statistics"
+if not os.path.exists(STATS):
+    print(f"SKIPPED: {STATS} is not installed (Debian's ompl-demos; scripts/install-deps.sh --with-ompl "
+          "installs it)", file=sys.stderr)
+    sys.exit(77)
+
+exe, source, work = sys.argv[1:4]
+failures = []
+
+
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+
+
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+plan = os.path.join(work, "plan.json")
+with open(plan, "w") as f:
+    json.dump({"name": "ompl-export", "base_seed": 1, "trials": 2, "draw": "alias", "tasks": [
+        {"task": 2, "scenario": os.path.join(source, "scenarios", "task2.json"), "queries": 3,
+         "samplers": ["uniform", "custom"],
+         "variants": [{"name": "p-0.3", "overrides": {"/planner/goal_bias": 0.3}, "samplers": ["uniform"]}]}]}, f)
+run = os.path.join(work, "run")
+r = subprocess.run([exe, "reproduce", "--plan", plan, "--paper", os.path.join(source, "results", "paper"), "--out", run],
+                   capture_output=True, text=True)
+check(r.returncode == 0, f"reproduce: exit {r.returncode}: {r.stderr[-400:]}")
+logs = sorted(glob.glob(os.path.join(run, "ompl", "*.log")))
+check([os.path.basename(p) for p in logs] == ["task2.log", "task2.p-0.3.log"], f"logs written: {logs}")
+
+db = os.path.join(work, "results.db")
+r = subprocess.run([sys.executable, STATS, *logs, "-d", db], capture_output=True, text=True)
+check(r.returncode == 0, f"ompl_benchmark_statistics: exit {r.returncode}: {r.stderr[-600:]}")
+
+table = {}
+with open(os.path.join(run, "table.csv"), newline="") as f:
+    for row in csv.DictReader(f):
+        table[(row["variant"], f"control_{row['planner']}_{row['sampler']}")] = row
+con = sqlite3.connect(db)
+got = con.execute("""SELECT e.variant, p.name, COUNT(*), AVG(r.solved), AVG(r.graph_states),
+                            AVG(CASE WHEN r.solved = 1 THEN r.path_length END), e.runcount, e.version
+                     FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id JOIN experiments e ON r.experimentid = e.id
+                     GROUP BY e.id, p.id""").fetchall()
+check(len(got) == 3, f"3 planner configurations (base: uniform, custom; p-0.3: uniform), found {len(got)}")
+for variant, name, runs, solved, states, length, runcount, version in got:
+    t = table.get((variant, name))
+    if t is None:
+        check(False, f"{variant} {name}: not in table.csv")
+        continue
+    where = f"{variant} {name}"
+    check(runs == int(t["runs"]) == runcount, f"{where}: {runs} runs, table.csv {t['runs']}, runcount {runcount}")
+    # (table.csv's rates have six digits: its successes / runs are exact)
+    check(abs(solved - int(t["successes"]) / int(t["runs"])) < 1e-12, f"{where}: success {solved} vs table.csv "
+          f"{t['successes']} / {t['runs']}")
+    check(abs(states - float(t["tree_density"])) < 1e-4 * float(t["tree_density"]),
+          f"{where}: mean graph states {states} vs table.csv tree_density {t['tree_density']}")
+    if t["path_m"]:
+        check(abs(length - float(t["path_m"])) < 1e-5 * float(t["path_m"]), f"{where}: path length {length} vs {t['path_m']}")
+    check(version.startswith("rrtbench "), f"{where}: version {version}")
+statuses = dict(con.execute("SELECT value, description FROM enums WHERE name = 'status'").fetchall())
+check(statuses.get(6) == "Exact solution" and statuses.get(4) == "Timeout", f"status enum: {statuses}")
+mismatch = con.execute("SELECT COUNT(*) FROM runs WHERE (solved = 1) != (status = 6)").fetchone()[0]
+check(mismatch == 0, f"{mismatch} runs whose status disagrees with solved")
+
+again = os.path.join(work, "again")
+r = subprocess.run([exe, "export-ompl", run, "--out", again], capture_output=True, text=True)
+check(r.returncode == 0, f"export-ompl: exit {r.returncode}: {r.stderr}")
+for p in logs:
+    check(filecmp.cmp(p, os.path.join(again, os.path.basename(p)), shallow=False), f"export-ompl rewrote {p} differently")
+r = subprocess.run([exe, "export-ompl", work], capture_output=True, text=True)
+check(r.returncode == 2 and "runs.csv: no such file" in r.stderr, f"no runs.csv: exit {r.returncode}: {r.stderr}")
+
+for f in failures:
+    print("FAIL", f)
+print(f"{len(failures)} failure(s)" if failures else "ompl_benchmark_statistics reads the logs; every configuration agrees with table.csv")
+sys.exit(1 if failures else 0)
