@@ -18,12 +18,34 @@ int main(int argc, char** argv) {
         "[--seed N] [--max-iterations N] [--tree-out F.csv] "
         "[--distribution DIST.json --draw alias|rejection --uniform-mix L, with --sampling rrtbench] "
         "[--planner rrt|sst; sst: OMPL's SST with --sampler uniform, its own draws, /planner/sst's radii]",
-        plan_command}},
+        plan_command,
+        "Plans one run with OMPL's planner on an rrtbench scenario and prints the same JSON record as rrtbench plan.",
+        {{"--scenario F", "the scenario file (required)"},
+         {"--sampler NAME", "uniform or goal-bias (required)"},
+         {"--sampling ompl|rrtbench", "OMPL's own sampler and RNG, or rrtbench's sampler and RNG (then OMPL grows "
+                                      "rrtbench's tree exactly) (default ompl)"},
+         {"--success-rule RULE", "msl_nearest_vertex (the paper's) or any_vertex_within_tolerance (default: the "
+                                 "planner's)"},
+         {"--planner rrt|sst", "OMPL's control::RRT or control::SST (default rrt)"},
+         {"--start x,y,...", "the start state (default: the scenario's start)"},
+         {"--seed N", "the run's seed (default 1)"},
+         {"--max-iterations N", "the iteration budget (default: the scenario's planner.max_iterations)"},
+         {"--tree-out F.csv", "also write the tree"},
+         {"--distribution DIST.json, --draw, --uniform-mix", "rrtbench's learned samplers, with --sampling rrtbench"}}}},
       {"compare",
        {"rrtbench-ompl compare SCENARIO.json... --out DIR [--trials N] [--seed BASE] "
         "[--max-iterations N] [--success-rule msl_nearest_vertex|any_vertex_within_tolerance] "
         "[--planners rrt,sst] [--sst-extension random_input|select_input]",
-        compare_command}},
+        compare_command,
+        "rrtbench and OMPL side by side on every scenario's random queries (U-PDF), alternating in one process; "
+        "writes summary.md, summary.csv, runs.csv and manifest.json into --out.",
+        {{"--out DIR", "the output directory (required)"},
+         {"--trials N", "runs per scenario and planner (default 100)"},
+         {"--seed BASE", "the base seed (default 1)"},
+         {"--max-iterations N", "the iteration budget (default: each scenario's)"},
+         {"--success-rule RULE", "msl_nearest_vertex or any_vertex_within_tolerance (default: each planner's)"},
+         {"--planners rrt,sst", "the planners compared (default rrt)"},
+         {"--sst-extension EXT", "OMPL SST's extension: random_input or select_input (default random_input)"}}}},
   };
   return rrtbench::cli::dispatch("rrtbench-ompl",
                                  "rrtbench-ompl - rrtbench's scenarios planned by " + planner_name() + " and " +

@@ -1,6 +1,7 @@
 #include "runner/sampler_choice.h"
 
 #include <algorithm>
+#include <map>
 #include <set>
 #include <stdexcept>
 
@@ -24,6 +25,31 @@ std::vector<std::string> sampler_flags() {
   std::vector<std::string> flags = {"sampler", "distribution"};
   flags.insert(flags.end(), params.begin(), params.end());
   return flags;
+}
+
+std::vector<OptionHelp> sampler_option_help() {
+  std::string names, learned;
+  std::map<std::string, std::pair<const SamplerParam*, std::string>> params;  // flag -> (spec, its samplers)
+  for (const auto& [name, spec] : builtin_samplers()) {
+    names += (names.empty() ? "" : ", ") + name;
+    if (spec.needs_distribution) learned += (learned.empty() ? "" : ", ") + name;
+    for (const SamplerParam& p : spec.params) {
+      auto& entry = params[flag_of(p.name)];
+      entry.first = &p;
+      entry.second += (entry.second.empty() ? "" : ", ") + name;
+    }
+  }
+  std::vector<OptionHelp> out = {
+      {"--sampler NAME", "the sampling distribution of x_rand: " + names + " (required; rrtbench list describes each)"},
+      {"--distribution DIST.json", "the learned distribution (rrtbench collect's) of the same scenario; needed by " + learned}};
+  for (const auto& [flag, entry] : params) {
+    const SamplerParam& p = *entry.first;
+    const std::string value = p.type == SamplerParam::Type::kNumber ? "X" : "NAME";
+    out.push_back({"--" + flag + " " + value,
+                   p.description + " [" + entry.second + "; default " +
+                       (p.default_value.is_string() ? p.default_value.get<std::string>() : p.default_value.dump()) + "]"});
+  }
+  return out;
 }
 
 SamplerChoice::SamplerChoice(const Args& args, const Scenario& scenario) {

@@ -12,11 +12,15 @@
 #include "core/samplers/sampler_registry.h"
 #include "core/scenario.h"
 #include "runner/args.h"
+#include "runner/command_table.h"
 
 namespace rrtbench::cli {
 
 /// --sampler, --distribution and every registered sampler parameter's flag.
 std::vector<std::string> sampler_flags();
+/// The same flags as --help lists them, from the registry: each parameter with the samplers that
+/// take it and its default.
+std::vector<OptionHelp> sampler_option_help();
 
 class SamplerChoice {
  public:

@@ -1,6 +1,8 @@
 // The rrtbench executable as a researcher calls it: records, replay, errors, tree output.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -237,6 +239,55 @@ TEST(Cli, CustomSamplersNeedADistributionAndOthersTakeNone) {
   const CliRun c = run("plan --scenario " + kTask1 + " --sampler custom --distribution /nonexistent/d.json");
   EXPECT_EQ(c.status, 2);
   EXPECT_NE(c.err.find("/nonexistent/d.json"), std::string::npos) << c.err;
+}
+
+// Every command explains itself: `rrtbench CMD --help`, `rrtbench help CMD` and `rrtbench --help CMD`
+// print the same help and exit 0, and every option the help lists is one the command accepts.
+TEST(Cli, EveryCommandHasHelpAndTakesEveryOptionItLists) {
+  const CliRun overview = run("--help");
+  ASSERT_EQ(overview.status, 0) << overview.err;
+  std::vector<std::string> names;
+  std::istringstream lines(overview.out);
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("  rrtbench ", 0) == 0) names.push_back(line.substr(11, line.find(' ', 11) - 11));
+  ASSERT_GE(names.size(), 9u) << overview.out;
+  for (const std::string& name : names) {
+    const CliRun a = run(name + " --help"), b = run("help " + name), c = run("--help " + name);
+    EXPECT_EQ(a.status, 0) << name << ": " << a.err;
+    EXPECT_EQ(a.out, b.out) << name;
+    EXPECT_EQ(a.out, c.out) << name;
+    EXPECT_EQ(a.out.rfind("usage: rrtbench " + name, 0), 0u) << a.out;
+    std::istringstream help(a.out);
+    for (std::string line; std::getline(help, line);) {
+      if (line.rfind("  --", 0) != 0) continue;
+      const std::string flag = line.substr(2, line.find(' ', 2) - 2);
+      // The flags are checked in order before anything runs: an unknown one after it stops the
+      // command there, so nothing is planned or written.
+      const CliRun r = run(name + " " + flag + " x --not-an-option 1");
+      EXPECT_EQ(r.err.find("unknown option " + flag), std::string::npos) << name << " lists " << flag << " but refuses it";
+      EXPECT_NE(r.err.find("unknown option --not-an-option"), std::string::npos) << name << " " << flag << ": " << r.err;
+    }
+  }
+  const CliRun version = run("--version");
+  EXPECT_EQ(version.status, 0);
+  EXPECT_EQ(version.out.rfind("rrtbench 0.", 0), 0u) << version.out;
+  EXPECT_NE(version.out.find("(commit "), std::string::npos) << version.out;
+  const CliRun unknown = run("help frobnicate");
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_NE(unknown.err.find("unknown command \"frobnicate\""), std::string::npos) << unknown.err;
+}
+
+// The README's command-line block is the program's own --help.
+TEST(Cli, ReadmeShowsTheHelp) {
+  const std::string readme = rrtbench::testing::read_source_file("README.md");
+  const std::string marker = "<!-- rrtbench --help -->\n```text\n";
+  const auto at = readme.find(marker);
+  ASSERT_NE(at, std::string::npos) << "README.md has no " << marker;
+  const auto begin = at + marker.size();
+  const auto end = readme.find("```", begin);
+  ASSERT_NE(end, std::string::npos);
+  EXPECT_EQ(readme.substr(begin, end - begin), run("--help").out)
+      << "README.md's command-line block differs from rrtbench --help: paste the program's output there";
 }
 
 }  // namespace
