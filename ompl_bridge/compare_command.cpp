@@ -21,7 +21,8 @@
 // DIR/summary.csv and DIR/summary.md (per scenario and contender: success with its Wilson 95%
 // interval and its difference from its rrtbench planner's with a 95% interval, tree density with
 // its 95% interval, iterations per second over all runs, and rrtbench's throughput over each),
-// DIR/metrics.json and DIR/manifest.json.
+// DIR/metrics.json, DIR/manifest.json, and DIR/ompl/SCENARIO[.VARIANT].log (the runs as OMPL
+// benchmark logs, runner/ompl_log.h).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -41,6 +42,7 @@
 #include "runner/atomic_file.h"
 #include "runner/csv.h"
 #include "runner/manifest.h"
+#include "runner/ompl_log.h"
 #include "runner/plan_request.h"
 #include "runner/provenance.h"
 #include "runner/runs_csv.h"
@@ -131,6 +133,7 @@ int compare_command(const std::vector<std::string>& argv) {
   std::filesystem::create_directories(out_dir);
 
   std::string runs_csv = cli::runs_csv_header();
+  std::vector<cli::RunRow> all_rows;  // for the OMPL benchmark logs
   std::ostringstream summary_csv, md;
   summary_csv << "scenario,planner,runs,successes,success_rate,success_lo,success_hi,"
                  "tree_density,tree_density_lo,tree_density_hi,iterations,time_s,iterations_per_s,"
@@ -209,7 +212,10 @@ int compare_command(const std::vector<std::string>& argv) {
       }
       std::cerr << "\n";
       for (const auto& list : runs)
-        for (const Run& r : list) runs_csv += cli::to_csv_line(r.row);
+        for (const Run& r : list) {
+          runs_csv += cli::to_csv_line(r.row);
+          all_rows.push_back(r.row);
+        }
 
       auto summarise = [](const std::vector<Run>& list) {
         std::vector<const MetricValues*> v;
@@ -289,6 +295,25 @@ int compare_command(const std::vector<std::string>& argv) {
   cli::write_file_atomically((dir / "summary.md").string(), md.str());
   cli::write_metrics_description(out_dir);
   cli::write_file_atomically((dir / "manifest.json").string(), manifest.dump(2) + "\n");
+  // The same runs as OMPL benchmark logs (runner/ompl_log.h), so OMPL's planners and rrtbench's
+  // load into one Planner Arena database beside a reproduce run's DIR/ompl/*.log.
+  cli::OmplLogHeader log;
+  log.plan = "compare";
+  log.commit = cli::git_commit() + (cli::git_dirty() ? " (with uncommitted changes)" : "");
+  const OrderedJson machine = cli::machine_json();
+  log.host = machine.value("host", "");
+  log.cpu = machine.value("cpu", "") + ", " + std::to_string(machine.value("hardware_threads", 0)) + " hardware threads, " +
+            machine.value("system", "");
+  log.date = cli::iso_utc(std::time(nullptr));
+  log.base_seed = base_seed;
+  for (const Scenario& sc : scenarios) log.scenario_hash[sc.name] = hash_hex(sc.content_hash);
+  log.setup = "rrtbench-ompl compare: rrtbench's planners and OMPL's on the scenario's construction query, " +
+              std::to_string(trials) + " trials each with U-PDF, the planners alternating in one process; a run ends "
+              "at the first solution or when the scenario's iteration budget is spent: no time or memory limit.";
+  for (const cli::RunRow& r : all_rows)
+    if (r.key.planner.rfind("ompl", 0) == 0)
+      log.implementation[r.key.planner] = r.key.planner.find("sst") != std::string::npos ? sst_planner_name() : planner_name();
+  cli::write_ompl_logs(all_rows, log, dir / "ompl");
   std::cout << md.str();
   return 0;
 }

@@ -87,15 +87,21 @@ std::string log_text(const std::string& task, const std::string& variant, const 
       {"plan_hash TEXT", h.plan_hash},
       {"git_commit TEXT", h.commit},
       {"draw TEXT", h.draw}};
-  out += std::to_string(experiment.size()) + " experiment properties\n";
-  for (const auto& [name, value] : experiment) out += name + " = " + value + "\n";
+  // (ompl_benchmark_statistics cannot read a property without a value: those are left out)
+  const auto given = std::count_if(experiment.begin(), experiment.end(), [](const auto& p) { return !p.second.empty(); });
+  out += std::to_string(given) + " experiment properties\n";
+  for (const auto& [name, value] : experiment)
+    if (!value.empty()) out += name + " = " + value + "\n";
   out += "Running on " + (h.host.empty() ? std::string("UNKNOWN") : h.host) + "\n";
   out += "Starting at " + h.date + "\n";
-  out += "<<<|\nrrtbench reproduce of plan " + h.plan + " (hash " + h.plan_hash + "), scenario " + task +
-         (variant == kBaseVariant ? std::string() : ", variant " + variant) +
-         ". Each run is one random query's start and one trial's seed; it ends at the first solution (MSL's goal "
-         "test) or when the scenario's iteration budget (planner.max_iterations) is spent: no time or memory "
-         "limit.\n|>>>\n";
+  const std::string setup =
+      !h.setup.empty() ? h.setup
+                       : "rrtbench reproduce of plan " + h.plan + " (hash " + h.plan_hash + "), scenario " + task +
+                             (variant == kBaseVariant ? std::string() : ", variant " + variant) +
+                             ". Each run is one random query's start and one trial's seed; it ends at the first "
+                             "solution (MSL's goal test) or when the scenario's iteration budget "
+                             "(planner.max_iterations) is spent: no time or memory limit.";
+  out += "<<<|\n" + setup + "\n|>>>\n";
   out += "<<<|\n" + h.cpu + "\n|>>>\n";
   out += std::to_string(h.base_seed) + " is the random seed\n";
   out += "inf seconds per run\n";
@@ -107,8 +113,11 @@ std::string log_text(const std::string& task, const std::string& variant, const 
   out += "\n" + std::to_string(blocks.size()) + " planners\n";
   for (const Block& b : blocks) {
     out += "control_" + b.planner + "_" + b.sampler + "\n";
+    const auto impl = h.implementation.find(b.planner);
     const std::vector<std::pair<std::string, std::string>> common = {
-        {"implementation", "rrtbench"}, {"planner", b.planner}, {"sampler", b.sampler}};
+        {"implementation", impl == h.implementation.end() ? "rrtbench" : impl->second},
+        {"planner", b.planner},
+        {"sampler", b.sampler}};
     out += std::to_string(common.size()) + " common properties\n";
     for (const auto& [name, value] : common) out += name + " = " + value + "\n";
     out += std::to_string(props.size()) + " properties for each run\n";
@@ -197,13 +206,16 @@ OmplLogHeader ompl_log_header(const fs::path& dir) {
   // The date the experiment's runs.csv was last written, in UTC.
   struct stat st {};
   if (::stat((dir / "runs.csv").c_str(), &st) != 0) throw std::runtime_error((dir / "runs.csv").string() + ": cannot stat");
-  const std::time_t t = st.st_mtime;
+  h.date = iso_utc(st.st_mtime);
+  return h;
+}
+
+std::string iso_utc(std::time_t t) {
   std::tm utc{};
   gmtime_r(&t, &utc);
   char text[32];
   std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &utc);
-  h.date = text;
-  return h;
+  return text;
 }
 
 void write_ompl_logs(const std::vector<RunRow>& rows, const OmplLogHeader& header, const fs::path& out_dir) {

@@ -16,6 +16,7 @@
 // then every other run metric by its runs.csv column (underscores as spaces) and the run's
 // query, trial and seed. A metric summarised over successful runs (the path's) is empty on a
 // failed run, so the database's averages are table.csv's.
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -35,6 +36,8 @@ struct OmplLogHeader {
   std::string draw;       // the plan's bin draw method
   std::uint64_t base_seed = 0;
   std::map<std::string, std::string> scenario_hash;  // per task
+  std::string setup;  // the setup text; empty: a reproduce run's description
+  std::map<std::string, std::string> implementation;  // per planner name; absent: "rrtbench"
 };
 
 /// OMPL 1.5's ompl::base::PlannerStatus::StatusType values in order, as asString() spells them
@@ -43,6 +46,9 @@ const std::vector<std::string>& ompl_status_names();
 
 /// File name (TASK.log or TASK.VARIANT.log) -> the log's text, for every (task, variant) of rows.
 std::map<std::string, std::string> ompl_logs(const std::vector<RunRow>& rows, const OmplLogHeader& header);
+
+/// t as ISO 8601 in UTC, seconds: the header's date.
+std::string iso_utc(std::time_t t);
 
 /// The header of results directory `dir`, from its manifest.json and the modification time of
 /// its runs.csv. Throws std::runtime_error naming the file when one is missing or malformed.

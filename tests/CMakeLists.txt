@@ -315,11 +315,17 @@ else()
 endif()
 set_tests_properties(sensitivity_script PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
-# OMPL benchmark logs read by OMPL's ompl_benchmark_statistics (ompl-demos), checked against table.csv.
+# OMPL benchmark logs read by OMPL's ompl_benchmark_statistics (ompl-demos), checked against table.csv;
+# rrtbench-ompl compare's beside them when it is built.
+set(OMPL_COMPARE_EXE "")
+if(TARGET rrtbench-ompl)
+  set(OMPL_COMPARE_EXE $<TARGET_FILE:rrtbench-ompl>)
+endif()
 if(EXISTS /usr/bin/python3)
   add_test(NAME ompl_export
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ompl_export_check.py $<TARGET_FILE:rrtbench>
-                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ompl_export_out)
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ompl_export_out
+                   ${OMPL_COMPARE_EXE})
 else()
   add_test(NAME ompl_export COMMAND sh -c "echo 'skipped: no /usr/bin/python3'; exit 77")
 endif()

@@ -2,7 +2,7 @@
 """OMPL benchmark logs (rrtbench export-ompl, and reproduce's DIR/ompl/) read by OMPL's own
 consumer, ompl_benchmark_statistics (Debian's ompl-demos), into SQLite.
 
-    ompl_export_check.py RRTBENCH SOURCE_DIR WORK_DIR
+    ompl_export_check.py RRTBENCH SOURCE_DIR WORK_DIR [RRTBENCH_OMPL]
 
 Runs a tiny reproduce (task 2: 3 queries x 2 trials, U-PDF and C-PDF, and one variant), builds
 the database from the logs reproduce wrote, and checks, for every (task, variant) experiment and
@@ -10,7 +10,8 @@ planner configuration, that the run count, the success rate (mean of `solved`; t
 successes / runs), the mean
 `graph_states` and the mean `path_length` over solved runs equal table.csv's runs, success_rate,
 tree_density and path_m; that `export-ompl` writes the same logs again; and that a directory
-without runs.csv is a usage error. Exit 0 on success, 1 on a failed check, 77 (skipped, loudly)
+without runs.csv is a usage error. With RRTBENCH_OMPL, `rrtbench-ompl compare`'s logs go into the
+same database beside them, each of its contenders' success rates equal to its runs.csv's. Exit 0 on success, 1 on a failed check, 77 (skipped, loudly)
 without ompl_benchmark_statistics.
 """
 import csv
@@ -30,6 +31,7 @@ if not os.path.exists(STATS):
     sys.exit(77)
 
 exe, source, work = sys.argv[1:4]
+ompl_exe = sys.argv[4] if len(sys.argv) > 4 else None
 failures = []
 
 
@@ -94,6 +96,28 @@ for p in logs:
     check(filecmp.cmp(p, os.path.join(again, os.path.basename(p)), shallow=False), f"export-ompl rewrote {p} differently")
 r = subprocess.run([exe, "export-ompl", work], capture_output=True, text=True)
 check(r.returncode == 2 and "runs.csv: no such file" in r.stderr, f"no runs.csv: exit {r.returncode}: {r.stderr}")
+
+if ompl_exe:
+    cmp = os.path.join(work, "compare")
+    r = subprocess.run([ompl_exe, "compare", os.path.join(source, "scenarios", "task2.json"), "--out", cmp, "--trials", "3"],
+                       capture_output=True, text=True)
+    check(r.returncode == 0, f"rrtbench-ompl compare: exit {r.returncode}: {r.stderr[-400:]}")
+    r = subprocess.run([sys.executable, STATS, "-a", *glob.glob(os.path.join(cmp, "ompl", "*.log")), "-d", db],
+                       capture_output=True, text=True)
+    check(r.returncode == 0, f"ompl_benchmark_statistics on compare's logs: exit {r.returncode}: {r.stderr[-600:]}")
+    expected = {}
+    with open(os.path.join(cmp, "runs.csv"), newline="") as f:
+        for row in csv.DictReader(f):
+            expected.setdefault(f"control_{row['planner']}_{row['sampler']}", []).append(int(row["success"]))
+    got = dict((name, (n, s)) for name, n, s in con.execute(
+        """SELECT p.name, COUNT(*), AVG(r.solved) FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id
+           JOIN experiments e ON r.experimentid = e.id WHERE e.name = 'compare_task2' GROUP BY p.id"""))
+    check(set(got) == set(expected) and len(got) >= 2, f"compare's configurations {sorted(got)} vs runs.csv {sorted(expected)}")
+    for name, values in expected.items():
+        if name in got:
+            check(got[name] == (len(values), sum(values) / len(values)), f"compare {name}: {got[name]} vs runs.csv")
+    check(con.execute("SELECT COUNT(DISTINCT experimentid) FROM runs").fetchone()[0] == 3,
+          "one database holds the two reproduce experiments and compare's")
 
 for f in failures:
     print("FAIL", f)
