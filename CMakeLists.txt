@@ -39,6 +39,8 @@ endif()
 # Dependencies: Debian packages only, found through their CMake configs.
 find_package(box2d CONFIG REQUIRED)
 find_package(Eigen3 3.3 CONFIG REQUIRED NO_MODULE)
+# Boost.Math's distributions (core/stats.cpp) are header-only.
+find_path(BOOST_MATH_INCLUDE_DIR boost/math/distributions/students_t.hpp REQUIRED)
 find_package(nlohmann_json 3.10 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 

@@ -33,6 +33,7 @@ add_library(rrtbench_core
   samplers/sampler_registry.cpp
 )
 target_include_directories(rrtbench_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(rrtbench_core SYSTEM PRIVATE ${BOOST_MATH_INCLUDE_DIR})
 # sqrt never sees a negative argument here; without errno to set, loops over it vectorise.
 set_source_files_properties(nearest_kdtree.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 # Box2D is an implementation detail of world.cpp: no public header includes it.

@@ -1,25 +1,23 @@
 #include "core/stats.h"
 
 #include <algorithm>
+#include <boost/math/distributions/normal.hpp>
+#include <boost/math/distributions/students_t.hpp>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace rrtbench {
-namespace {
 
-constexpr double kZ95 = 1.959963984540054;
-
-}  // namespace
+double normal_z95() {
+  static const double z = boost::math::quantile(boost::math::complement(boost::math::normal(), 0.025));
+  return z;
+}
 
 double student_t95(int df) {
-  static constexpr double table[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306,
-                                     2.262, 2.228, 2.201, 2.179, 2.160, 2.145, 2.131, 2.120,
-                                     2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
-                                     2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
-  if (df <= 30) return table[df - 1];
-  // Beyond the table: the Cornish-Fisher expansion around the normal quantile.
-  const double z = kZ95, n = df;
-  return z + (z * z * z + z) / (4 * n) + (5 * std::pow(z, 5) + 16 * z * z * z + 3 * z) / (96 * n * n);
+  if (df < 1) throw std::invalid_argument("student_t95: degrees of freedom " + std::to_string(df) + " < 1");
+  return boost::math::quantile(boost::math::complement(boost::math::students_t(static_cast<double>(df)), 0.025));
 }
 
 long long samples_to_decide(double mean, double sd, long long max_n) {
@@ -43,9 +41,9 @@ long long samples_to_decide(double mean, double sd, long long max_n) {
 
 Interval wilson_interval(int successes, int n) {
   if (n <= 0) return {0.0, 0.0, 1.0};
-  const double p = static_cast<double>(successes) / n, z2 = kZ95 * kZ95;
+  const double p = static_cast<double>(successes) / n, z2 = normal_z95() * normal_z95();
   const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
-  const double half = kZ95 * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n)) / (1.0 + z2 / n);
+  const double half = normal_z95() * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n)) / (1.0 + z2 / n);
   // At 0 (or n) successes the bound is exactly 0 (or 1); computed, it rounds to about 1e-18 off,
   // which would put the interval beside its own estimate.
   return {p, successes == 0 ? 0.0 : std::fmax(0.0, centre - half), successes == n ? 1.0 : std::fmin(1.0, centre + half)};

@@ -19,10 +19,13 @@ for arg in "$@"; do
 done
 
 packages=(cmake make g++ libbox2d-dev libeigen3-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev)
+# Student-t and normal quantiles (core/stats.cpp; header-only).
+packages+=(libboost-math-dev)
 # scripts/render_scenario.py (make pictures) runs on Debian's /usr/bin/python3.
 packages+=(python3-matplotlib python3-numpy)
-# The learned densities' oracle tests fit the same data with scikit-learn.
-packages+=(python3-sklearn)
+# The learned densities' oracle tests fit the same data with scikit-learn; scripts/sensitivity.py
+# takes its t quantiles from SciPy.
+packages+=(python3-sklearn python3-scipy)
 # `make reproduce` prints the comparison table aligned with column(1).
 packages+=(bsdextrautils)
 # The tests fake a filesystem without flock(2) (Lustre, some NFS) with strace's error injection.

@@ -45,6 +45,9 @@ import math
 import os
 import sys
 
+from scipy.stats import norm, t as student_t
+
+Z95 = float(norm.ppf(0.975))
 METRICS = [("success_rate", "success rate"), ("tree_density", "tree density"), ("connectivity", "connectivity"),
            ("path_vertices", "path vertices"), ("path_m", "path length (m)")]
 SAMPLER_NAMES = {"uniform": "U-PDF", "goal-bias": "GB-PDF", "custom": "C-PDF", "custom-joint": "C*-PDF",
@@ -59,19 +62,14 @@ class InputError(Exception):
 
 
 def t95(df):
-    """Two-sided 95% Student-t quantile: core/stats.cpp's table and expansion, the same values."""
-    table = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145,
-             2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048,
-             2.045, 2.042]
-    if df <= 30:
-        return table[df - 1]
-    z = 1.959963984540054
-    return z + (z ** 3 + z) / (4 * df) + (5 * z ** 5 + 16 * z ** 3 + 3 * z) / (96 * df * df)
+    """Two-sided 95% Student-t quantile (the 0.975 quantile), exact: SciPy's, as core/stats.cpp
+    takes Boost.Math's."""
+    return float(student_t.ppf(0.975, df))
 
 
 def wilson(successes, n):
     """95% Wilson interval, as core/stats.cpp computes it (exactly 0 and 1 at the ends)."""
-    z = 1.959963984540054
+    z = Z95
     p, z2 = successes / n, z * z
     centre = (p + z2 / (2 * n)) / (1 + z2 / n)
     half = z * math.sqrt(p * (1 - p) / n + z2 / (4 * n * n)) / (1 + z2 / n)

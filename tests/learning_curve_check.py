@@ -95,7 +95,7 @@ def per_query(variant, sampler):
 
 
 # Every pair of learners: the mean of per-query differences with Student's t on 2 degrees of
-# freedom (3 queries: 4.303), and "ahead" exactly when that interval excludes 0.
+# freedom (3 queries: 4.302653), and "ahead" exactly when that interval excludes 0.
 pair_rows = rows(os.path.join(run_dir, "learning_pairs.csv"))
 check(len(pair_rows) == 3 * 3, f"3 levels x 3 pairs of learners, found {len(pair_rows)}")
 for p in pair_rows:
@@ -103,7 +103,7 @@ for p in pair_rows:
     d = [a[q] - b[q] for q in a]
     mean = sum(d) / len(d)
     sd = (sum((x - mean) ** 2 for x in d) / (len(d) - 1)) ** 0.5
-    half = 4.303 * sd / len(d) ** 0.5
+    half = 4.302652729911275 * sd / len(d) ** 0.5
     where = f"{p['variant']} {p['sampler_a']} - {p['sampler_b']}"
     check(abs(float(p["difference"]) - mean) < 1e-5, f"{where}: difference {p['difference']}, recomputed {mean}")
     check(abs(float(p["ci_low"]) - (mean - half)) < 1e-4 and abs(float(p["ci_high"]) - (mean + half)) < 1e-4,

@@ -19,6 +19,7 @@ import subprocess
 import sys
 
 script, exe, source, work = sys.argv[1:5]
+T3 = 3.182446305284263  # Student's t, 3 degrees of freedom, 0.975 quantile (published: 3.18244631)
 failures = []
 
 
@@ -126,23 +127,23 @@ def near(text, value, what):
 
 
 # Base success: S = (2, 2, 2, 1), n = 2 each, r = 7/8; residuals (.25, .25, .25, -.75), sum of
-# squares .75; se = sqrt(4/3 * .75) / 8 = .125; t95(3) = 3.182: [0.477, 1] (kept in [0, 1]).
+# squares .75; se = sqrt(4/3 * .75) / 8 = .125; t95(3) = 3.182446: [0.477, 1] (kept in [0, 1]).
 near(sens[("base", "success_rate")]["ours"], 0.875, "base success")
-near(sens[("base", "success_rate")]["ci_low"], 0.875 - 3.182 * 0.125, "base success low")
+near(sens[("base", "success_rate")]["ci_low"], 0.875 - T3 * 0.125, "base success low")
 near(sens[("base", "success_rate")]["ci_high"], 1.0, "base success high")
 # Base density: r = 250, residuals (-300, -100, 100, 300): se = sqrt(4/3 * 200000) / 8.
 se = (4 / 3 * 200000) ** 0.5 / 8
-near(sens[("base", "tree_density")]["ci_low"], 250 - 3.182 * se, "base density low")
+near(sens[("base", "tree_density")]["ci_low"], 250 - T3 * se, "base density low")
 # dt-0.3, paired: per-query differences (-1, -1, -1, -.5), mean -.875, sd .25: [-1.273, -.477], down.
 x = sens[("dt-0.3", "success_rate")]
 check(x["paired"] == "1" and x["moved"] == "down", f"dt-0.3 success: paired and down: {x}")
-near(x["difference_ci_high"], -0.875 + 3.182 * 0.25 / 2, "dt-0.3 difference high")
+near(x["difference_ci_high"], -0.875 + T3 * 0.25 / 2, "dt-0.3 difference high")
 # dt-0.3 density: every query +10 exactly: a paired shift without spread is decided.
 check(sens[("dt-0.3", "tree_density")]["moved"] == "up", "dt-0.3 density: up")
-# box-0.2, unpaired (other starts), the same outcomes: difference 0 within +-3.182 * sqrt(2) * .125.
+# box-0.2, unpaired (other starts), the same outcomes: difference 0 within +-T3 * sqrt(2) * .125.
 x = sens[("box-0.2", "success_rate")]
 check(x["paired"] == "0" and x["moved"] == "", f"box-0.2: unpaired, not moved: {x}")
-near(x["difference_ci_high"], 3.182 * (2 ** 0.5) * 0.125, "box-0.2 difference high")
+near(x["difference_ci_high"], T3 * (2 ** 0.5) * 0.125, "box-0.2 difference high")
 # One query: no interval, so neither moved nor judged against the paper.
 x = sens[("one-q", "success_rate")]
 check(x["ci_low"] == "" and x["moved"] == "" and x["paper_in_ci"] == "", f"one query: no interval: {x}")

@@ -59,10 +59,22 @@ TEST(Stats, ProportionDifferenceMatchesNewcombesExample) {
   EXPECT_NEAR(z.upper, 0.2775, 5e-5);
 }
 
+// The 0.975 quantiles of Student's t and the normal, as published (NIST/SEMATECH e-Handbook of
+// Statistical Methods, table 1.3.6.7.2, and Abramowitz & Stegun table 26.10, to the digits given).
+TEST(Stats, QuantilesAreThePublishedValues) {
+  const std::pair<int, double> published[] = {{1, 12.7062047}, {2, 4.30265273}, {3, 3.18244631}, {5, 2.57058184},
+                                              {9, 2.26215716}, {10, 2.22813885}, {30, 2.04227246}, {31, 2.03951345},
+                                              {60, 2.00029782}, {100, 1.98397152}, {1000, 1.96233908}};
+  for (const auto& [df, t] : published) EXPECT_NEAR(student_t95(df), t, 5e-8) << "df " << df;
+  EXPECT_NEAR(normal_z95(), 1.959963985, 5e-10);
+  EXPECT_NEAR(student_t95(10'000'000), normal_z95(), 1e-6);  // t tends to the normal
+  EXPECT_THROW(student_t95(0), std::invalid_argument);
+}
+
 TEST(Stats, MeanIntervalUsesStudentT) {
   const Interval i = mean_interval({1.0, 2.0, 3.0});
   EXPECT_DOUBLE_EQ(i.estimate, 2.0);
-  EXPECT_NEAR(i.upper - i.estimate, 4.303 / std::sqrt(3.0), 1e-9);  // t(2) = 4.303, sd = 1
+  EXPECT_NEAR(i.upper - i.estimate, 4.302652729911275 / std::sqrt(3.0), 1e-9);  // t(2), sd = 1
   EXPECT_NEAR(i.estimate - i.lower, i.upper - i.estimate, 1e-12);
   const Interval one = mean_interval({7.0});
   EXPECT_EQ(one.lower, 7.0);
