@@ -306,14 +306,17 @@ int compare_command(const std::vector<std::string>& argv) {
             machine.value("system", "");
   log.date = cli::iso_utc(std::time(nullptr));
   log.base_seed = base_seed;
-  for (const Scenario& sc : scenarios) log.scenario_hash[sc.name] = hash_hex(sc.content_hash);
+  for (const cli::RunRow& r : all_rows)
+    for (const Scenario& sc : scenarios)
+      if (sc.name == r.key.task) log.scenario_hash[{r.key.task, r.key.variant}] = hash_hex(sc.content_hash);
   log.setup = "rrtbench-ompl compare: rrtbench's planners and OMPL's on the scenario's construction query, " +
-              std::to_string(trials) + " trials each with U-PDF, the planners alternating in one process; a run ends "
-              "at the first solution or when the scenario's iteration budget is spent: no time or memory limit.";
+              std::to_string(trials) + " trials each with U-PDF, the planners alternating in one process. A run stops "
+              "as its planner does (RRT at the first solution or the end of the iteration budget, SST after the "
+              "whole budget); no time or memory limit.";
   for (const cli::RunRow& r : all_rows)
     if (r.key.planner.rfind("ompl", 0) == 0)
       log.implementation[r.key.planner] = r.key.planner.find("sst") != std::string::npos ? sst_planner_name() : planner_name();
-  cli::write_ompl_logs(all_rows, log, dir / "ompl");
+  cli::write_ompl_logs(all_rows, log, dir / "ompl", true);
   std::cout << md.str();
   return 0;
 }

@@ -21,11 +21,11 @@ int main(int argc, char** argv) {
         plan_command,
         "Plans one run with OMPL's planner on an rrtbench scenario and prints the same JSON record as rrtbench plan.",
         {{"--scenario F", "the scenario file (required)"},
-         {"--sampler NAME", "uniform or goal-bias (required)"},
+         {"--sampler NAME", "uniform or goal-bias; with --sampling rrtbench any rrtbench sampler (required)"},
          {"--sampling ompl|rrtbench", "OMPL's own sampler and RNG, or rrtbench's sampler and RNG (then OMPL grows "
                                       "rrtbench's tree exactly) (default ompl)"},
          {"--success-rule RULE", "msl_nearest_vertex (the paper's) or any_vertex_within_tolerance (default: the "
-                                 "planner's)"},
+                                 "planner's; refused with --planner sst)"},
          {"--planner rrt|sst", "OMPL's control::RRT or control::SST (default rrt)"},
          {"--start x,y,...", "the start state (default: the scenario's start)"},
          {"--seed N", "the run's seed (default 1)"},
@@ -37,13 +37,15 @@ int main(int argc, char** argv) {
         "[--max-iterations N] [--success-rule msl_nearest_vertex|any_vertex_within_tolerance] "
         "[--planners rrt,sst] [--sst-extension random_input|select_input]",
         compare_command,
-        "rrtbench and OMPL side by side on every scenario's random queries (U-PDF), alternating in one process; "
-        "writes summary.md, summary.csv, runs.csv and manifest.json into --out.",
+        "rrtbench and OMPL side by side on every scenario's construction query (U-PDF), alternating in one "
+        "process; writes summary.md, summary.csv, runs.csv, metrics.json, manifest.json and ompl/ (OMPL benchmark "
+        "logs) into --out.",
         {{"--out DIR", "the output directory (required)"},
          {"--trials N", "runs per scenario and planner (default 100)"},
          {"--seed BASE", "the base seed (default 1)"},
          {"--max-iterations N", "the iteration budget (default: each scenario's)"},
-         {"--success-rule RULE", "msl_nearest_vertex or any_vertex_within_tolerance (default: each planner's)"},
+         {"--success-rule RULE", "the OMPL RRT contenders' goal test: msl_nearest_vertex or "
+                                 "any_vertex_within_tolerance (default msl_nearest_vertex; not used by sst)"},
          {"--planners rrt,sst", "the planners compared (default rrt)"},
          {"--sst-extension EXT", "OMPL SST's extension: random_input or select_input (default random_input)"}}}},
   };

@@ -8,7 +8,7 @@
 
 namespace rrtbench::cli {
 
-std::string command_help(const std::string& name, const Command& command) {
+std::string command_help(const Command& command) {
   std::string out = "usage: " + command.usage + "\n";
   if (!command.summary.empty()) out += "\n" + command.summary + "\n";
   if (!command.options.empty()) {
@@ -18,7 +18,6 @@ std::string command_help(const std::string& name, const Command& command) {
     for (const OptionHelp& o : command.options)
       out += "  " + o.flag + std::string(width - o.flag.size() + 2, ' ') + o.meaning + "\n";
   }
-  (void)name;
   return out;
 }
 
@@ -52,7 +51,7 @@ int dispatch(const std::string& program, const std::string& overview, const Comm
   }
   const std::vector<std::string> rest(argv + 2, argv + argc);
   if (help || std::any_of(rest.begin(), rest.end(), [](const std::string& a) { return a == "--help" || a == "-h"; })) {
-    std::cout << command_help(name, it->second);
+    std::cout << command_help(it->second);
     return 0;
   }
   try {

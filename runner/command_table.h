@@ -4,7 +4,7 @@
 //   PROGRAM --help | -h | help       the overview and every command's usage, exit 0
 //   PROGRAM help CMD | CMD --help    the command's usage, what it does and each option with its
 //                                    meaning and default, exit 0
-//   PROGRAM --version                the version and the commit it was built from, exit 0
+//   PROGRAM --version                the version and the source tree's commit (HEAD), exit 0
 // No arguments print the overview to stderr and exit 2; usage errors exit 2 with the usage line,
 // other errors exit 2 with their message.
 #include <functional>
@@ -33,6 +33,6 @@ int dispatch(const std::string& program, const std::string& overview, const Comm
              int argc, char** argv);
 
 /// The help `PROGRAM help NAME` prints.
-std::string command_help(const std::string& name, const Command& command);
+std::string command_help(const Command& command);
 
 }  // namespace rrtbench::cli

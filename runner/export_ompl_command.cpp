@@ -17,9 +17,13 @@ int export_ompl_command(const std::vector<std::string>& argv) {
   const std::filesystem::path dir = args.positional()[0];
   if (!std::filesystem::is_regular_file(dir / "runs.csv"))
     throw UsageError((dir / "runs.csv").string() + ": no such file (not a finished rrtbench reproduce directory)");
-  const std::filesystem::path out = args.get("out") ? std::filesystem::path(*args.get("out")) : dir / "ompl";
+  // --out may be a folder collecting several experiments' logs: only the directory's own ompl/
+  // loses the logs this set does not have.
+  const bool owned = !args.get("out");
+  const std::filesystem::path out = owned ? dir / "ompl" : std::filesystem::path(*args.get("out"));
   const std::vector<RunRow> rows = read_runs_csv((dir / "runs.csv").string());
-  write_ompl_logs(rows, ompl_log_header(dir), out);
+  if (rows.empty()) throw UsageError((dir / "runs.csv").string() + " has no runs");
+  write_ompl_logs(rows, ompl_log_header(dir), out, owned);
   std::cout << out.string() << "\n";
   return 0;
 }

@@ -1,6 +1,7 @@
 #include "runner/ompl_log.h"
 
 #include <algorithm>
+#include <cmath>
 #include <ctime>
 #include <set>
 #include <stdexcept>
@@ -44,6 +45,7 @@ std::string property_of(const RunMetricSpec& m) {
 }
 
 std::string value_text(const RunMetricSpec& m, double v) {
+  if (!std::isfinite(v)) return "";  // the parser turns only "nan" and "inf" into NULL, not "-inf"
   switch (m.kind) {
     case MetricKind::kBoolean: return v != 0.0 ? "1" : "0";
     case MetricKind::kInteger: return std::to_string(static_cast<long long>(v));
@@ -75,7 +77,7 @@ std::string log_text(const std::string& task, const std::string& variant, const 
     runs_per_planner = std::max(runs_per_planner, b.runs.size());
     for (const RunRow* r : b.runs) total_time += r->metrics[static_cast<std::size_t>(time_index)];
   }
-  const auto hash = h.scenario_hash.find(task);
+  const auto hash = h.scenario_hash.find({task, variant});
   std::string out = "rrtbench version " RRTBENCH_VERSION "\n";
   // One token: ompl_benchmark_statistics reads the name as the line's last word.
   out += "Experiment " + h.plan + "_" + task + (variant == kBaseVariant ? "" : "_" + variant) + "\n";
@@ -98,9 +100,10 @@ std::string log_text(const std::string& task, const std::string& variant, const 
       !h.setup.empty() ? h.setup
                        : "rrtbench reproduce of plan " + h.plan + " (hash " + h.plan_hash + "), scenario " + task +
                              (variant == kBaseVariant ? std::string() : ", variant " + variant) +
-                             ". Each run is one random query's start and one trial's seed; it ends at the first "
-                             "solution (MSL's goal test) or when the scenario's iteration budget "
-                             "(planner.max_iterations) is spent: no time or memory limit.";
+                             ". Each run is one random query's start and one trial's seed. A run stops as its "
+                             "planner does: rrt at the first solution (MSL's goal test) or when the scenario's "
+                             "iteration budget (planner.max_iterations) is spent, sst after the whole budget (any "
+                             "vertex within the goal tolerance). No time or memory limit.";
   out += "<<<|\n" + setup + "\n|>>>\n";
   out += "<<<|\n" + h.cpu + "\n|>>>\n";
   out += std::to_string(h.base_seed) + " is the random seed\n";
@@ -109,8 +112,9 @@ std::string log_text(const std::string& task, const std::string& variant, const 
   out += std::to_string(runs_per_planner) + " runs per planner\n";
   out += exact_number(total_time) + " seconds spent to collect the data\n";
   out += "1 enum type\nstatus";
-  for (const std::string& s : ompl_status_names()) out += "|" + s;
-  out += "\n" + std::to_string(blocks.size()) + " planners\n";
+  // (appended piece by piece: GCC 12's -Wrestrict misfires on "literal" + string chains here)
+  for (const std::string& s : ompl_status_names()) out.append("|").append(s);
+  out.append("\n").append(std::to_string(blocks.size())).append(" planners\n");
   for (const Block& b : blocks) {
     out += "control_" + b.planner + "_" + b.sampler + "\n";
     const auto impl = h.implementation.find(b.planner);
@@ -193,8 +197,13 @@ OmplLogHeader ompl_log_header(const fs::path& dir) {
     h.plan_hash = config.at("plan_hash").get<std::string>();
     h.base_seed = config.at("base_seed").get<std::uint64_t>();
     h.draw = config.at("draw").get<std::string>();
-    for (const Json& t : config.at("tasks"))
-      h.scenario_hash[fs::path(t.at("scenario").get<std::string>()).stem().string()] = t.at("scenario_hash").get<std::string>();
+    // Keyed by the scenario file's stem, which names the task in runs.csv for every scenario here.
+    for (const Json& t : config.at("tasks")) {
+      const std::string task = fs::path(t.at("scenario").get<std::string>()).stem().string();
+      h.scenario_hash[{task, std::string(kBaseVariant)}] = t.at("scenario_hash").get<std::string>();
+      for (const Json& v : t.value("variants", Json::array()))
+        h.scenario_hash[{task, v.at("name").get<std::string>()}] = v.at("scenario_hash").get<std::string>();
+    }
     h.commit = m.at("git_commit").get<std::string>() + (m.value("git_dirty", false) ? " (with uncommitted changes)" : "");
     const Json& machine = m.at("machine");
     h.host = machine.value("host", "");
@@ -218,11 +227,14 @@ std::string iso_utc(std::time_t t) {
   return text;
 }
 
-void write_ompl_logs(const std::vector<RunRow>& rows, const OmplLogHeader& header, const fs::path& out_dir) {
+void write_ompl_logs(const std::vector<RunRow>& rows, const OmplLogHeader& header, const fs::path& out_dir,
+                     bool owned) {
+  if (rows.empty()) throw std::runtime_error("no runs to write as OMPL benchmark logs");
   const auto logs = ompl_logs(rows, header);
   fs::create_directories(out_dir);
-  for (const auto& e : fs::directory_iterator(out_dir))
-    if (e.path().extension() == ".log" && !logs.count(e.path().filename().string())) fs::remove(e.path());
+  if (owned)
+    for (const auto& e : fs::directory_iterator(out_dir))
+      if (e.path().extension() == ".log" && !logs.count(e.path().filename().string())) fs::remove(e.path());
   for (const auto& [name, text] : logs) write_file_atomically((out_dir / name).string(), text);
 }
 

@@ -9,13 +9,13 @@
 // runs.csv was written, the setup text, the CPU, the base seed, no time or memory limit ("inf":
 // the budget is iterations), the runs per planner, the planner time summed, and OMPL's status enum.
 // Then one block per planner configuration, named control_PLANNER_SAMPLER, with its common
-// properties and one line per run. Each run's properties are OMPL's where one means the same:
-//   solved BOOLEAN (success), time REAL (time_s), graph states INTEGER (tree_vertices),
-//   path length REAL (path_length_m), status ENUM (Exact solution, or Timeout when the budget ran
-//   out), iterations INTEGER, path vertices INTEGER, collision checks INTEGER, connectivity REAL,
-// then every other run metric by its runs.csv column (underscores as spaces) and the run's
-// query, trial and seed. A metric summarised over successful runs (the path's) is empty on a
-// failed run, so the database's averages are table.csv's.
+// properties and one line per run. Each run's properties use OMPL's names where OMPL has the
+// property: solved BOOLEAN (success), time REAL (time_s), graph states INTEGER (tree_vertices),
+// status ENUM (Exact solution, or Timeout when the budget ran out); then `path length REAL`
+// (path_length_m, metres), every other run metric by its runs.csv column (underscores as spaces:
+// iterations, path vertices, collision checks, connectivity, ...) and the run's query, trial and
+// seed. A metric summarised over successful runs (the path's) is empty on a failed run, so the
+// database's averages are table.csv's; so is any value that is not finite.
 #include <ctime>
 #include <filesystem>
 #include <map>
@@ -35,7 +35,7 @@ struct OmplLogHeader {
   std::string date;       // ISO 8601, UTC
   std::string draw;       // the plan's bin draw method
   std::uint64_t base_seed = 0;
-  std::map<std::string, std::string> scenario_hash;  // per task
+  std::map<std::pair<std::string, std::string>, std::string> scenario_hash;  // per (task, variant)
   std::string setup;  // the setup text; empty: a reproduce run's description
   std::map<std::string, std::string> implementation;  // per planner name; absent: "rrtbench"
 };
@@ -54,8 +54,11 @@ std::string iso_utc(std::time_t t);
 /// its runs.csv. Throws std::runtime_error naming the file when one is missing or malformed.
 OmplLogHeader ompl_log_header(const std::filesystem::path& dir);
 
-/// Writes ompl_logs(rows, header) into out_dir (created), each file atomically, and removes the
-/// *.log files there that this set does not have (an earlier configuration's).
-void write_ompl_logs(const std::vector<RunRow>& rows, const OmplLogHeader& header, const std::filesystem::path& out_dir);
+/// Writes ompl_logs(rows, header) into out_dir (created), each file atomically. `owned`: out_dir
+/// is the results directory's own ompl/, whose other *.log files (an earlier configuration's) are
+/// removed; a directory named by the user keeps its other files. Throws std::runtime_error when
+/// rows is empty.
+void write_ompl_logs(const std::vector<RunRow>& rows, const OmplLogHeader& header, const std::filesystem::path& out_dir,
+                     bool owned);
 
 }  // namespace rrtbench::cli

@@ -405,7 +405,7 @@ int reproduce_command(const std::vector<std::string>& argv) {
   m.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   write_manifest(o.out.string(), m, same_config);
   // The same runs as OMPL benchmark logs, for ompl_benchmark_statistics and Planner Arena.
-  write_ompl_logs(rows, ompl_log_header(o.out), o.out / "ompl");
+  write_ompl_logs(rows, ompl_log_header(o.out), o.out / "ompl", true);
   fs::remove(journal_file);
   std::fprintf(stderr, "%zu runs in %.1f s (%.1f runs/s) -> %s\n", pending.size(), m.wall_s,
                m.wall_s > 0 ? pending.size() / m.wall_s : 0.0, o.out.c_str());

@@ -103,7 +103,7 @@ for p in pair_rows:
     d = [a[q] - b[q] for q in a]
     mean = sum(d) / len(d)
     sd = (sum((x - mean) ** 2 for x in d) / (len(d) - 1)) ** 0.5
-    half = 4.302652729911275 * sd / len(d) ** 0.5
+    half = 4.302652729749464 * sd / len(d) ** 0.5
     where = f"{p['variant']} {p['sampler_a']} - {p['sampler_b']}"
     check(abs(float(p["difference"]) - mean) < 1e-5, f"{where}: difference {p['difference']}, recomputed {mean}")
     check(abs(float(p["ci_low"]) - (mean - half)) < 1e-4 and abs(float(p["ci_high"]) - (mean + half)) < 1e-4,

@@ -84,16 +84,32 @@ for variant, name, runs, solved, states, length, runcount, version in got:
     if t["path_m"]:
         check(abs(length - float(t["path_m"])) < 1e-5 * float(t["path_m"]), f"{where}: path length {length} vs {t['path_m']}")
     check(version.startswith("rrtbench "), f"{where}: version {version}")
+# Each experiment's scenario hash is its own variant's (run_config.json).
+with open(os.path.join(run, "run_config.json")) as f:
+    config = json.load(f)
+hashes = {"base": config["tasks"][0]["scenario_hash"]}
+hashes.update({v["name"]: v["scenario_hash"] for v in config["tasks"][0].get("variants", [])})
+for variant, scenario_hash in con.execute("SELECT variant, scenario_hash FROM experiments"):
+    check(scenario_hash == hashes.get(variant), f"{variant}: scenario_hash {scenario_hash}, run_config {hashes.get(variant)}")
+# Failed runs are Timeout with no path values (the empty-field path of the format).
+failed = con.execute("SELECT COUNT(*), COUNT(path_length) FROM runs WHERE solved = 0").fetchone()
+check(failed[0] > 0 and failed[1] == 0, f"failed runs {failed[0]} (want some), with a path length: {failed[1]} (want 0)")
 statuses = dict(con.execute("SELECT value, description FROM enums WHERE name = 'status'").fetchall())
 check(statuses.get(6) == "Exact solution" and statuses.get(4) == "Timeout", f"status enum: {statuses}")
 mismatch = con.execute("SELECT COUNT(*) FROM runs WHERE (solved = 1) != (status = 6)").fetchone()[0]
 check(mismatch == 0, f"{mismatch} runs whose status disagrees with solved")
 
+# export-ompl --out into a folder of other experiments' logs: the same logs, and the others kept.
 again = os.path.join(work, "again")
+os.makedirs(again)
+with open(os.path.join(again, "another_experiment.log"), "w") as f:
+    f.write("not ours\n")
 r = subprocess.run([exe, "export-ompl", run, "--out", again], capture_output=True, text=True)
 check(r.returncode == 0, f"export-ompl: exit {r.returncode}: {r.stderr}")
 for p in logs:
     check(filecmp.cmp(p, os.path.join(again, os.path.basename(p)), shallow=False), f"export-ompl rewrote {p} differently")
+check(sorted(os.listdir(again)) == sorted(["another_experiment.log"] + [os.path.basename(p) for p in logs]),
+      f"export-ompl --out left {sorted(os.listdir(again))}")
 r = subprocess.run([exe, "export-ompl", work], capture_output=True, text=True)
 check(r.returncode == 2 and "runs.csv: no such file" in r.stderr, f"no runs.csv: exit {r.returncode}: {r.stderr}")
 
