@@ -156,10 +156,14 @@ CliRun run_exe(const std::string& args) { return rrtbench::testing::run_rrtbench
 
 // ---- table.csv --------------------------------------------------------------------------------
 
+// Student's t 0.975 quantiles (closed forms for 1 and 2 degrees of freedom, Boost.Math's for 3;
+// stats_test checks them against published values).
+constexpr double kT1 = 12.706204736174696, kT2 = 4.302652729749464, kT3 = 3.182446305284263;
+
 // task1 uniform: 4 runs, 3 successful. Hand answers: tree density mean 250, sd sqrt(50000/3) =
-// 129.0994, t(3) = 3.182, half width 205.397; connectivity mean 0.65, half width 0.205397; path
+// 129.0994, half width t(3) x sd / 2 = 205.426; connectivity mean 0.65, half width 0.205426; path
 // vertices over the 3 successes 20 (not 15, which would count the failure's 0), half width
-// t(2) 4.303 x 10 / sqrt(3) = 24.8434; success 3/4, Wilson 95% [0.30064, 0.95442].
+// t(2) x 10 / sqrt(3) = 24.8414; success 3/4, Wilson 95% [0.30064, 0.95442].
 std::vector<RunRow> four_uniform_runs() {
   return {row("task1", "uniform", 0, 0, {true, 100, 0.5, 10, 0.1}),
           row("task1", "uniform", 0, 1, {false, 200, 0.6, 0, 0.0}),
@@ -180,13 +184,13 @@ TEST(Tables, TableCsvHasMeansIntervalsAndWilsonIntervals) {
   EXPECT_EQ(u.at("sampler"), "uniform");
   EXPECT_EQ(u.at("runs"), "4");
   EXPECT_EQ(u.at("tree_density"), "250");
-  EXPECT_NEAR(num(u, "tree_density_ci_low"), 250 - 205.397, 1e-3);
-  EXPECT_NEAR(num(u, "tree_density_ci_high"), 250 + 205.397, 1e-3);
+  EXPECT_NEAR(num(u, "tree_density_ci_low"), 250 - kT3 * std::sqrt(50000.0 / 3) / 2, 1e-3);
+  EXPECT_NEAR(num(u, "tree_density_ci_high"), 250 + kT3 * std::sqrt(50000.0 / 3) / 2, 1e-3);
   EXPECT_EQ(u.at("connectivity"), "0.65");
-  EXPECT_NEAR(num(u, "connectivity_ci_low"), 0.65 - 0.205397, 1e-5);
+  EXPECT_NEAR(num(u, "connectivity_ci_low"), 0.65 - kT3 * std::sqrt(0.05 / 3) / 2, 1e-5);
   EXPECT_EQ(u.at("path_vertices"), "20");
-  EXPECT_NEAR(num(u, "path_vertices_ci_low"), 20 - 24.8434, 1e-3);
-  EXPECT_NEAR(num(u, "path_vertices_ci_high"), 20 + 24.8434, 1e-3);
+  EXPECT_NEAR(num(u, "path_vertices_ci_low"), 20 - kT2 * 10 / std::sqrt(3.0), 1e-3);
+  EXPECT_NEAR(num(u, "path_vertices_ci_high"), 20 + kT2 * 10 / std::sqrt(3.0), 1e-3);
   EXPECT_EQ(u.at("path_m"), "0.2");
   EXPECT_EQ(u.at("successes"), "3");
   EXPECT_EQ(u.at("success_rate"), "0.75");
@@ -270,22 +274,22 @@ Claim density_claim(int task, char direction = '<') {
 }
 
 TEST(Tables, PairedClaimHolds) {
-  // d = -100, -110, -90: mean -100, sd 10, t(2) 4.303: [-124.843, -75.157], below 0.
+  // d = -100, -110, -90: mean -100, sd 10, t(2): [-124.841, -75.159], below 0.
   const ClaimResult r = evaluate_claim(paired("task1", {-100, -110, -90}), density_claim(1));
   EXPECT_EQ(r.verdict, "holds");
   EXPECT_EQ(r.n_queries, 3);
   EXPECT_NEAR(r.difference.estimate, -100, 1e-9);
-  EXPECT_NEAR(r.difference.lower, -124.843, 1e-3);
-  EXPECT_NEAR(r.difference.upper, -75.157, 1e-3);
+  EXPECT_NEAR(r.difference.lower, -100 - kT2 * 10 / std::sqrt(3.0), 1e-9);
+  EXPECT_NEAR(r.difference.upper, -100 + kT2 * 10 / std::sqrt(3.0), 1e-9);
   // The same differences judged against the opposite claim.
   EXPECT_EQ(evaluate_claim(paired("task1", {-100, -110, -90}), density_claim(1, '>')).verdict, "does not hold");
 }
 
 TEST(Tables, PairedClaimDoesNotHold) {
-  // d = +100, +110, +90: [75.157, 124.843], entirely above 0 against a claim of "<".
+  // d = +100, +110, +90: [75.159, 124.841], entirely above 0 against a claim of "<".
   const ClaimResult r = evaluate_claim(paired("task1", {100, 110, 90}), density_claim(1));
   EXPECT_EQ(r.verdict, "does not hold");
-  EXPECT_NEAR(r.difference.lower, 75.157, 1e-3);
+  EXPECT_NEAR(r.difference.lower, 100 - kT2 * 10 / std::sqrt(3.0), 1e-9);
 }
 
 TEST(Tables, PairedClaimInconclusive) {
@@ -293,7 +297,7 @@ TEST(Tables, PairedClaimInconclusive) {
   const ClaimResult r = evaluate_claim(paired("task1", {-100, 50, 20}), density_claim(1));
   EXPECT_EQ(r.verdict, "inconclusive");
   EXPECT_NEAR(r.difference.estimate, -10, 1e-9);
-  EXPECT_NEAR(r.difference.upper - r.difference.estimate, 4.303 * std::sqrt(6300.0) / std::sqrt(3.0), 1e-6);
+  EXPECT_NEAR(r.difference.upper - r.difference.estimate, kT2 * std::sqrt(6300.0) / std::sqrt(3.0), 1e-6);
   // One query gives no interval: inconclusive whatever its difference.
   const ClaimResult one = evaluate_claim(paired("task1", {-100}), density_claim(1));
   EXPECT_EQ(one.verdict, "inconclusive");
@@ -325,9 +329,9 @@ TEST(Tables, SuccessIsZeroOneAndPathMetricsSkipQueriesWithoutASuccessfulRun) {
   const ClaimResult p = evaluate_claim(rows, {"P", "", 2, "path_vertices", "custom", "uniform", '>'});
   EXPECT_EQ(p.n_queries, 2);
   EXPECT_NEAR(p.difference.estimate, 9.0, 1e-12);
-  EXPECT_NEAR(p.difference.lower, 9.0 - 12.706 * 1.0, 1e-9);  // sd sqrt(2), / sqrt(2)
+  EXPECT_NEAR(p.difference.lower, 9.0 - kT1 * 1.0, 1e-9);  // sd sqrt(2), / sqrt(2)
   EXPECT_EQ(p.verdict, "inconclusive");
-  // Decided at 3 queries: 4.303 * sqrt(2) / sqrt(3) = 3.51 < 9 (at 2, 12.706 > 9); 2 trials each.
+  // Decided at 3 queries: t(2) * sqrt(2) / sqrt(3) = 3.51 < 9 (at 2, t(1) = 12.71 > 9); 2 trials each.
   EXPECT_EQ(p.queries_to_decide, 3);
   EXPECT_EQ(p.trials_per_query, 2);
   // Success: 0.5 - 1, 0 - 0.5, 1 - 1 = -0.5, -0.5, 0: mean -1/3 over 3 queries.
