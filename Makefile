@@ -4,14 +4,16 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 EXE   := $(BUILD)/runner/rrtbench
 
-.PHONY: all deps configure build reproduce transfer calibration decisive sensitivity sensitivity-sample samplers samplers-sample figures report-sample baseline test bench asan clean compare-ompl
+.PHONY: all deps configure build reproduce transfer calibration decisive sensitivity sensitivity-sample samplers samplers-sample figures report-sample baseline test slurm-test bench asan clean compare-ompl
 
 all: build
 
 # WITH_OMPL=1 also installs OMPL, so the build adds rrtbench-ompl and its tests (CI does this).
 WITH_OMPL ?=
+# WITH_SLURM=1 also installs Slurm and munge (make slurm-test sets it).
+WITH_SLURM ?=
 deps:
-	@bash scripts/install-deps.sh $(if $(WITH_OMPL),--with-ompl)
+	@bash scripts/install-deps.sh $(if $(WITH_OMPL),--with-ompl) $(if $(WITH_SLURM),--with-slurm)
 
 configure: deps
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DRRTBENCH_SANITIZE=OFF -DRRTBENCH_BUILD_TESTS=ON -DRRTBENCH_BUILD_BENCH=ON >/dev/null
@@ -229,6 +231,16 @@ distributions: build
 	/usr/bin/python3 scripts/collection_table.py results/paper/table1.csv results/collection.csv \
 	  results/distributions/task*.json && echo results/collection.csv || failed=1; \
 	exit $$failed
+
+# scripts/slurm/reproduce.sbatch run by a real Slurm 22.05 on a throwaway one-node cluster in a
+# temporary directory (scripts/slurm/cluster_test.sh says how): a 4-shard job array over the quick
+# plan, resubmitted for its missing shard, merged, and compared with a one-machine run. Installs
+# Slurm and munge if missing. Fails when jobs do not run or the tables differ; when the cluster
+# cannot start here it prints SKIPPED with the reason and fails, unless SLURM_SKIP_OK=1 (CI).
+SLURM_SKIP_OK ?=
+slurm-test: WITH_SLURM=1
+slurm-test: build
+	@SLURM_SKIP_OK=$(SLURM_SKIP_OK) bash scripts/slurm/cluster_test.sh $(EXE)
 
 # Debug build with AddressSanitizer and UndefinedBehaviorSanitizer, running the same tests (leaks
 # inside OMPL itself are suppressed by tests/lsan.supp, which says which and why).

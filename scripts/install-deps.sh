@@ -6,15 +6,20 @@
 #                ompl-demos (ompl_benchmark_statistics, which reads rrtbench's benchmark logs).
 #   --with-fuzz  also clang 14 and its libFuzzer runtime (libclang_rt.fuzzer-x86_64.a, shipped by
 #                libclang-rt-14-dev) for `make fuzz` (tests/fuzz/).
+#   --with-slurm also Slurm 22.05 (slurmctld, slurmd, the client commands) and munge, for
+#                `make slurm-test` (scripts/slurm/cluster_test.sh), which runs its own throwaway
+#                cluster; installing them starts no daemon this project uses.
 set -euo pipefail
 
 with_ompl=0
 with_fuzz=0
+with_slurm=0
 for arg in "$@"; do
   case "$arg" in
     --with-ompl) with_ompl=1 ;;
     --with-fuzz) with_fuzz=1 ;;
-    *) echo "install-deps: unknown option $arg (known: --with-ompl, --with-fuzz)" >&2; exit 2 ;;
+    --with-slurm) with_slurm=1 ;;
+    *) echo "install-deps: unknown option $arg (known: --with-ompl, --with-fuzz, --with-slurm)" >&2; exit 2 ;;
   esac
 done
 
@@ -37,6 +42,9 @@ if [[ $with_ompl -eq 1 ]]; then
 fi
 if [[ $with_fuzz -eq 1 ]]; then
   packages+=(clang-14 libclang-rt-14-dev)
+fi
+if [[ $with_slurm -eq 1 ]]; then
+  packages+=(slurmctld slurmd slurm-client munge)
 fi
 
 missing=()

@@ -1,38 +1,75 @@
 #!/usr/bin/env bash
-# The paper's plan as a Slurm job array: task k of N runs shard k/N of every run into its own
-# directory; the last array task to finish merges the shards with `rrtbench table`.
+# An experiment plan as a Slurm job array: array task k runs shard k/SHARDS of every run into
+# OUT/shard-k; the last shard to finish merges them with `rrtbench table` into OUT/merged.
 #
-#   sbatch --array=1-8 scripts/slurm/reproduce.sbatch            # 8 shards
-#   PLAN=scenarios/experiments/quick.json TRIALS=4 sbatch --array=1-4 scripts/slurm/reproduce.sbatch
+#   sbatch --array=1-SHARDS [sbatch options] scripts/slurm/reproduce.sbatch PLAN SHARDS OUT [REPRODUCE_OPTIONS...]
 #
-# Run from the repository root after `make build` (the binary is build/runner/rrtbench). Every
-# shard computes the collection (Algorithm 1) itself; it is deterministic, so all shards hold
-# the same distributions and `rrtbench table` checks that they do. A shard that was cut short
-# resumes when resubmitted with the same array index.
+#   mkdir -p results/slurm/paper
+#   sbatch --array=1-8 --partition=short --time=00:30:00 --mem=1G --cpus-per-task=4 \
+#     --output=results/slurm/paper/%A_%a.log \
+#     scripts/slurm/reproduce.sbatch scenarios/experiments/paper.json 8 results/slurm/paper
+#
+# Submit from the repository root after `make build` (the binary is build/runner/rrtbench; set
+# EXE to use another). Paths are relative to the submission directory, which must be on a
+# filesystem every node sees.
+#
+# Requests. The #SBATCH lines below are defaults for a small cluster; options given to sbatch
+# override them. --cpus-per-task sets each shard's --jobs (one core when it is not given; results
+# do not depend on it). The paper's plan needs about 60 CPU-seconds in all and under 100 MB per
+# shard, so --time and --mem are generous; on a cluster whose partitions allow less, lower them,
+# or the array stays pending (squeue's reason says why: PartitionTimeLimit, PartitionConfig).
+#
+# Where results land. OUT/shard-k is a complete reproduce directory for shard k (its own
+# runs.journal.csv, distributions and tables of its 1/SHARDS of the runs); OUT/shard-k.done marks
+# it finished; OUT/merged holds the merged tables, exactly those of one `rrtbench reproduce`
+# of the whole plan (apart from the time column).
+#
+# Resubmitting. Give the same PLAN, SHARDS and OUT, and only the failed indices: a shard resumes
+# from its journal (finished runs are not redone), and the last one to finish merges.
+#   sbatch --array=3,5 [the same options] scripts/slurm/reproduce.sbatch PLAN 8 OUT
+# The indices still missing are the k without OUT/shard-k.done (each task's log names them).
+# Every shard computes the collection (Algorithm 1) itself; it is deterministic, so all shards
+# hold the same distributions, and `rrtbench table` checks that they do.
 #SBATCH --job-name=rrtbench
-#SBATCH --cpus-per-task=4
-#SBATCH --time=01:00:00
-#SBATCH --output=results/slurm/%A_%a.log
+#SBATCH --time=02:00:00
+#SBATCH --mem=1G
 set -euo pipefail
 
+usage="usage: sbatch --array=1-SHARDS scripts/slurm/reproduce.sbatch PLAN SHARDS OUT [REPRODUCE_OPTIONS...]"
+[[ $# -ge 3 ]] || { echo "reproduce.sbatch: needs PLAN, SHARDS and OUT; $usage" >&2; exit 2; }
+PLAN=$1
+N=$2
+OUT=$3
+shift 3
 EXE=${EXE:-build/runner/rrtbench}
-PLAN=${PLAN:-scenarios/experiments/paper.json}
-OUT=${OUT:-results/slurm/${SLURM_ARRAY_JOB_ID:?run with sbatch --array}}
-K=${SLURM_ARRAY_TASK_ID:?run with sbatch --array}
-N=${SLURM_ARRAY_TASK_COUNT:?run with sbatch --array}
-TRIALS_ARG=()
-[[ -n "${TRIALS:-}" ]] && TRIALS_ARG=(--trials "$TRIALS")
+K=${SLURM_ARRAY_TASK_ID:-}
+[[ -n "$K" ]] || { echo "reproduce.sbatch: not an array task (SLURM_ARRAY_TASK_ID is unset); $usage" >&2; exit 2; }
+[[ "$N" =~ ^[1-9][0-9]*$ ]] || { echo "reproduce.sbatch: SHARDS must be a positive integer, got '$N'; $usage" >&2; exit 2; }
+if ((K < 1 || K > N)); then
+  echo "reproduce.sbatch: array index $K is outside 1-$N (SHARDS is $N): submit with --array=1-$N" >&2
+  exit 2
+fi
+[[ -x "$EXE" ]] || { echo "reproduce.sbatch: $EXE is not an executable (run make build, or set EXE)" >&2; exit 2; }
 
 mkdir -p "$OUT"
-"$EXE" reproduce --plan "$PLAN" "${TRIALS_ARG[@]}" --jobs "${SLURM_CPUS_PER_TASK:-1}" \
-  --shard "$K/$N" --out "$OUT/shard-$K"
+"$EXE" reproduce --plan "$PLAN" --jobs "${SLURM_CPUS_PER_TASK:-1}" --shard "$K/$N" --out "$OUT/shard-$K" "$@"
 touch "$OUT/shard-$K.done"
 
-# The last shard to finish merges (a lock makes sure only one does).
-done_count=$(ls "$OUT"/shard-*.done 2>/dev/null | wc -l)
-if [[ "$done_count" -eq "$N" ]] && mkdir "$OUT/.merging" 2>/dev/null; then
+missing=()
+for ((i = 1; i <= N; i++)); do [[ -e "$OUT/shard-$i.done" ]] || missing+=("$i"); done
+if [[ ${#missing[@]} -gt 0 ]]; then
+  echo "shard $K/$N done; still to finish: $(IFS=,; echo "${missing[*]}")"
+  exit 0
+fi
+# Every shard is done: one task merges (mkdir is atomic, also on NFS). A merge that fails frees
+# the lock, so resubmitting any index merges again.
+if mkdir "$OUT/.merging" 2>/dev/null; then
   shards=()
   for ((i = 1; i <= N; i++)); do shards+=("$OUT/shard-$i"); done
-  "$EXE" table "${shards[@]}" --out "$OUT/merged"
+  if ! "$EXE" table "${shards[@]}" --out "$OUT/merged"; then
+    rmdir "$OUT/.merging"
+    exit 1
+  fi
+  rmdir "$OUT/.merging"
   echo "merged $N shards into $OUT/merged"
 fi
