@@ -1,5 +1,7 @@
 #include "core/record.h"
 
+#include <cmath>
+
 #include "core/hashing.h"
 #include "core/scenario.h"
 
@@ -22,6 +24,10 @@ OrderedJson record_to_json(const RunRecord& r, const StateSpace& space) {
   j["start"] = state_to_json(space, r.start);
   j["goal"] = state_to_json(space, r.goal);
   j["success_rule"] = r.success_rule;
+  if (std::isfinite(r.time_limit_s)) {
+    j["time_limit_s"] = r.time_limit_s;
+    j["timed_out"] = r.outcome.timed_out;
+  }
   const auto& metrics = run_metrics();
   for (std::size_t i = 0; i < metrics.size() && i < r.metrics.size(); ++i) {
     const double v = r.metrics[i];

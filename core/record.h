@@ -2,6 +2,7 @@
 // One run's record: what was planned (scenario, planner, sampler with its options, seed, start)
 // and what came out (the planner's outcome and the run metrics computed from it).
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include "core/json_reader.h"
@@ -26,12 +27,14 @@ struct RunRecord {
   int trial = -1;
   State start{};
   State goal{};
+  double time_limit_s = std::numeric_limits<double>::infinity();  // the problem's
   PlanOutcome outcome;
   MetricValues metrics;  // compute_run_metrics of the run
 };
 
 /// The record as JSON: the identity, then every run metric by its column name, then the vertex
-/// nearest the goal and its distance; time fields are "time_s" and "iterations_per_s" only.
+/// nearest the goal and its distance; time fields are "time_s" and "iterations_per_s" only, and
+/// "timed_out" beside "time_limit_s" when the run had a time limit.
 OrderedJson record_to_json(const RunRecord& r, const StateSpace& space);
 
 }  // namespace rrtbench

@@ -413,6 +413,7 @@ class Loader {
     }
     if (auto v = r.integer("max_iterations", 1, kMaxIterations))
       s.planner.max_iterations = static_cast<int>(*v);
+    if (auto v = r.positive("time_limit_s", false)) s.planner.time_limit_s = *v;
     if (const Json* t = r.get("goal_tolerance")) {
       ObjectReader tr(ctx_, *t, r.child("goal_tolerance"));
       if (tr.ok()) {
@@ -583,6 +584,7 @@ Problem ScenarioSetup::problem(const Scenario& s, const std::optional<State>& st
   p.goal = s.goal;
   p.goal_tolerance = s.planner.goal_tolerance;
   p.max_iterations = s.planner.max_iterations;
+  p.time_limit_s = s.planner.time_limit_s;
   return p;
 }
 

@@ -3,6 +3,7 @@
 // validates all of it and reports every problem with its file and JSON pointer; a Scenario
 // that loaded is safe to build (no Box2D assert can fire on it).
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -20,6 +21,7 @@ namespace rrtbench {
 
 struct PlannerConfig {
   int max_iterations = 10000;
+  double time_limit_s = std::numeric_limits<double>::infinity();  // per run, s; infinite for none
   State goal_tolerance{};      // per coordinate, > 0
   double goal_bias = 0.05;     // MSL's GoalProb
   /// The planners' own sections, /planner/NAME, validated by the planner's spec when loaded.

@@ -7,6 +7,7 @@
 #include <ompl/control/SpaceInformation.h>
 #include <ompl/control/planners/rrt/RRT.h>
 
+#include "core/planning/deadline.h"
 #include "ompl_bridge/space_information.h"
 #include "ompl_bridge/state_samplers.h"
 #include "ompl_bridge/state_space.h"
@@ -93,12 +94,17 @@ PlanOutcome OmplPlanner::solve() {
   set_only_start(*pdef_, si_, problem_.start, dim);
   goal_->reset(problem_.start);
   // MSL tests the start before the first iteration; control::RRT never asks about the root.
+  PlanOutcome r;
   if (!goal_->solved()) {
     const int budget = problem_.max_iterations;
-    planner_->solve(ob::PlannerTerminationCondition([this, budget] { return counters_.iterations >= budget; }));
+    const Deadline deadline(t0, problem_.time_limit_s);
+    planner_->solve(ob::PlannerTerminationCondition([this, budget, deadline, &r] {
+      if (counters_.iterations >= budget) return true;
+      r.timed_out = deadline.passed(counters_.iterations);
+      return r.timed_out;
+    }));
   }
 
-  PlanOutcome r;
   r.success = goal_->solved();
   r.iterations = static_cast<int>(counters_.iterations);
   r.goal_vertex = goal_->goal_vertex();

@@ -11,6 +11,7 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/control/planners/sst/SST.h>
 
+#include "core/planning/deadline.h"
 #include "core/planning/sst.h"
 #include "ompl_bridge/ompl_planner.h"
 #include "ompl_bridge/space_information.h"
@@ -109,7 +110,12 @@ PlanOutcome OmplSstPlanner::plan(std::uint64_t seed) {
   const bool run = !goal_->solved();
   if (run) {
     const std::int64_t budget = problem_.max_iterations;
-    planner_->solve(ob::PlannerTerminationCondition([this, budget] { return loop_.iterations >= budget; }));
+    const Deadline deadline(t0, problem_.time_limit_s);
+    planner_->solve(ob::PlannerTerminationCondition([this, budget, deadline, &r] {
+      if (loop_.iterations >= budget) return true;
+      r.timed_out = deadline.passed(loop_.iterations);
+      return r.timed_out;
+    }));
   }
   r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.iterations = static_cast<int>(loop_.iterations);

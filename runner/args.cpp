@@ -66,6 +66,12 @@ double parse_double(const std::string& text, const std::string& what) {
   return v;
 }
 
+double parse_time_limit(const std::string& text) {
+  const double v = parse_double(text, "--time-limit");
+  if (!(v > 0.0)) throw UsageError("--time-limit: \"" + text + "\" is not a positive number of seconds");
+  return v;
+}
+
 std::vector<double> parse_double_list(const std::string& text, const std::string& what) {
   std::vector<double> out;
   std::size_t begin = 0;

@@ -29,7 +29,7 @@ OrderedJson interval_json(const Interval& i) {
 }  // namespace
 
 int batch_command(const std::vector<std::string>& argv) {
-  std::vector<std::string> flags = {"scenario", "planner", "trials", "seed", "jobs", "out", "queries", "max-iterations"};
+  std::vector<std::string> flags = {"scenario", "planner", "trials", "seed", "jobs", "out", "queries", "max-iterations", "time-limit"};
   const std::vector<std::string> sampler = sampler_flags();
   flags.insert(flags.end(), sampler.begin(), sampler.end());
   const Args args(argv, flags);
@@ -43,6 +43,7 @@ int batch_command(const std::vector<std::string>& argv) {
   const int jobs = static_cast<int>(parse_integer(args.get("jobs").value_or(std::to_string(default_jobs())), "--jobs", 1, 1024));
   if (auto m = args.get("max-iterations"))
     scenario.planner.max_iterations = static_cast<int>(parse_integer(*m, "--max-iterations", 0, 100'000'000));
+  if (auto t = args.get("time-limit")) scenario.planner.time_limit_s = parse_time_limit(*t);
   if (auto q = args.get("queries"))
     scenario.random_queries.count = static_cast<int>(parse_integer(*q, "--queries", 1, 1'000'000));
   if (static_cast<long long>(scenario.random_queries.count) * trials > kMaxPlanRuns)

@@ -1,6 +1,7 @@
 // rrtbench describe: everything a picture of a scenario needs, resolved by the core (bounds,
 // obstacles, footprint corners at every drawn pose, the random-query starts), as one JSON
 // object, so that scripts/render_scenario.py never re-implements scenario semantics.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -91,6 +92,8 @@ int describe_command(const std::vector<std::string>& argv) {
                   {"substeps", s.model.step.substeps},
                   {"integrator", integrator_name(s.model.step.integrator)},
                   {"max_iterations", s.planner.max_iterations},
+                  // null: no time limit (JSON has no infinity)
+                  {"time_limit_s", std::isfinite(s.planner.time_limit_s) ? OrderedJson(s.planner.time_limit_s) : OrderedJson()},
                   {"goal_tolerance", state_to_json(s.space, s.planner.goal_tolerance)},
                   {"goal_bias", s.planner.goal_bias}};
   OrderedJson metric = {{"type", s.metric_type}};

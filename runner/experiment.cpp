@@ -1,6 +1,7 @@
 #include "runner/experiment.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/hashing.h"
 #include "core/samplers/discrete_draw.h"
@@ -61,6 +62,9 @@ OrderedJson run_config_json(const ExperimentPlan& plan, int shard, int shards) {
     jt["queries"] = t.queries;
     jt["samplers"] = t.samplers;
     if (t.trials) jt["trials"] = *t.trials;  // only when set, so other plans keep their configuration
+    // The same: only a time-limited scenario's (the scenario's own, or reproduce's --time-limit).
+    const double limit = t.base().scenario.planner.time_limit_s;
+    if (std::isfinite(limit)) jt["time_limit_s"] = limit;
     // Only when there are any, so a plan without variants keeps the configuration it had.
     for (std::size_t v = 1; v < t.variants.size(); ++v) {
       OrderedJson jv;
@@ -71,6 +75,8 @@ OrderedJson run_config_json(const ExperimentPlan& plan, int shard, int shards) {
       jv["level"] = t.variants[v].level;
       if (t.variants[v].samplers != t.samplers) jv["samplers"] = t.variants[v].samplers;
       jv["scenario_hash"] = hash_hex(t.variants[v].scenario.content_hash);
+      const double variant_limit = t.variants[v].scenario.planner.time_limit_s;
+      if (std::isfinite(variant_limit)) jv["time_limit_s"] = variant_limit;
       jt["variants"].push_back(jv);
     }
     config["tasks"].push_back(jt);

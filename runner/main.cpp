@@ -28,6 +28,9 @@ int main(int argc, char** argv) {
   const OptionHelp planner = {"--planner NAME", "the planner: " + planner_names() + " (default rrt, MSL's RRT)"};
   const OptionHelp jobs = {"--jobs N", "worker threads; results do not depend on N (default: every hardware thread)"};
   const OptionHelp max_iterations = {"--max-iterations N", "the iteration budget (default: the scenario's planner.max_iterations)"};
+  const OptionHelp time_limit = {"--time-limit S",
+                                 "also stop a run after S seconds of wall time; results then depend on the machine "
+                                 "(default: the scenario's planner.time_limit_s, usually none)"};
   const CommandTable commands = {
       {"validate",
        {"rrtbench validate FILE...", validate_command,
@@ -42,7 +45,7 @@ int main(int argc, char** argv) {
       {"plan",
        {"rrtbench plan --scenario F [--planner rrt|sst] --sampler NAME [--distribution DIST.json] "
         "[--draw alias|rejection] [--uniform-mix L] [--start x,y,theta] [--seed N] "
-        "[--max-iterations N] [--tree-out F.csv]",
+        "[--max-iterations N] [--time-limit S] [--tree-out F.csv] [--edges-out F.csv]",
         plan_command,
         "Plans one run and prints its record as JSON: what was planned and every run metric. A record's seed and "
         "start replay the run exactly.",
@@ -50,7 +53,10 @@ int main(int argc, char** argv) {
                        {"--start x,y,...", "the start state, one number per coordinate (default: the scenario's start)"},
                        {"--seed N", "the run's seed (default 1)"},
                        max_iterations,
-                       {"--tree-out F.csv", "also write the tree: one row per vertex with its state, parent and input"}})}},
+                       time_limit,
+                       {"--tree-out F.csv", "also write the tree: one row per vertex with its state, parent and input"},
+                       {"--edges-out F.csv", "also write the motion inside every edge: 7 states per edge from the model's "
+                                             "integration, one row each (vertex, k, state)"}})}},
       {"collect",
        {"rrtbench collect --scenario F --out DIST.json [--seed BASE] [--jobs N]", collect_command,
         "Algorithm 1: collects the set S from the scenario's construction runs and writes the learned "
@@ -59,7 +65,7 @@ int main(int argc, char** argv) {
          {"--seed BASE", "the base seed of the construction runs (default 1)"}, jobs}}},
       {"reproduce",
        {"rrtbench reproduce [--plan F] [--tasks 1,3] [--trials N] [--jobs N] [--seed N] "
-        "[--out DIR] [--shard K/N] [--max-runs N] [--paper DIR]",
+        "[--out DIR] [--shard K/N] [--max-runs N] [--time-limit S] [--paper DIR]",
         reproduce_command,
         "Runs an experiment plan (collections, then every run) into a results directory with its tables, claims "
         "and OMPL logs; an interrupted run resumes.",
@@ -71,11 +77,13 @@ int main(int argc, char** argv) {
          {"--out DIR", "the results directory (default results/latest)"},
          {"--shard K/N", "run only the K-th of N deterministic shards (default 1/1)"},
          {"--max-runs N", "stop after N runs; the same command resumes (default: no limit)"},
+         {"--time-limit S", "every run's wall-time limit, collections' included; the report warns that results then "
+                            "depend on the machine (default: each scenario's planner.time_limit_s, usually none)"},
          {"--paper DIR", "the paper's tables and claims (default results/paper)"}}}},
       {"batch",
        {"rrtbench batch --scenario F [--planner rrt|sst] --sampler NAME [--distribution DIST.json] "
         "[--draw alias|rejection] [--uniform-mix L] [--trials N] [--queries N] [--seed BASE] "
-        "[--max-iterations N] [--jobs N] [--out RUNS.jsonl]",
+        "[--max-iterations N] [--time-limit S] [--jobs N] [--out RUNS.jsonl]",
         batch_command,
         "Plans every random query of a scenario times trials with one planner and sampler and prints a summary; "
         "--out writes every run's record.",
@@ -84,6 +92,7 @@ int main(int argc, char** argv) {
                        {"--queries N", "random queries (default: the scenario's random_queries.count)"},
                        {"--seed BASE", "the base seed (default 1)"},
                        max_iterations,
+                       time_limit,
                        jobs,
                        {"--out RUNS.jsonl", "write one JSON record a line (default: the summary only)"}})}},
       {"table",

@@ -78,6 +78,8 @@ std::string log_text(const std::string& task, const std::string& variant, const 
     for (const RunRow* r : b.runs) total_time += r->metrics[static_cast<std::size_t>(time_index)];
   }
   const auto hash = h.scenario_hash.find({task, variant});
+  const auto limit = h.time_limit_s.find({task, variant});
+  const bool time_limited = limit != h.time_limit_s.end();
   std::string out = "rrtbench version " RRTBENCH_VERSION "\n";
   // One token: ompl_benchmark_statistics reads the name as the line's last word.
   out += "Experiment " + h.plan + "_" + task + (variant == kBaseVariant ? "" : "_" + variant) + "\n";
@@ -103,11 +105,14 @@ std::string log_text(const std::string& task, const std::string& variant, const 
                              ". Each run is one random query's start and one trial's seed. A run stops as its "
                              "planner does: rrt at the first solution (MSL's goal test) or when the scenario's "
                              "iteration budget (planner.max_iterations) is spent, sst after the whole budget (any "
-                             "vertex within the goal tolerance). No time or memory limit.";
+                             "vertex within the goal tolerance)" +
+                             (time_limited ? std::string(", or either when the time limit is spent (then its results "
+                                                         "depend on the machine). No memory limit.")
+                                           : std::string(". No time or memory limit."));
   out += "<<<|\n" + setup + "\n|>>>\n";
   out += "<<<|\n" + h.cpu + "\n|>>>\n";
   out += std::to_string(h.base_seed) + " is the random seed\n";
-  out += "inf seconds per run\n";
+  out += (time_limited ? exact_number(limit->second) : std::string("inf")) + " seconds per run\n";
   out += "inf MB per run\n";
   out += std::to_string(runs_per_planner) + " runs per planner\n";
   out += exact_number(total_time) + " seconds spent to collect the data\n";
@@ -201,8 +206,11 @@ OmplLogHeader ompl_log_header(const fs::path& dir) {
     for (const Json& t : config.at("tasks")) {
       const std::string task = fs::path(t.at("scenario").get<std::string>()).stem().string();
       h.scenario_hash[{task, std::string(kBaseVariant)}] = t.at("scenario_hash").get<std::string>();
-      for (const Json& v : t.value("variants", Json::array()))
+      if (t.contains("time_limit_s")) h.time_limit_s[{task, std::string(kBaseVariant)}] = t.at("time_limit_s").get<double>();
+      for (const Json& v : t.value("variants", Json::array())) {
         h.scenario_hash[{task, v.at("name").get<std::string>()}] = v.at("scenario_hash").get<std::string>();
+        if (v.contains("time_limit_s")) h.time_limit_s[{task, v.at("name").get<std::string>()}] = v.at("time_limit_s").get<double>();
+      }
     }
     h.commit = m.at("git_commit").get<std::string>() + (m.value("git_dirty", false) ? " (with uncommitted changes)" : "");
     const Json& machine = m.at("machine");

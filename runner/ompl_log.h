@@ -36,6 +36,7 @@ struct OmplLogHeader {
   std::string draw;       // the plan's bin draw method
   std::uint64_t base_seed = 0;
   std::map<std::pair<std::string, std::string>, std::string> scenario_hash;  // per (task, variant)
+  std::map<std::pair<std::string, std::string>, double> time_limit_s;  // per (task, variant); absent: none
   std::string setup;  // the setup text; empty: a reproduce run's description
   std::map<std::string, std::string> implementation;  // per planner name; absent: "rrtbench"
 };

@@ -7,7 +7,7 @@
 namespace rrtbench::cli {
 
 std::vector<std::string> plan_request_flags() {
-  std::vector<std::string> flags = {"scenario", "planner", "start", "seed", "max-iterations"};
+  std::vector<std::string> flags = {"scenario", "planner", "start", "seed", "max-iterations", "time-limit"};
   const std::vector<std::string> sampler = sampler_flags();
   flags.insert(flags.end(), sampler.begin(), sampler.end());
   return flags;
@@ -33,6 +33,7 @@ PlanRequest::PlanRequest(const Args& args) : scenario_(load_scenario_or_throw(ar
   if (auto m = args.get("max-iterations"))
     scenario_.planner.max_iterations =
         static_cast<int>(parse_integer(*m, "--max-iterations", 0, 100'000'000));
+  if (auto t = args.get("time-limit")) scenario_.planner.time_limit_s = parse_time_limit(*t);
   setup_ = build_setup(scenario_);
   problem_ = setup_.problem(scenario_);
   if (auto s = args.get("start")) {
@@ -65,6 +66,7 @@ RunRecord make_record(const PlannerSpec& planner, const Scenario& scenario, cons
   record.seed = seed;
   record.start = start;
   record.goal = problem.goal;
+  record.time_limit_s = problem.time_limit_s;
   record.outcome = outcome;
   record.metrics = compute_run_metrics(problem, tree, outcome);
   sampler.annotate(record);

@@ -6,15 +6,18 @@
 // shards or interruptions.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <exception>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include "core/distribution_file.h"
@@ -64,7 +67,7 @@ std::vector<int> parse_task_list(const std::string& text) {
 }
 
 Options parse_options(const std::vector<std::string>& argv) {
-  const Args args(argv, {"plan", "tasks", "trials", "jobs", "seed", "out", "shard", "max-runs", "paper"});
+  const Args args(argv, {"plan", "tasks", "trials", "jobs", "seed", "out", "shard", "max-runs", "paper", "time-limit"});
   no_positional(args);
   Options o;
   try {
@@ -88,6 +91,11 @@ Options parse_options(const std::vector<std::string>& argv) {
   if (auto t = args.get("trials")) {  // every task's, its own trials included
     o.plan.trials = static_cast<int>(parse_integer(*t, "--trials", 1, 1'000'000));
     for (PlanTask& pt : o.plan.tasks) pt.trials.reset();
+  }
+  if (auto t = args.get("time-limit")) {  // every variant's, collections included
+    const double limit = parse_time_limit(*t);
+    for (PlanTask& pt : o.plan.tasks)
+      for (PlanVariant& v : pt.variants) v.scenario.planner.time_limit_s = limit;
   }
   if (auto s = args.get("seed"))
     o.plan.base_seed = static_cast<std::uint64_t>(parse_integer(*s, "--seed", 0, std::numeric_limits<long long>::max()));
@@ -114,6 +122,19 @@ Options parse_options(const std::vector<std::string>& argv) {
                              " runs, more than one reproduce holds (" + std::to_string(kMaxPlanRuns) +
                              "); use fewer trials or queries, or split the plan");
   return o;
+}
+
+// "TASK[/VARIANT]: S s" of the plan's first time-limited scenario, or "".
+std::string first_time_limited(const ExperimentPlan& plan) {
+  for (const PlanTask& t : plan.tasks)
+    for (const PlanVariant& v : t.variants)
+      if (std::isfinite(v.scenario.planner.time_limit_s)) {
+        std::ostringstream text;
+        text << t.base().scenario.name << (v.name == kBaseVariant ? "" : "/" + v.name) << ": "
+             << v.scenario.planner.time_limit_s << " s";
+        return text.str();
+      }
+  return "";
 }
 
 // Per (task, variant): its set-up, its random-query starts (the same for every planner and
@@ -245,6 +266,9 @@ int reproduce_command(const std::vector<std::string>& argv) {
   const auto wall_start = std::chrono::steady_clock::now();
   const Options o = parse_options(argv);
   const ExperimentPlan& plan = o.plan;
+  if (const std::string limited = first_time_limited(plan); !limited.empty())
+    std::cerr << "reproduce: warning: runs are time-limited (" << limited
+              << "): their results depend on this machine's speed and load\n";
   fs::create_directories(o.out);
   const DirLock lock(o.out.string());  // held to the end: one writer of the directory at a time
 

@@ -37,6 +37,22 @@ class ReportError(Exception):
     pass
 
 
+def time_limits(config):
+    """'task1 10 s, task2/variant 5 s' for every time-limited task and variant of run_config.json's
+    configuration (only those carry time_limit_s), or ''."""
+    found = []
+    for t in config.get("tasks", []) if isinstance(config.get("tasks"), list) else []:
+        if not isinstance(t, dict):
+            continue
+        name = os.path.splitext(os.path.basename(str(t.get("scenario", "?"))))[0]
+        if isinstance(t.get("time_limit_s"), (int, float)):
+            found.append(f"{name} {t['time_limit_s']:g} s")
+        for v in t.get("variants", []) if isinstance(t.get("variants"), list) else []:
+            if isinstance(v, dict) and isinstance(v.get("time_limit_s"), (int, float)):
+                found.append(f"{name}/{v.get('name', '?')} {v['time_limit_s']:g} s")
+    return ", ".join(found)
+
+
 def sampler_name(s):
     return SAMPLER_NAMES.get(s, s)
 
@@ -234,6 +250,12 @@ def build(run_dir, figures_dir, repo_root):
            f"- Machine: {machine_text}",
            f"- How each choice was made: [docs/FIDELITY.md]({fidelity})",
            decided_line(claims), ""]
+    limits = time_limits(config)
+    if limits:
+        out += [f"> **Warning: time-limited runs.** {limits}: a run also stopped when its wall time ran out, so "
+                "how far each run got, and every figure below, depends on this machine's speed and load, not only "
+                "on the plan and the seeds. Such results do not reproduce exactly elsewhere; a single run still "
+                "replays with `--max-iterations` set to its `iterations` from runs.csv.", ""]
 
     for task in tasks:
         n = "".join(ch for ch in task if ch.isdigit()) or task

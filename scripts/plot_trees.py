@@ -9,10 +9,11 @@ DIR is a `rrtbench reproduce` output directory (runs.csv, run_config.json, distr
 Query Q defaults to the first query for which every sampler of the task has a successful trial
 (else query 0). Only the runs of --planner (default rrt) on the base variant are drawn. For each
 sampler the first successful trial of that query (else its first
-trial) is replayed with `EXE plan --tree-out` into a temporary directory, up to J replays at once
-(default: the number of cores; the picture does not depend on J); the scenario comes from
-`EXE describe`. Tree edges are drawn as straight segments between a vertex and its parent,
-vertices are coloured by their distance from the start along the tree (x-y metres), the
+trial) is replayed with `EXE plan --tree-out --edges-out` into a temporary directory, up to J
+replays at once (default: the number of cores; the picture does not depend on J); the scenario
+comes from `EXE describe`. Each tree edge is drawn as the motion the model integrates from the
+parent to the vertex (the states inside it from --edges-out: a car's edges are arcs), vertices
+are coloured by their distance from the start along the tree (x-y metres along the edges), the
 solution path is bold. Needs matplotlib and numpy (Debian python3-matplotlib, python3-numpy).
 OUT.png is written atomically.
 """
@@ -22,7 +23,6 @@ import argparse
 import concurrent.futures
 import csv
 import json
-import math
 import os
 import subprocess
 import sys
@@ -105,8 +105,9 @@ def pick_trial(rows, sampler, q):
 def replay(exe, scenario, row, names, run_dir, task, draw, learned, tmp):
     start = ",".join(row["start_" + n] for n in names)
     out = os.path.join(tmp, f"{row['sampler']}.csv")
+    edges_out = os.path.join(tmp, f"{row['sampler']}.edges.csv")
     cmd = [exe, "plan", "--scenario", scenario, "--planner", row["planner"], "--sampler", row["sampler"],
-           "--seed", row["seed"], "--start", start, "--tree-out", out]
+           "--seed", row["seed"], "--start", start, "--tree-out", out, "--edges-out", edges_out]
     if row["sampler"] in learned:
         if draw and "draw" in learned[row["sampler"]]:
             cmd += ["--draw", draw]
@@ -119,6 +120,10 @@ def replay(exe, scenario, row, names, run_dir, task, draw, learned, tmp):
         reader = csv.DictReader(f)
         tr = list(reader)
     xn, yn = names[0], names[1]
+    with open(edges_out, newline="") as f:
+        inside = {}
+        for r in csv.DictReader(f):
+            inside.setdefault(int(r["vertex"]), []).append((int(r["k"]), float(r[xn]), float(r[yn])))
     tree = {
         "parent": np.array([int(r["parent"]) for r in tr]),
         "on_path": np.array([r["on_path"] == "1" for r in tr]),
@@ -131,11 +136,23 @@ def replay(exe, scenario, row, names, run_dir, task, draw, learned, tmp):
     if str(live) != row["tree_vertices"]:
         sys.stderr.write(f"plot_trees.py: warning: {row['sampler']} replay has {live} vertices, "
                          f"runs.csv says {row['tree_vertices']}\n")
+    # Each edge as a polyline: the parent, the states inside the edge in order, the vertex (the
+    # root's "edge" is the root repeated). Every edge has the same number of points.
+    counts = {len(v) for v in inside.values()}
+    if len(tr) > 1 and (len(inside) != len(tr) - 1 or len(counts) != 1):
+        fail(f"{edges_out}: not one edge of equal length per vertex but the root")
+    n_inside = counts.pop() if counts else 0
+    lines = np.repeat(tree["xy"][:, None, :], n_inside + 2, axis=1)
+    for v, pts in inside.items():
+        pts.sort()
+        lines[v, 0] = tree["xy"][tree["parent"][v]]
+        lines[v, 1:-1] = [(x, y) for _, x, y in pts]
+    tree["edges"] = lines
     # Distance from the start along the tree; parents come before children (insertion order).
+    steps = np.linalg.norm(np.diff(lines, axis=1), axis=2).sum(axis=1)
     dist = np.zeros(len(tr))
     for i in range(1, len(tr)):
-        p = tree["parent"][i]
-        dist[i] = dist[p] + math.dist(tree["xy"][i], tree["xy"][p])
+        dist[i] = dist[tree["parent"][i]] + steps[i]
     tree["dist"] = dist
     return tree
 
@@ -192,13 +209,12 @@ def draw_tree(ax, tree, n, norm, with_path, scale):
     # A pruning planner's removed vertices are no longer in the tree (the path may still use them).
     shown = tree["live"][:n] | tree["on_path"][:n]
     kids = np.nonzero((parent >= 0) & shown)[0]
-    segs = np.stack([xy[kids], xy[parent[kids]]], axis=1)
-    ax.add_collection(LineCollection(segs, colors=EDGE, linewidths=0.35, zorder=2))
+    ax.add_collection(LineCollection(tree["edges"][kids], colors=EDGE, linewidths=0.35, zorder=2))
     sc = ax.scatter(xy[shown, 0], xy[shown, 1], c=tree["dist"][:n][shown], cmap=CMAP, norm=norm, s=vsize,
                     linewidths=0, zorder=3)
     if with_path and tree["on_path"][:n].any():
         onp = np.nonzero(tree["on_path"][:n] & (parent >= 0))[0]
-        psegs = np.stack([xy[onp], xy[parent[onp]]], axis=1)
+        psegs = tree["edges"][onp]
         ax.add_collection(LineCollection(psegs, colors="white", linewidths=4.0, zorder=4))
         ax.add_collection(LineCollection(psegs, colors=PATH, linewidths=2.2, zorder=4.1))
     x, y, th = tree["xy"][0, 0], tree["xy"][0, 1], tree["theta"][0]

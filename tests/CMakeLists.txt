@@ -11,6 +11,7 @@ function(rrtbench_test name)
 endfunction()
 
 rrtbench_test(kinematic_car_test)
+rrtbench_test(edge_path_test)
 rrtbench_test(metric_test)
 rrtbench_test(world_test)
 rrtbench_test(nearest_test)
@@ -275,6 +276,21 @@ for c in claims:
     if c["task"] == "task2":
         assert f"`{c['id']}`" in report, f"claim {c['id']} not in REPORT.md"
 print(f"ok: {len(text)} text claims with their verdicts")
+# A time-limited configuration (run_config.json's, copied into manifest.json) gets the warning.
+import json, shutil
+assert "time-limited" not in report, "a run without a time limit warned of one"
+limited = os.path.join(run_dir, "limited")
+shutil.rmtree(limited, ignore_errors=True)
+shutil.copytree(run_dir, limited, ignore=shutil.ignore_patterns("limited"))
+with open(os.path.join(limited, "manifest.json")) as f:
+    manifest = json.load(f)
+manifest["config"]["tasks"][0]["time_limit_s"] = 2.5
+with open(os.path.join(limited, "manifest.json"), "w") as f:
+    json.dump(manifest, f)
+r = subprocess.run([sys.executable, script, limited], capture_output=True, text=True)
+assert r.returncode == 0, f"make_report.py exited {r.returncode}: {r.stderr}"
+assert "**Warning: time-limited runs.** task2 2.5 s" in open(os.path.join(limited, "REPORT.md")).read(), "no warning"
+print("ok: the time limit's warning")
 r = subprocess.run([sys.executable, script, os.path.join(run_dir, "missing")], capture_output=True, text=True)
 assert r.returncode == 2 and "not a directory" in r.stderr, f"missing dir: exit {r.returncode}: {r.stderr}"
 ]=])

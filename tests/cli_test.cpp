@@ -68,6 +68,19 @@ TEST(Cli, MaxIterationsOverridesTheScenario) {
   EXPECT_EQ(nlohmann::json::parse(r.out)["iterations"], 25);
 }
 
+TEST(Cli, TimeLimitIsRecordedAndATimedOutRunReplaysFromItsIterations) {
+  const CliRun plain = run("plan --scenario " + kTask1 + " --sampler uniform --seed 4");
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  EXPECT_FALSE(nlohmann::json::parse(plain.out).contains("time_limit_s"));  // none: the records stay as they were
+  const CliRun cut = run("plan --scenario " + kTask1 + " --sampler uniform --seed 4 --time-limit 1e-9");
+  ASSERT_EQ(cut.status, 0) << cut.err;
+  const auto j = nlohmann::json::parse(cut.out);
+  EXPECT_EQ(j["time_limit_s"], 1e-9);
+  EXPECT_EQ(j["timed_out"], true);
+  EXPECT_EQ(j["success"], false);
+  EXPECT_EQ(j["iterations"], 0);
+}
+
 TEST(Cli, TreeOutWritesEveryVertexAndMarksThePath) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("rrtbench_tree_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -96,6 +109,53 @@ TEST(Cli, TreeOutWritesEveryVertexAndMarksThePath) {
   std::filesystem::remove_all(dir);
 }
 
+// --edges-out: 7 states inside every edge, in vertex order, each farther from the parent and
+// nearer the child than the one before, within one planner step of both (task 1's fastest input
+// moves 0.05 m/s x 0.4 s = 0.02 m).
+TEST(Cli, EdgesOutWritesTheMotionInsideEveryEdge) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("rrtbench_edges_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string tree_file = (dir / "tree.csv").string(), edges_file = (dir / "edges.csv").string();
+  const CliRun r = run("plan --scenario " + kTask1 + " --sampler uniform --seed 2 --tree-out " + tree_file +
+                       " --edges-out " + edges_file);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const int vertices = nlohmann::json::parse(r.out)["tree_vertices"].get<int>();
+  auto rows_of = [](const std::string& file) {
+    std::ifstream in(file);
+    std::vector<std::vector<double>> rows;
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      std::vector<double> row;
+      std::stringstream fields(line);
+      for (std::string f; std::getline(fields, f, ',');) row.push_back(std::stod(f));
+      rows.push_back(row);
+    }
+    return rows;
+  };
+  const auto tree = rows_of(tree_file), edges = rows_of(edges_file);
+  ASSERT_EQ(static_cast<int>(tree.size()), vertices);
+  ASSERT_EQ(edges.size(), static_cast<std::size_t>(7 * (vertices - 1)));
+  for (int v = 1; v < vertices; ++v) {
+    const auto& child = tree[static_cast<std::size_t>(v)];
+    const auto& parent = tree[static_cast<std::size_t>(child[1])];
+    double last_from_parent = 0.0, last_to_child = 1.0;
+    for (int k = 1; k <= 7; ++k) {
+      const auto& e = edges[static_cast<std::size_t>(7 * (v - 1) + k - 1)];
+      ASSERT_EQ(e[0], v);
+      ASSERT_EQ(e[1], k);
+      const double from_parent = std::hypot(e[2] - parent[5], e[3] - parent[6]);
+      const double to_child = std::hypot(e[2] - child[5], e[3] - child[6]);
+      EXPECT_GT(from_parent, last_from_parent) << "vertex " << v << " k " << k;
+      EXPECT_LT(to_child, last_to_child) << "vertex " << v << " k " << k;
+      EXPECT_LE(from_parent + to_child, 0.02 + 1e-9) << "vertex " << v << " k " << k;
+      last_from_parent = from_parent;
+      last_to_child = to_child;
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, BadArgumentsExitTwoWithAClearMessage) {
   const std::string base = "plan --scenario " + kTask1;
   struct Case {
@@ -108,6 +168,8 @@ TEST(Cli, BadArgumentsExitTwoWithAClearMessage) {
                         Case{base + " --sampler uniform --start 1,x,2", "--start: \"x\" is not a finite number"},
                         Case{base + " --sampler uniform --start 0,0,0", "--start: the state is outside the bounds or in collision"},
                         Case{base + " --sampler uniform --max-iterations 1.5", "--max-iterations: \"1.5\" is not an integer"},
+                        Case{base + " --sampler uniform --time-limit 0", "--time-limit: \"0\" is not a positive number of seconds"},
+                        Case{base + " --sampler uniform --time-limit inf", "--time-limit: \"inf\" is not a finite number"},
                         Case{base + " --sampler uniform --bogus 1", "unknown option --bogus"},
                         Case{base, "missing required option --sampler"},
                         Case{"plan --scenario /nonexistent.json --sampler uniform", "/nonexistent.json: /: cannot open file"},

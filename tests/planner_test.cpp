@@ -112,6 +112,76 @@ TEST(Planner, ConstructionRefusesABrokenProblem) {
   EXPECT_THROW((void)planner_spec("rrt").build(huge, nullptr), std::invalid_argument);
 }
 
+TEST(PlannerTimeLimit, ConstructionRefusesALimitThatIsNotPositive) {
+  const Scenario s = load_or_die("scenarios/task1.json");
+  const ScenarioSetup setup = build_setup(s);
+  for (const double bad : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN()}) {
+    Problem p = setup.problem(s);
+    p.time_limit_s = bad;
+    EXPECT_THROW((void)planner_spec("rrt").build(p, nullptr), std::invalid_argument) << bad;
+  }
+}
+
+// Every planner: a run whose time is up stops on the next check, not at its iteration budget,
+// says so, and replays exactly (without the limit) from the iterations it ran; a start in the
+// goal succeeds however short the limit; a limit never reached changes nothing.
+TEST(PlannerTimeLimit, ARunStopsWhenItsTimeIsUpAndReplaysFromItsIterations) {
+  const Scenario s = load_or_die("scenarios/task1.json");
+  const ScenarioSetup setup = build_setup(s);
+  UniformSampler sampler(s.space);
+  for (const auto& [name, spec] : builtin_planners()) {
+    if (spec.needs_section && !s.planner.sections.count(name)) continue;
+    SCOPED_TRACE(name);
+    const auto section = s.planner.sections.find(name);
+    const Json* params = section == s.planner.sections.end() ? nullptr : &section->second;
+    auto run = [&](double limit_s, int max_iterations, const State& start, std::vector<State>* states,
+                   bool reachable = true) {
+      Problem p = setup.problem(s);
+      p.time_limit_s = limit_s;
+      if (!reachable) p.goal_tolerance.fill(1e-12);
+      p.max_iterations = max_iterations;
+      auto planner = spec.build(p, params);
+      Rng rng(7);
+      const PlanOutcome r = planner->plan(start, sampler, rng);
+      if (states) *states = planner->tree().state;
+      return r;
+    };
+    const double none = std::numeric_limits<double>::infinity();
+    std::vector<State> unlimited_tree, far_tree;
+    const PlanOutcome unlimited = run(none, s.planner.max_iterations, s.start, &unlimited_tree);
+    EXPECT_FALSE(unlimited.timed_out);
+    const PlanOutcome far = run(1e6, s.planner.max_iterations, s.start, &far_tree);
+    EXPECT_FALSE(far.timed_out);
+    EXPECT_EQ(far.iterations, unlimited.iterations);
+    EXPECT_EQ(far_tree, unlimited_tree);
+
+    const PlanOutcome instant = run(1e-9, s.planner.max_iterations, s.start, nullptr);
+    EXPECT_TRUE(instant.timed_out);
+    EXPECT_FALSE(instant.success);
+    EXPECT_EQ(instant.iterations, 0);  // the clock is read before the first iteration
+    const PlanOutcome at_goal = run(1e-9, s.planner.max_iterations, s.goal, nullptr);
+    EXPECT_TRUE(at_goal.success);
+    EXPECT_FALSE(at_goal.timed_out);
+
+    // 2 ms of a budget that takes about a second, towards a goal no run reaches.
+    constexpr int kBudget = 200'000;
+    std::vector<State> cut_tree, replay_tree;
+    const PlanOutcome cut = run(0.002, kBudget, s.start, &cut_tree, false);
+    if (!cut.timed_out) {
+      ADD_FAILURE() << "the whole budget of " << kBudget << " iterations ran within 2 ms";
+      continue;
+    }
+    EXPECT_FALSE(cut.success);
+    EXPECT_GT(cut.iterations, 0);
+    EXPECT_LT(cut.iterations, kBudget);
+    EXPECT_EQ(cut.iterations % Deadline::kIterationsPerCheck, 0);
+    const PlanOutcome replay = run(none, cut.iterations, s.start, &replay_tree, false);
+    EXPECT_FALSE(replay.timed_out);
+    EXPECT_EQ(replay.iterations, cut.iterations);
+    EXPECT_EQ(replay_tree, cut_tree);
+  }
+}
+
 TEST(PlannerSections, APlannerWithoutParametersRefusesASectionAndUnknownKeysStayErrors) {
   std::string text = task1_text();
   const std::string anchor = "\"goal_bias\": 0.05";

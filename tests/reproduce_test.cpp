@@ -223,6 +223,26 @@ TEST_F(Reproduce, ShardsMergeIntoTheTablesOfOneRun) {
   expect_same_outputs("all", "merged");
 }
 
+TEST_F(Reproduce, ATimeLimitIsPartOfTheConfigurationAndTheOutputsSayIt) {
+  ASSERT_EQ(sh(run("plain")).status, 0);
+  const Result limited = sh(run("limited", "--time-limit 1000"));
+  ASSERT_EQ(limited.status, 0) << limited.err;
+  EXPECT_NE(limited.err.find("warning: runs are time-limited (task2: 1000 s)"), std::string::npos) << limited.err;
+  EXPECT_EQ(sh(run("plain")).err.find("time-limited"), std::string::npos);
+  const auto config = nlohmann::json::parse(read(root_ / "limited" / "run_config.json"));
+  EXPECT_EQ(config.at("tasks").at(0).at("time_limit_s").get<double>(), 1000.0);
+  EXPECT_FALSE(nlohmann::json::parse(read(root_ / "plain" / "run_config.json")).at("tasks").at(0).contains("time_limit_s"));
+  const std::string log = read(root_ / "limited" / "ompl" / "task2.log");
+  EXPECT_NE(log.find("\n1000 seconds per run\n"), std::string::npos);
+  EXPECT_NE(log.find("or either when the time limit is spent"), std::string::npos);
+  EXPECT_NE(read(root_ / "plain" / "ompl" / "task2.log").find("\ninf seconds per run\n"), std::string::npos);
+  // A limit no run reaches changes no run.
+  expect_same_outputs("plain", "limited");
+  const Result bad = sh(run("bad", "--time-limit -1"));
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--time-limit: \"-1\" is not a positive number of seconds"), std::string::npos) << bad.err;
+}
+
 TEST_F(Reproduce, BadPlansFailBeforeAnyRun) {
   auto plan_with = [&](const std::string& from, const std::string& to) {
     std::string text = read(kSource + "/scenarios/experiments/paper.json");

@@ -22,6 +22,7 @@ Planner::Planner(const Problem& problem) : problem_(problem) {
     if (!(problem.goal_tolerance[i] > 0.0))
       throw std::invalid_argument("the goal tolerance of " + problem.space->names[i] +
                                   " must be > 0");
+  if (!(problem.time_limit_s > 0.0)) throw std::invalid_argument("the time limit must be > 0 s");
   tree_.reserve(vertex_capacity(problem));
 }
 
@@ -32,6 +33,7 @@ PlanOutcome Planner::plan(const State& start, Sampler& sampler, Rng& rng) {
   if (!state_valid(problem_, start))
     throw std::invalid_argument("the start is outside the state bounds or in collision");
   const auto t0 = std::chrono::steady_clock::now();
+  deadline_ = Deadline(t0, problem_.time_limit_s);
   tree_.clear();
   sampler.begin_run();
   PlanOutcome outcome = do_plan(start, sampler, rng);

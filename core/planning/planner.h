@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/planning/deadline.h"
 #include "core/planning/problem.h"
 #include "core/planning/tree.h"
 #include "core/random.h"
@@ -31,6 +32,7 @@ struct PlanOutcome {
   int first_solution_iteration = -1;
   std::vector<int> first_path;
   std::int64_t collision_checks = 0;  // validity tests of candidate states
+  bool timed_out = false;             // stopped by the problem's time limit
   double time_s = 0.0;                // wall time of plan(), set by Planner::plan
 };
 
@@ -53,6 +55,8 @@ class Planner {
   /// Throws std::invalid_argument when the problem breaks its invariants.
   explicit Planner(const Problem& problem);
   Tree& mutable_tree() { return tree_; }
+  /// Whether this run's time limit has passed, looked at every few iterations (deadline.h).
+  bool out_of_time(long long iteration) const { return deadline_.passed(iteration); }
 
  private:
   /// The work of plan(): start is valid; the tree is empty; time_s is set by the caller.
@@ -60,6 +64,7 @@ class Planner {
 
   Problem problem_;
   Tree tree_;
+  Deadline deadline_;  // the current run's
 };
 
 /// max_iterations + 1: the most vertices a planner adding one vertex per iteration can hold.

@@ -2,6 +2,8 @@
 // What every planner plans against, and the two tests all of them share: validity of a state
 // and MSL's per-coordinate goal tolerance. No planner, loader or Box2D header is needed here
 // (world.h keeps Box2D behind world.cpp).
+#include <limits>
+
 #include "core/metric.h"
 #include "core/models/model.h"
 #include "core/state.h"
@@ -10,7 +12,8 @@
 namespace rrtbench {
 
 /// Everything a run plans against; all referenced objects outlive the planner.
-/// Invariants: every pointer set; goal_tolerance > 0 per coordinate; 0 <= max_iterations < INT_MAX.
+/// Invariants: every pointer set; goal_tolerance > 0 per coordinate; 0 <= max_iterations < INT_MAX;
+/// time_limit_s > 0.
 struct Problem {
   const Model* model = nullptr;
   const World* world = nullptr;
@@ -20,6 +23,9 @@ struct Problem {
   State goal{};
   State goal_tolerance{};  // per coordinate, > 0; angles compared wrapped
   int max_iterations = 10000;  // the budget counts iterations, failed extensions included
+  /// The wall-clock budget of a run, s, from the start of plan(); infinite for none. A run that
+  /// stops on it depends on the machine (PlanOutcome::timed_out says when one did).
+  double time_limit_s = std::numeric_limits<double>::infinity();
 };
 
 /// Per-coordinate tolerance test, MSL's GapSatisfied.

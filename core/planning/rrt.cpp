@@ -29,6 +29,10 @@ PlanOutcome Rrt::do_plan(const State& start, Sampler& sampler, Rng& rng) {
   int iterations = 0;
   while (iterations < p.max_iterations &&
          !within_tolerance(*p.space, tree.state[goal_vertex], p.goal, p.goal_tolerance)) {
+    if (out_of_time(iterations)) {
+      r.timed_out = true;
+      break;
+    }
     ++iterations;
     const State x_rand = sampler.sample(rng);
     const int near = nearest_.nearest(x_rand);

@@ -142,7 +142,13 @@ PlanOutcome Sst::do_plan(const State& start, Sampler& sampler, Rng& rng) {
   int best = -1, first = -1;  // the best and the first solution's last vertex
   int nearest_goal = 0;       // without a solution: the added vertex nearest the goal
   double nearest_goal_d = r.goal_distance;
+  int iterations = 0;
   for (int iteration = 1; iteration <= p.max_iterations; ++iteration) {
+    if (out_of_time(iteration - 1)) {
+      r.timed_out = true;
+      break;
+    }
+    iterations = iteration;
     const State x_rand = sampler.sample(rng);
     const int sel = best_near(x_rand);
     State x_new;
@@ -188,7 +194,7 @@ PlanOutcome Sst::do_plan(const State& start, Sampler& sampler, Rng& rng) {
     }
   }
 
-  r.iterations = p.max_iterations;
+  r.iterations = iterations;
   r.success = best >= 0;
   r.goal_vertex = r.success ? best : nearest_goal;
   r.goal_distance = metric(tree.state[r.goal_vertex], p.goal);
