@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
       {"table",
        {"rrtbench table DIR... --out DIR [--paper results/paper]", table_command,
         "Merges results directories (the shards of one configuration, or one directory) and writes the tables "
-        "beside the paper's.",
+        "beside the paper's, a manifest and the OMPL logs of all the runs.",
         {{"--out DIR", "the merged results directory (required)"},
          {"--paper DIR", "the paper's tables and claims (default results/paper)"}}}},
       {"export-ompl",

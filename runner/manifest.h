@@ -23,6 +23,15 @@ struct ManifestInputs {
 /// when `resumed` (the same configuration's manifest already there).
 void write_manifest(const std::string& dir, const ManifestInputs& in, bool resumed);
 
+/// Writes DIR/manifest.json for `rrtbench table`'s merge of the results directories `inputs`, from
+/// their run_config.json and manifest.json: "config" is the inputs' configuration with "shards"
+/// (how many were merged) for its "shard"; "git_commit", "git_dirty" and "machine" are those of
+/// the runs (the inputs', each value joined with " + " where they differ), "wall_time_s" and
+/// "planner_time_s" add up, "inputs" lists each input's own, "merged_by" is this binary's commit.
+/// Writes nothing and returns false when the first input has no run_config.json (nothing says
+/// what the runs are of). Throws std::runtime_error naming a file that is malformed.
+bool write_merge_manifest(const std::string& dir, const std::vector<std::string>& inputs, std::size_t runs);
+
 /// The run metrics' registry.
 OrderedJson run_metrics_json();
 /// Writes run_metrics_json() to DIR/metrics.json.

@@ -1,11 +1,15 @@
 #include "runner/ompl_log.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <set>
 #include <stdexcept>
 
+#include <fcntl.h>
 #include <sys/stat.h>
 
 #include "core/json_reader.h"
@@ -222,8 +226,12 @@ OmplLogHeader ompl_log_header(const fs::path& dir) {
   }
   // The date the experiment's runs.csv was last written, in UTC.
   struct stat st {};
-  if (::stat((dir / "runs.csv").c_str(), &st) != 0) throw std::runtime_error((dir / "runs.csv").string() + ": cannot stat");
-  h.date = iso_utc(st.st_mtime);
+  if (::stat((dir / "runs.csv").c_str(), &st) == 0)
+    h.date = iso_utc(st.st_mtime);
+  else if (errno == ENOENT)
+    h.date = iso_utc(std::time(nullptr));
+  else
+    throw std::runtime_error((dir / "runs.csv").string() + ": cannot stat: " + std::strerror(errno));
   return h;
 }
 
@@ -239,11 +247,40 @@ void write_ompl_logs(const std::vector<RunRow>& rows, const OmplLogHeader& heade
                      bool owned) {
   if (rows.empty()) throw std::runtime_error("no runs to write as OMPL benchmark logs");
   const auto logs = ompl_logs(rows, header);
-  fs::create_directories(out_dir);
-  if (owned)
-    for (const auto& e : fs::directory_iterator(out_dir))
-      if (e.path().extension() == ".log" && !logs.count(e.path().filename().string())) fs::remove(e.path());
-  for (const auto& [name, text] : logs) write_file_atomically((out_dir / name).string(), text);
+  if (!owned) {
+    fs::create_directories(out_dir);
+    for (const auto& [name, text] : logs) write_file_atomically((out_dir / name).string(), text);
+    return;
+  }
+  // The new set beside the old one. A leftover of a write killed midway has the same name and
+  // is nobody's: it is replaced.
+  // (appended: GCC 12's -Wrestrict misfires on "literal" + string chains)
+  const auto beside = [&](const char* suffix) { return out_dir.parent_path() / std::string(".").append(out_dir.filename().string()).append(suffix); };
+  const fs::path fresh = beside(".new");
+  fs::remove_all(fresh);
+  fs::create_directories(fresh);
+  for (const auto& [name, text] : logs) write_file_atomically((fresh / name).string(), text);
+  if (!fs::exists(out_dir)) {
+    fs::rename(fresh, out_dir);
+    return;
+  }
+  for (const auto& e : fs::directory_iterator(out_dir))  // what is not a log is not ours to drop
+    if (e.path().extension() != ".log" && !atomic_write_target(e.path().filename().string()))
+      fs::rename(e.path(), fresh / e.path().filename());
+  if (::renameat2(AT_FDCWD, fresh.c_str(), AT_FDCWD, out_dir.c_str(), RENAME_EXCHANGE) == 0) {
+    fs::remove_all(fresh);  // now the old set
+    return;
+  }
+  if (errno != EINVAL && errno != ENOSYS)
+    throw std::runtime_error(out_dir.string() + ": cannot swap in the new logs (" + fresh.string() +
+                             "): " + std::strerror(errno));
+  // A filesystem without the exchange (some NFS): two renames, with a moment between them when
+  // out_dir is absent -- never a mix of the two sets.
+  const fs::path old = beside(".old");
+  fs::remove_all(old);
+  fs::rename(out_dir, old);
+  fs::rename(fresh, out_dir);
+  fs::remove_all(old);
 }
 
 }  // namespace rrtbench::cli

@@ -52,13 +52,17 @@ std::map<std::string, std::string> ompl_logs(const std::vector<RunRow>& rows, co
 std::string iso_utc(std::time_t t);
 
 /// The header of results directory `dir`, from its manifest.json and the modification time of
-/// its runs.csv. Throws std::runtime_error naming the file when one is missing or malformed.
+/// its runs.csv (now, when there is none yet: a merge writes runs.csv last). Throws
+/// std::runtime_error naming the file when the manifest is missing or malformed.
 OmplLogHeader ompl_log_header(const std::filesystem::path& dir);
 
-/// Writes ompl_logs(rows, header) into out_dir (created), each file atomically. `owned`: out_dir
-/// is the results directory's own ompl/, whose other *.log files (an earlier configuration's) are
-/// removed; a directory named by the user keeps its other files. Throws std::runtime_error when
-/// rows is empty.
+/// Writes ompl_logs(rows, header) into out_dir (created). `owned`: out_dir is the results
+/// directory's own ompl/, replaced as a set: the logs are written into a new directory beside it,
+/// which is swapped with the old one in one step (renameat2's RENAME_EXCHANGE), so a reader
+/// sees the old set or the new one, never a mix; the old set's other *.log files (an earlier
+/// configuration's) go with it, files that are not logs are carried over. A directory named by
+/// the user gets each file atomically and keeps its other files. Throws std::runtime_error when
+/// rows is empty or a write fails.
 void write_ompl_logs(const std::vector<RunRow>& rows, const OmplLogHeader& header, const std::filesystem::path& out_dir,
                      bool owned);
 

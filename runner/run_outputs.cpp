@@ -10,11 +10,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::array<const char*, 19> kOutputs = {
+// (.ompl.new and .ompl.old: the OMPL logs' set while it is swapped, runner/ompl_log.h)
+constexpr std::array<const char*, 21> kOutputs = {
     "runs.csv",       "table.csv",     "comparison.csv", "claims.csv", "transfer_claims.csv", "sampler_claims.csv",
     "collection.csv", "manifest.json", "metrics.json",   "REPORT.md",  "figures",
     "variants",       "sensitivity.csv", "fit.csv",      "SENSITIVITY.md",
-    "learning_curve.csv", "learning_pairs.csv", "LEARNING.md", "ompl"};
+    "learning_curve.csv", "learning_pairs.csv", "LEARNING.md", "ompl", ".ompl.new", ".ompl.old"};
 
 bool is_output_name(const std::string& name) {
   return std::find(kOutputs.begin(), kOutputs.end(), name) != kOutputs.end();

@@ -1,7 +1,8 @@
 // rrtbench table DIR1 [DIR2 ...] --out DIR [--paper results/paper]: merges the runs.csv,
 // distributions/ and variants/ of one or more experiment directories (shards of one experiment,
 // or a single directory) into DIR -- runs.csv in run order, the distributions, the variants'
-// scenarios -- and writes the
+// scenarios, a manifest.json saying where the runs came from, the OMPL logs of them all -- and
+// writes the
 // aggregated tables beside the paper's (runner/tables.h) there, replacing an earlier merge's
 // outputs whole. Several directories must be exactly the shards 1..N of one configuration
 // (their run_config.json, runner/experiment.h).
@@ -23,6 +24,7 @@
 #include "runner/dir_lock.h"
 #include "runner/experiment.h"
 #include "runner/manifest.h"
+#include "runner/ompl_log.h"
 #include "runner/run_outputs.h"
 #include "runner/runs_csv.h"
 #include "runner/tables.h"
@@ -273,6 +275,19 @@ void merge(const std::vector<std::string>& dirs, const std::string& out, const s
     fs::create_directories(to.parent_path());
     write_file_atomically(to.string(), source.second);
   }
+  // Where the runs came from, and (from that) the OMPL logs of the whole merge: a shard's are
+  // of its runs only.
+  // A configuration not written by reproduce (made by hand) may lack what the logs' header says:
+  // then the merge has no logs, and says why; a failure to write them is an error.
+  std::optional<OmplLogHeader> header;
+  if (write_merge_manifest(out, dirs, rows.size())) {
+    try {
+      header = ompl_log_header(out);
+    } catch (const std::runtime_error& e) {
+      std::cerr << "table: warning: no OMPL benchmark logs: " << e.what() << "\n";
+    }
+  }
+  if (header) write_ompl_logs(rows, *header, fs::path(out) / "ompl", true);
   std::string csv = runs_csv_header();
   for (const RunRow& r : rows) csv += to_csv_line(r);
   write_file_atomically((fs::path(out) / "runs.csv").string(), csv);

@@ -59,31 +59,38 @@ db = os.path.join(work, "results.db")
 r = subprocess.run([sys.executable, STATS, *logs, "-d", db], capture_output=True, text=True)
 check(r.returncode == 0, f"ompl_benchmark_statistics: exit {r.returncode}: {r.stderr[-600:]}")
 
-table = {}
-with open(os.path.join(run, "table.csv"), newline="") as f:
-    for row in csv.DictReader(f):
-        table[(row["variant"], f"control_{row['planner']}_{row['sampler']}")] = row
+
+
+def check_against_table(con, run_dir, label):
+    """Every planner configuration of the database agrees with run_dir/table.csv."""
+    table = {}
+    with open(os.path.join(run_dir, "table.csv"), newline="") as f:
+        for row in csv.DictReader(f):
+            table[(row["variant"], f"control_{row['planner']}_{row['sampler']}")] = row
+    got = con.execute("""SELECT e.variant, p.name, COUNT(*), AVG(r.solved), AVG(r.graph_states),
+                                AVG(CASE WHEN r.solved = 1 THEN r.path_length END), e.runcount, e.version
+                         FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id JOIN experiments e ON r.experimentid = e.id
+                         GROUP BY e.id, p.id""").fetchall()
+    check(len(got) == 3, f"{label}: 3 planner configurations (base: uniform, custom; p-0.3: uniform), found {len(got)}")
+    for variant, name, runs, solved, states, length, runcount, version in got:
+        t = table.get((variant, name))
+        if t is None:
+            check(False, f"{label}: {variant} {name}: not in table.csv")
+            continue
+        where = f"{label}: {variant} {name}"
+        check(runs == int(t["runs"]) == runcount, f"{where}: {runs} runs, table.csv {t['runs']}, runcount {runcount}")
+        # (table.csv's rates have six digits: its successes / runs are exact)
+        check(abs(solved - int(t["successes"]) / int(t["runs"])) < 1e-12, f"{where}: success {solved} vs table.csv "
+              f"{t['successes']} / {t['runs']}")
+        check(abs(states - float(t["tree_density"])) < 1e-4 * float(t["tree_density"]),
+              f"{where}: mean graph states {states} vs table.csv tree_density {t['tree_density']}")
+        if t["path_m"]:
+            check(abs(length - float(t["path_m"])) < 1e-5 * float(t["path_m"]), f"{where}: path length {length} vs {t['path_m']}")
+        check(version.startswith("rrtbench "), f"{where}: version {version}")
+
+
 con = sqlite3.connect(db)
-got = con.execute("""SELECT e.variant, p.name, COUNT(*), AVG(r.solved), AVG(r.graph_states),
-                            AVG(CASE WHEN r.solved = 1 THEN r.path_length END), e.runcount, e.version
-                     FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id JOIN experiments e ON r.experimentid = e.id
-                     GROUP BY e.id, p.id""").fetchall()
-check(len(got) == 3, f"3 planner configurations (base: uniform, custom; p-0.3: uniform), found {len(got)}")
-for variant, name, runs, solved, states, length, runcount, version in got:
-    t = table.get((variant, name))
-    if t is None:
-        check(False, f"{variant} {name}: not in table.csv")
-        continue
-    where = f"{variant} {name}"
-    check(runs == int(t["runs"]) == runcount, f"{where}: {runs} runs, table.csv {t['runs']}, runcount {runcount}")
-    # (table.csv's rates have six digits: its successes / runs are exact)
-    check(abs(solved - int(t["successes"]) / int(t["runs"])) < 1e-12, f"{where}: success {solved} vs table.csv "
-          f"{t['successes']} / {t['runs']}")
-    check(abs(states - float(t["tree_density"])) < 1e-4 * float(t["tree_density"]),
-          f"{where}: mean graph states {states} vs table.csv tree_density {t['tree_density']}")
-    if t["path_m"]:
-        check(abs(length - float(t["path_m"])) < 1e-5 * float(t["path_m"]), f"{where}: path length {length} vs {t['path_m']}")
-    check(version.startswith("rrtbench "), f"{where}: version {version}")
+check_against_table(con, run, "reproduce")
 # Each experiment's scenario hash is its own variant's (run_config.json).
 with open(os.path.join(run, "run_config.json")) as f:
     config = json.load(f)
@@ -112,6 +119,49 @@ check(sorted(os.listdir(again)) == sorted(["another_experiment.log"] + [os.path.
       f"export-ompl --out left {sorted(os.listdir(again))}")
 r = subprocess.run([exe, "export-ompl", work], capture_output=True, text=True)
 check(r.returncode == 2 and "runs.csv: no such file" in r.stderr, f"no runs.csv: exit {r.returncode}: {r.stderr}")
+
+# The directory's own ompl/ is replaced as a set: a stale log goes, a file that is no log stays,
+# nothing is left beside it.
+with open(os.path.join(run, "ompl", "stale.log"), "w") as f:
+    f.write("an earlier configuration's\n")
+with open(os.path.join(run, "ompl", "notes.txt"), "w") as f:
+    f.write("the user's\n")
+before = {p: open(p).read() for p in logs}
+r = subprocess.run([exe, "export-ompl", run], capture_output=True, text=True)
+check(r.returncode == 0, f"export-ompl DIR: exit {r.returncode}: {r.stderr}")
+check(sorted(os.listdir(os.path.join(run, "ompl"))) == sorted(["notes.txt"] + [os.path.basename(p) for p in logs]),
+      f"export-ompl DIR left in ompl/: {sorted(os.listdir(os.path.join(run, 'ompl')))}")
+check(all(open(p).read() == text for p, text in before.items()), "export-ompl DIR rewrote the logs differently")
+check(not [n for n in os.listdir(run) if n.startswith(".ompl")], f"left beside ompl/: {sorted(os.listdir(run))}")
+
+# Two shards merged by `rrtbench table`: the merge's logs hold every run, and agree with its table.csv
+# (which equals the one-machine run's).
+shards = []
+for k in (1, 2):
+    shard = os.path.join(work, f"shard{k}")
+    r = subprocess.run([exe, "reproduce", "--plan", plan, "--paper", os.path.join(source, "results", "paper"),
+                        "--shard", f"{k}/2", "--out", shard], capture_output=True, text=True)
+    check(r.returncode == 0, f"reproduce --shard {k}/2: exit {r.returncode}: {r.stderr[-400:]}")
+    shards.append(shard)
+merged = os.path.join(work, "merged")
+r = subprocess.run([exe, "table", *shards, "--paper", os.path.join(source, "results", "paper"), "--out", merged],
+                   capture_output=True, text=True)
+check(r.returncode == 0, f"table: exit {r.returncode}: {r.stderr[-400:]}")
+with open(os.path.join(merged, "manifest.json")) as f:
+    manifest = json.load(f)
+check(manifest.get("rrtbench") == "table" and manifest["config"].get("shards") == 2 and "shard" not in manifest["config"]
+      and len(manifest.get("inputs", [])) == 2, f"merge manifest: {json.dumps(manifest)[:300]}")
+check(filecmp.cmp(os.path.join(run, "table.csv"), os.path.join(merged, "table.csv"), shallow=False),
+      "the merge's table.csv differs from the one-machine run's")
+merged_logs = sorted(glob.glob(os.path.join(merged, "ompl", "*.log")))
+check([os.path.basename(p) for p in merged_logs] == ["task2.log", "task2.p-0.3.log"], f"merge's logs: {merged_logs}")
+merged_db = os.path.join(work, "merged.db")
+r = subprocess.run([sys.executable, STATS, *merged_logs, "-d", merged_db], capture_output=True, text=True)
+check(r.returncode == 0, f"ompl_benchmark_statistics on the merge's logs: exit {r.returncode}: {r.stderr[-600:]}")
+if r.returncode == 0:
+    check_against_table(sqlite3.connect(merged_db), merged, "merge")
+r = subprocess.run([exe, "export-ompl", merged, "--out", os.path.join(work, "merged_again")], capture_output=True, text=True)
+check(r.returncode == 0, f"export-ompl of the merge: exit {r.returncode}: {r.stderr}")
 
 if ompl_exe:
     cmp = os.path.join(work, "compare")

@@ -265,9 +265,18 @@ for name in names:
         differ.append(name + " (missing from the merge)")
     elif open(a, "rb").read() != open(b, "rb").read():
         differ.append(name)
+# The merge's OMPL logs are of every run: as many logs, each with as many runs, as one machine's.
+def log_runs(d):
+    out = {}
+    for name in sorted(os.listdir(os.path.join(d, "ompl"))):
+        text = open(os.path.join(d, "ompl", name)).read()
+        out[name] = sum(1 for line in text.splitlines() if line.endswith("; "))
+    return out
+if log_runs(one) != log_runs(merged):
+    differ.append(f"ompl/ (runs per log {log_runs(merged)} against {log_runs(one)})")
 if differ:
     print("slurm-test: differ: " + ", ".join(differ), file=sys.stderr)
     sys.exit(1)
-print(f"slurm-test: runs.csv and {len(names)} other tables equal a one-machine run's", file=sys.stderr)
+print(f"slurm-test: runs.csv, {len(names)} other tables and the OMPL logs' runs equal a one-machine run's", file=sys.stderr)
 EOF
 say "passed"
