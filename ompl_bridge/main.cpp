@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
       {"plan",
        {"rrtbench-ompl plan --scenario F --sampler uniform|goal-bias [--sampling ompl|rrtbench] "
         "[--success-rule msl_nearest_vertex|any_vertex_within_tolerance] [--start x,y,theta] "
-        "[--seed N] [--max-iterations N] [--tree-out F.csv] "
+        "[--seed N] [--max-iterations N] [--time-limit S] [--tree-out F.csv] "
         "[--distribution DIST.json --draw alias|rejection --uniform-mix L, with --sampling rrtbench] "
         "[--planner rrt|sst; sst: OMPL's SST with --sampler uniform, its own draws, /planner/sst's radii]",
         plan_command,
@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
          {"--start x,y,...", "the start state (default: the scenario's start)"},
          {"--seed N", "the run's seed (default 1)"},
          {"--max-iterations N", "the iteration budget (default: the scenario's planner.max_iterations)"},
+         {"--time-limit S", "also stop after S seconds of wall time, in OMPL's termination condition (default: the "
+                            "scenario's planner.time_limit_s, usually none)"},
          {"--tree-out F.csv", "also write the tree"},
          {"--distribution DIST.json, --draw, --uniform-mix", "rrtbench's learned samplers, with --sampling rrtbench"}}}},
       {"compare",

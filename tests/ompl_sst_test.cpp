@@ -183,6 +183,36 @@ TEST_F(OmplSst, IterationsAreTheBudget) {
   }
 }
 
+// OMPL's planners honour the problem's time limit through their termination condition: a run
+// whose time is up stops at the first look at the clock, and says so; a far limit changes nothing.
+TEST_F(OmplSst, BothOmplPlannersStopWhenTheirTimeIsUp) {
+  Task t("scenarios/task1.json");
+  t.problem.max_iterations = 200'000;
+  t.problem.goal_tolerance.fill(1e-12);  // a goal no run reaches: only a budget stops it
+  t.problem.time_limit_s = 0.002;
+  OmplSstPlanner sst(t.problem, t.options(kTask13PruningRadius));
+  const PlanOutcome s = sst.plan(1);
+  EXPECT_TRUE(s.timed_out);
+  EXPECT_GT(s.iterations, 0);
+  EXPECT_LT(s.iterations, 200'000);
+  omplbridge::OmplPlanner rrt(t.problem, {.step_s = t.scenario.model.step.step_s});
+  const PlanOutcome r = rrt.plan(1, 0.0);
+  EXPECT_TRUE(r.timed_out);
+  EXPECT_FALSE(r.success);
+  EXPECT_LT(r.iterations, 200'000);
+  EXPECT_EQ(r.iterations % Deadline::kIterationsPerCheck, 0);
+
+  Task far("scenarios/task1.json");
+  far.problem.time_limit_s = 1e6;
+  omplbridge::OmplPlanner limited(far.problem, {.step_s = far.scenario.model.step.step_s});
+  const Task none("scenarios/task1.json");
+  omplbridge::OmplPlanner unlimited(none.problem, {.step_s = none.scenario.model.step.step_s});
+  const PlanOutcome a = limited.plan(3, 0.05), b = unlimited.plan(3, 0.05);
+  EXPECT_FALSE(a.timed_out);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(a.success, b.success);
+}
+
 TEST_F(OmplSst, StartAtTheGoalSucceedsWithoutIterating) {
   Task t("scenarios/task1.json");
   t.problem.start = t.problem.goal;
