@@ -199,19 +199,9 @@ double mass_inside_unit_box(const GaussianMixture& m, const std::array<bool, kMa
   NormalDraw normal;
   int inside = 0;
   for (int j = 0; j < draws; ++j) {
-    const double u = rng.uniform01();
-    std::size_t c = 0;
-    double run = m.components[0].weight;
-    while (c + 1 < m.components.size() && u >= run) run += m.components[++c].weight;
-    const GaussianComponent& g = m.components[c];
-    double z[kMaxStateDim];
+    const State v = m.draw(rng, normal);
     bool in = true;
-    for (int i = 0; i < m.dim; ++i) {
-      z[i] = normal.draw(rng);
-      double v = g.mean[i];
-      for (int k = 0; k <= i; ++k) v += g.cholesky[static_cast<std::size_t>(i * kMaxStateDim + k)] * z[k];
-      in = in && (circular[static_cast<std::size_t>(i)] || (v >= 0.0 && v <= 1.0));
-    }
+    for (int i = 0; i < m.dim; ++i) in = in && (circular[static_cast<std::size_t>(i)] || (v[i] >= 0.0 && v[i] <= 1.0));
     inside += in;
   }
   return static_cast<double>(inside) / draws;

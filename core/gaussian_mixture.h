@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/normal_draw.h"
+#include "core/random.h"
 #include "core/state.h"
 
 namespace rrtbench {
@@ -29,6 +31,26 @@ struct GaussianMixture {
   std::vector<GaussianComponent> components;
   /// log of the mixture's density at x (the unbounded mixture: no truncation, no wrapping).
   double log_density(const State& x) const;
+  /// One draw of the unbounded mixture: a component by its cumulative weight (one uniform01;
+  /// the last takes whatever rounding leaves above the sum), then mean + L z with z's `dim`
+  /// standard normals from `normal`. The gmm sampler, the reader's mass check and the tests all
+  /// draw through this, so they agree draw for draw. Allocates nothing.
+  State draw(Rng& rng, NormalDraw& normal) const {
+    const double u = rng.uniform01();
+    std::size_t c = 0;
+    double run = components[0].weight;
+    while (c + 1 < components.size() && u >= run) run += components[++c].weight;
+    const GaussianComponent& g = components[c];
+    double z[kMaxStateDim];
+    for (int i = 0; i < dim; ++i) z[i] = normal.draw(rng);
+    State r{};
+    for (int i = 0; i < dim; ++i) {
+      double v = g.mean[i];
+      for (int j = 0; j <= i; ++j) v += g.cholesky[static_cast<std::size_t>(i * kMaxStateDim + j)] * z[j];
+      r[i] = v;
+    }
+    return r;
+  }
 };
 
 /// The mixture of these weights, means and covariances with each covariance's Cholesky factor

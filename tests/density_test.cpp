@@ -84,21 +84,7 @@ std::vector<State> draw_mixture(const GaussianMixture& m, int n, std::uint64_t s
   Rng rng(seed);
   NormalDraw normal;
   std::vector<State> out;
-  for (int j = 0; j < n; ++j) {
-    const double u = rng.uniform01();
-    std::size_t c = 0;
-    double run = m.components[0].weight;
-    while (c + 1 < m.components.size() && u >= run) run += m.components[++c].weight;
-    const GaussianComponent& g = m.components[c];
-    double z[kMaxStateDim];
-    for (int i = 0; i < m.dim; ++i) z[i] = normal.draw(rng);
-    State s{};
-    for (int i = 0; i < m.dim; ++i) {
-      s[i] = g.mean[i];
-      for (int k = 0; k <= i; ++k) s[i] += g.cholesky[i * kMaxStateDim + k] * z[k];
-    }
-    out.push_back(s);
-  }
+  for (int j = 0; j < n; ++j) out.push_back(m.draw(rng, normal));
   return out;
 }
 

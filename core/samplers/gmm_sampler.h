@@ -25,15 +25,13 @@ class GmmSampler final : public Sampler {
   /// Throws std::invalid_argument when d does not fit space, has no fitted mixture, or
   /// uniform_mix is not in [0, 1].
   GmmSampler(const StateSpace& space, const Distribution& d, double uniform_mix)
-      : space_(space), uniform_(space), box_(space), mix_(uniform_mix) {
+      : uniform_(space), box_(space), mix_(uniform_mix) {
     detail::check_custom_inputs("gmm", space, d, uniform_mix);
     if (!d.gmm)
       throw std::invalid_argument("sampler gmm: the distribution has no fitted Gaussian mixture (\"gmm\"; an "
                                   "rrtbench-distribution/1 file, written before mixtures were fitted, has none): "
                                   "collect it again with rrtbench collect");
-    components_ = d.gmm->components;
-    double run = 0.0;
-    for (const GaussianComponent& g : components_) cumulative_.push_back(run += g.weight);
+    mixture_ = *d.gmm;
   }
 
   State sample(Rng& rng) override {
@@ -42,22 +40,8 @@ class GmmSampler final : public Sampler {
       return uniform_.sample(rng);
     }
     ++draws_;
-    const int dim = space_.dim;
     for (;;) {
-      // The last component takes whatever rounding leaves above its cumulative weight.
-      const double u = rng.uniform01();
-      std::size_t c = 0;
-      while (c + 1 < components_.size() && u >= cumulative_[c]) ++c;
-      const GaussianComponent& g = components_[c];
-      double z[kMaxStateDim];
-      for (int i = 0; i < dim; ++i) z[i] = normal_.draw(rng);
-      State r{};
-      for (int i = 0; i < dim; ++i) {
-        double v = g.mean[i];
-        for (int j = 0; j <= i; ++j) v += g.cholesky[static_cast<std::size_t>(i * kMaxStateDim + j)] * z[j];
-        r[i] = v;
-      }
-      State s{};
+      State r = mixture_.draw(rng, normal_), s{};
       if (box_.to_state(r, s)) return s;
       ++redrawn_;
     }
@@ -70,12 +54,10 @@ class GmmSampler final : public Sampler {
   std::uint64_t redrawn() const { return redrawn_; }
 
  private:
-  const StateSpace& space_;
   UniformSampler uniform_;
   UnitBox box_;
   double mix_;
-  std::vector<GaussianComponent> components_;
-  std::vector<double> cumulative_;
+  GaussianMixture mixture_;
   NormalDraw normal_;
   std::uint64_t draws_ = 0, redrawn_ = 0, uniform_draws_ = 0;
 };
