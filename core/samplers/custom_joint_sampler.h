@@ -16,8 +16,8 @@ class CustomJointSampler final : public Sampler {
   /// Throws std::invalid_argument when d does not fit space or uniform_mix is not in [0, 1].
   CustomJointSampler(const StateSpace& space, const Distribution& d, DrawMethod draw,
                      double uniform_mix)
-      : space_(space), uniform_(space), mix_(uniform_mix), joint_bins_(d.joint_bins) {
-    detail::check_custom_inputs("custom-joint", space, d, uniform_mix);
+      : space_(space), mix_("custom-joint", space, uniform_mix), joint_bins_(d.joint_bins) {
+    detail::check_custom_inputs("custom-joint", space, d);
     std::vector<DiscreteDraw::Entry> entries;
     entries.reserve(d.joint.size());
     for (const JointCell& c : d.joint) entries.push_back({c.cell, c.count});
@@ -25,10 +25,7 @@ class CustomJointSampler final : public Sampler {
   }
 
   State sample(Rng& rng) override {
-    if (mix_ > 0.0 && rng.uniform01() < mix_) {
-      ++uniform_draws_;
-      return uniform_.sample(rng);
-    }
+    if (const auto u = mix_.draw(rng)) return *u;
     int b[kMaxStateDim];
     decode_joint_cell(cells_.draw(rng), space_.dim, joint_bins_, b);
     State s{};
@@ -39,16 +36,14 @@ class CustomJointSampler final : public Sampler {
 
   std::uint64_t cell_draws() const { return cells_.draws(); }
   std::uint64_t proposals() const { return cells_.proposals(); }
-  std::uint64_t uniform_draws() const { return uniform_draws_; }
+  std::uint64_t uniform_draws() const { return mix_.draws(); }
   const DiscreteDraw& joint() const { return cells_; }
 
  private:
   const StateSpace& space_;
-  UniformSampler uniform_;
-  double mix_;
+  UniformMix mix_;
   int joint_bins_;
   DiscreteDraw cells_;
-  std::uint64_t uniform_draws_ = 0;
 };
 
 }  // namespace rrtbench

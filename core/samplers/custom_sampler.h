@@ -15,19 +15,15 @@
 #include "core/distribution.h"
 #include "core/samplers/discrete_draw.h"
 #include "core/samplers/sampler.h"
-#include "core/samplers/uniform_sampler.h"
+#include "core/samplers/uniform_mix.h"
 
 namespace rrtbench {
 
 namespace detail {
 
 /// Throws std::invalid_argument unless d was built for space's bounds and mix is in [0, 1].
-inline void check_custom_inputs(const char* sampler, const StateSpace& space, const Distribution& d,
-                                double uniform_mix) {
+inline void check_custom_inputs(const char* sampler, const StateSpace& space, const Distribution& d) {
   const std::string who = std::string("sampler ") + sampler + ": ";
-  if (!(uniform_mix >= 0.0 && uniform_mix <= 1.0))
-    throw std::invalid_argument(who + "uniform_mix must be in [0, 1], found " +
-                                std::to_string(uniform_mix));
   if (d.dim != space.dim || d.names != space.names)
     throw std::invalid_argument(who + "the distribution's state (" + std::to_string(d.dim) +
                                 " coordinates) is not the scenario's (" +
@@ -53,8 +49,8 @@ class CustomSampler final : public Sampler {
   /// Throws std::invalid_argument when d does not fit space or uniform_mix is not in [0, 1].
   CustomSampler(const StateSpace& space, const Distribution& d, DrawMethod draw,
                 double uniform_mix)
-      : space_(space), uniform_(space), mix_(uniform_mix) {
-    detail::check_custom_inputs("custom", space, d, uniform_mix);
+      : space_(space), mix_("custom", space, uniform_mix) {
+    detail::check_custom_inputs("custom", space, d);
     bins_per_dim_ = d.bins;
     for (int i = 0; i < space.dim; ++i)
       bins_[static_cast<std::size_t>(i)] =
@@ -62,10 +58,7 @@ class CustomSampler final : public Sampler {
   }
 
   State sample(Rng& rng) override {
-    if (mix_ > 0.0 && rng.uniform01() < mix_) {
-      ++uniform_draws_;
-      return uniform_.sample(rng);
-    }
+    if (const auto u = mix_.draw(rng)) return *u;
     State s{};
     for (int i = 0; i < space_.dim; ++i) {
       const auto b = static_cast<double>(bins_[static_cast<std::size_t>(i)].draw(rng));
@@ -77,7 +70,7 @@ class CustomSampler final : public Sampler {
   /// Bins drawn and proposals made (rejection: proposals / bin_draws is 1 / acceptance rate).
   std::uint64_t bin_draws() const { return sum(&DiscreteDraw::draws); }
   std::uint64_t proposals() const { return sum(&DiscreteDraw::proposals); }
-  std::uint64_t uniform_draws() const { return uniform_draws_; }
+  std::uint64_t uniform_draws() const { return mix_.draws(); }
   const DiscreteDraw& marginal(int i) const { return bins_.at(static_cast<std::size_t>(i)); }
 
  private:
@@ -88,11 +81,9 @@ class CustomSampler final : public Sampler {
   }
 
   const StateSpace& space_;
-  UniformSampler uniform_;
-  double mix_;
+  UniformMix mix_;
   double bins_per_dim_ = 1.0;
   std::array<DiscreteDraw, kMaxStateDim> bins_;
-  std::uint64_t uniform_draws_ = 0;
 };
 
 }  // namespace rrtbench

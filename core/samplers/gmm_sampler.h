@@ -25,8 +25,8 @@ class GmmSampler final : public Sampler {
   /// Throws std::invalid_argument when d does not fit space, has no fitted mixture, or
   /// uniform_mix is not in [0, 1].
   GmmSampler(const StateSpace& space, const Distribution& d, double uniform_mix)
-      : uniform_(space), box_(space), mix_(uniform_mix) {
-    detail::check_custom_inputs("gmm", space, d, uniform_mix);
+      : mix_("gmm", space, uniform_mix), box_(space) {
+    detail::check_custom_inputs("gmm", space, d);
     if (!d.gmm)
       throw std::invalid_argument("sampler gmm: the distribution has no fitted Gaussian mixture (\"gmm\"; an "
                                   "rrtbench-distribution/1 file, written before mixtures were fitted, has none): "
@@ -35,10 +35,7 @@ class GmmSampler final : public Sampler {
   }
 
   State sample(Rng& rng) override {
-    if (mix_ > 0.0 && rng.uniform01() < mix_) {
-      ++uniform_draws_;
-      return uniform_.sample(rng);
-    }
+    if (const auto u = mix_.draw(rng)) return *u;
     ++draws_;
     for (;;) {
       State r = mixture_.draw(rng, normal_), s{};
@@ -47,19 +44,19 @@ class GmmSampler final : public Sampler {
     }
   }
 
-  void begin_run() override { draws_ = redrawn_ = uniform_draws_ = 0; }
-  Json counters() const override {
-    return {{"draws", draws_}, {"redrawn", redrawn_}, {"uniform_draws", uniform_draws_}};
+  void begin_run() override {
+    draws_ = redrawn_ = 0;
+    mix_.reset();
   }
+  Json counters() const override { return {{"draws", draws_}, {"redrawn", redrawn_}, {"uniform_draws", mix_.draws()}}; }
   std::uint64_t redrawn() const { return redrawn_; }
 
  private:
-  UniformSampler uniform_;
+  UniformMix mix_;
   UnitBox box_;
-  double mix_;
   GaussianMixture mixture_;
   NormalDraw normal_;
-  std::uint64_t draws_ = 0, redrawn_ = 0, uniform_draws_ = 0;
+  std::uint64_t draws_ = 0, redrawn_ = 0;
 };
 
 }  // namespace rrtbench

@@ -18,7 +18,7 @@
 
 #include "core/samplers/discrete_draw.h"
 #include "core/samplers/sampler.h"
-#include "core/samplers/uniform_sampler.h"
+#include "core/samplers/uniform_mix.h"
 
 namespace rrtbench {
 
@@ -30,9 +30,7 @@ class HaltonSampler final : public Sampler {
   using Permutations = std::array<std::array<std::uint8_t, kMaxBase>, kMaxDigits>;
 
   /// Throws std::invalid_argument when uniform_mix is not in [0, 1].
-  HaltonSampler(const StateSpace& space, double uniform_mix) : space_(space), uniform_(space), mix_(uniform_mix) {
-    if (!(uniform_mix >= 0.0 && uniform_mix <= 1.0))
-      throw std::invalid_argument("sampler halton: uniform_mix must be in [0, 1], found " + std::to_string(uniform_mix));
+  HaltonSampler(const StateSpace& space, double uniform_mix) : space_(space), mix_("halton", space, uniform_mix) {
     for (int i = 0; i < space.dim; ++i) {
       const int b = kBases[static_cast<std::size_t>(i)];
       double power = 1.0, inverse = 1.0;
@@ -47,10 +45,7 @@ class HaltonSampler final : public Sampler {
   }
 
   State sample(Rng& rng) override {
-    if (mix_ > 0.0 && rng.uniform01() < mix_) {
-      ++uniform_draws_;
-      return uniform_.sample(rng);
-    }
+    if (const auto u = mix_.draw(rng)) return *u;
     if (!scrambled_) scramble(rng);
     State s{};
     for (int i = 0; i < space_.dim; ++i) {
@@ -67,9 +62,10 @@ class HaltonSampler final : public Sampler {
     scrambled_ = false;
     std::fill(&digits_[0][0], &digits_[0][0] + kMaxStateDim * kMaxDigits, std::uint8_t{0});
     std::fill(top_, top_ + kMaxStateDim, 0);
-    draws_ = uniform_draws_ = 0;
+    draws_ = 0;
+    mix_.reset();
   }
-  Json counters() const override { return {{"draws", draws_}, {"uniform_draws", uniform_draws_}}; }
+  Json counters() const override { return {{"draws", draws_}, {"uniform_draws", mix_.draws()}}; }
 
   /// u_i(n) of the sum above for any n, straight from the definition (the tests' reference for
   /// the incremental draw). Precondition: the sampler has drawn its scramble.
@@ -115,8 +111,7 @@ class HaltonSampler final : public Sampler {
   }
 
   const StateSpace& space_;
-  UniformSampler uniform_;
-  double mix_;
+  UniformMix mix_;
   bool scrambled_ = false;
   std::array<Permutations, kMaxStateDim> perm_{};
   double inv_power_[kMaxStateDim][kMaxDigits] = {};
@@ -124,7 +119,7 @@ class HaltonSampler final : public Sampler {
   int digit_count_[kMaxStateDim] = {};
   std::uint8_t digits_[kMaxStateDim][kMaxDigits] = {};  // of the next index, least significant first
   int top_[kMaxStateDim] = {};                          // its significant digits
-  std::uint64_t draws_ = 0, uniform_draws_ = 0;
+  std::uint64_t draws_ = 0;
 };
 
 }  // namespace rrtbench

@@ -20,16 +20,13 @@ class KdeSampler final : public Sampler {
  public:
   /// Throws std::invalid_argument when d does not fit space or uniform_mix is not in [0, 1].
   KdeSampler(const StateSpace& space, const Distribution& d, double uniform_mix)
-      : space_(space), uniform_(space), box_(space), mix_(uniform_mix), centres_(d.normalised),
+      : space_(space), mix_("kde", space, uniform_mix), box_(space), centres_(d.normalised),
         bandwidth_(d.kde_bandwidth) {
-    detail::check_custom_inputs("kde", space, d, uniform_mix);
+    detail::check_custom_inputs("kde", space, d);
   }
 
   State sample(Rng& rng) override {
-    if (mix_ > 0.0 && rng.uniform01() < mix_) {
-      ++uniform_draws_;
-      return uniform_.sample(rng);
-    }
+    if (const auto u = mix_.draw(rng)) return *u;
     ++draws_;
     const State& c = centres_[static_cast<std::size_t>(uniform_below(rng, centres_.size()))];
     State r{};
@@ -45,21 +42,21 @@ class KdeSampler final : public Sampler {
     return s;
   }
 
-  void begin_run() override { draws_ = redrawn_ = uniform_draws_ = 0; }
-  Json counters() const override {
-    return {{"draws", draws_}, {"redrawn", redrawn_}, {"uniform_draws", uniform_draws_}};
+  void begin_run() override {
+    draws_ = redrawn_ = 0;
+    mix_.reset();
   }
+  Json counters() const override { return {{"draws", draws_}, {"redrawn", redrawn_}, {"uniform_draws", mix_.draws()}}; }
   std::uint64_t redrawn() const { return redrawn_; }
 
  private:
   const StateSpace& space_;
-  UniformSampler uniform_;
+  UniformMix mix_;
   UnitBox box_;
-  double mix_;
   const std::vector<State>& centres_;  // d's samples, not a copy: SamplerInputs' distribution outlives the sampler
   State bandwidth_;
   NormalDraw normal_;
-  std::uint64_t draws_ = 0, redrawn_ = 0, uniform_draws_ = 0;
+  std::uint64_t draws_ = 0, redrawn_ = 0;
 };
 
 }  // namespace rrtbench
