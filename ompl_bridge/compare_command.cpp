@@ -302,8 +302,7 @@ int compare_command(const std::vector<std::string>& argv) {
   log.commit = cli::git_commit() + (cli::git_dirty() ? " (with uncommitted changes)" : "");
   const OrderedJson machine = cli::machine_json();
   log.host = machine.value("host", "");
-  log.cpu = machine.value("cpu", "") + ", " + std::to_string(machine.value("hardware_threads", 0)) + " hardware threads, " +
-            machine.value("system", "");
+  log.cpu = cli::machine_text(machine);
   log.date = cli::iso_utc(std::time(nullptr));
   log.base_seed = base_seed;
   for (const cli::RunRow& r : all_rows)

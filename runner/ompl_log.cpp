@@ -219,8 +219,7 @@ OmplLogHeader ompl_log_header(const fs::path& dir) {
     h.commit = m.at("git_commit").get<std::string>() + (m.value("git_dirty", false) ? " (with uncommitted changes)" : "");
     const Json& machine = m.at("machine");
     h.host = machine.value("host", "");
-    h.cpu = machine.value("cpu", "") + ", " + std::to_string(machine.value("hardware_threads", 0)) + " hardware threads, " +
-            machine.value("system", "");
+    h.cpu = machine_text(machine);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path + ": not an rrtbench manifest (" + e.what() + ")");
   }

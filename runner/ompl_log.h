@@ -48,6 +48,18 @@ const std::vector<std::string>& ompl_status_names();
 /// File name (TASK.log or TASK.VARIANT.log) -> the log's text, for every (task, variant) of rows.
 std::map<std::string, std::string> ompl_logs(const std::vector<RunRow>& rows, const OmplLogHeader& header);
 
+/// The header's machine text from a manifest's "machine" object (nlohmann::json or ordered_json):
+/// "CPU, N hardware threads, SYSTEM", a merge's joined values as they are.
+template <class JsonObject>
+std::string machine_text(const JsonObject& machine) {
+  auto text = [&](const char* key, const char* absent) {
+    if (!machine.contains(key)) return std::string(absent);
+    const auto& v = machine[key];
+    return v.is_string() ? v.template get<std::string>() : v.dump();
+  };
+  return text("cpu", "") + ", " + text("hardware_threads", "0") + " hardware threads, " + text("system", "");
+}
+
 /// t as ISO 8601 in UTC, seconds: the header's date.
 std::string iso_utc(std::time_t t);
 
