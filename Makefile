@@ -236,7 +236,8 @@ distributions: build
 # temporary directory (scripts/slurm/cluster_test.sh says how): a 4-shard job array over the quick
 # plan, resubmitted for its missing shard, merged, and compared with a one-machine run. Installs
 # Slurm and munge if missing. Fails when jobs do not run or the tables differ; when the cluster
-# cannot start here it prints SKIPPED with the reason and fails, unless SLURM_SKIP_OK=1 (CI).
+# cannot start here it prints SKIPPED with the reason and fails; SLURM_SKIP_OK=1 (CI) lets only a
+# skip for Slurm or munge not being installed exit 0.
 SLURM_SKIP_OK ?=
 slurm-test: WITH_SLURM=1
 slurm-test: build

@@ -41,6 +41,7 @@
 #include "runner/args.h"
 #include "runner/atomic_file.h"
 #include "runner/csv.h"
+#include "runner/dir_lock.h"
 #include "runner/manifest.h"
 #include "runner/ompl_log.h"
 #include "runner/plan_request.h"
@@ -131,6 +132,7 @@ int compare_command(const std::vector<std::string>& argv) {
   std::vector<Scenario> scenarios;
   for (const std::string& file : args.positional()) scenarios.push_back(cli::load_scenario_or_throw(file));
   std::filesystem::create_directories(out_dir);
+  const cli::DirLock lock(out_dir);  // held to the end: one writer of the directory at a time
 
   std::string runs_csv = cli::runs_csv_header();
   std::vector<cli::RunRow> all_rows;  // for the OMPL benchmark logs
@@ -305,13 +307,23 @@ int compare_command(const std::vector<std::string>& argv) {
   log.cpu = cli::machine_text(machine);
   log.date = cli::iso_utc(std::time(nullptr));
   log.base_seed = base_seed;
+  bool time_limited = false;
   for (const cli::RunRow& r : all_rows)
     for (const Scenario& sc : scenarios)
-      if (sc.name == r.key.task) log.scenario_hash[{r.key.task, r.key.variant}] = hash_hex(sc.content_hash);
+      if (sc.name == r.key.task) {
+        log.scenario_hash[{r.key.task, r.key.variant}] = hash_hex(sc.content_hash);
+        if (std::isfinite(sc.planner.time_limit_s)) {
+          log.time_limit_s[{r.key.task, r.key.variant}] = sc.planner.time_limit_s;
+          time_limited = true;
+        }
+      }
   log.setup = "rrtbench-ompl compare: rrtbench's planners and OMPL's on the scenario's construction query, " +
               std::to_string(trials) + " trials each with U-PDF, the planners alternating in one process. A run stops "
               "as its planner does (RRT at the first solution or the end of the iteration budget, SST after the "
-              "whole budget); no time or memory limit.";
+              "whole budget)" +
+              (time_limited ? std::string(", or when its scenario's time limit is spent (then its results depend on "
+                                          "the machine); no memory limit.")
+                            : std::string("; no time or memory limit."));
   for (const cli::RunRow& r : all_rows)
     if (r.key.planner.rfind("ompl", 0) == 0)
       log.implementation[r.key.planner] = r.key.planner.find("sst") != std::string::npos ? sst_planner_name() : planner_name();

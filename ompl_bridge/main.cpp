@@ -30,8 +30,8 @@ int main(int argc, char** argv) {
          {"--start x,y,...", "the start state (default: the scenario's start)"},
          {"--seed N", "the run's seed (default 1)"},
          {"--max-iterations N", "the iteration budget (default: the scenario's planner.max_iterations)"},
-         {"--time-limit S", "also stop after S seconds of wall time, in OMPL's termination condition (default: the "
-                            "scenario's planner.time_limit_s, usually none)"},
+         {"--time-limit S", "also stop after S seconds of wall time, in OMPL's termination condition; none: no limit "
+                            "(default: the scenario's planner.time_limit_s, usually none)"},
          {"--tree-out F.csv", "also write the tree"},
          {"--distribution DIST.json, --draw, --uniform-mix", "rrtbench's learned samplers, with --sampling rrtbench"}}}},
       {"compare",

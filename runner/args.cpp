@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <limits>
 
 namespace rrtbench::cli {
 
@@ -67,6 +68,7 @@ double parse_double(const std::string& text, const std::string& what) {
 }
 
 double parse_time_limit(const std::string& text) {
+  if (text == "none") return std::numeric_limits<double>::infinity();
   const double v = parse_double(text, "--time-limit");
   if (!(v > 0.0)) throw UsageError("--time-limit: \"" + text + "\" is not a positive number of seconds");
   return v;

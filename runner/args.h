@@ -30,7 +30,8 @@ class Args {
 long long parse_integer(const std::string& text, const std::string& what, long long lo,
                         long long hi);
 double parse_double(const std::string& text, const std::string& what);
-/// --time-limit S: a finite number of seconds > 0.
+/// --time-limit S: a finite number of seconds > 0, or "none" (infinity: no limit, also where the
+/// scenario sets one).
 double parse_time_limit(const std::string& text);
 std::vector<double> parse_double_list(const std::string& text, const std::string& what);
 

@@ -1,5 +1,6 @@
 #include "runner/collection.h"
 
+#include <limits>
 #include <memory>
 
 #include "core/collect.h"
@@ -46,7 +47,13 @@ int CollectionRuns::runs() const { return static_cast<int>(work_->outcomes.size(
 void CollectionRuns::run(int index, int worker) {
   Work& s = *work_;
   std::unique_ptr<Rrt>& planner = s.planners[static_cast<std::size_t>(worker)];
-  if (!planner) planner = std::make_unique<Rrt>(s.setup.problem(s.scenario));
+  if (!planner) {
+    // Algorithm 1 has no time limit: its S must be the same on every machine, and every shard
+    // of a plan collects it again and must agree (rrtbench table checks that they do).
+    Problem unlimited = s.setup.problem(s.scenario);
+    unlimited.time_limit_s = std::numeric_limits<double>::infinity();
+    planner = std::make_unique<Rrt>(unlimited);
+  }
   const int query = index / s.tests, test = index % s.tests;
   Work::Outcome& o = s.outcomes[static_cast<std::size_t>(index)];
   o.seed = run_seed(s.base, RunIdentity{.task = s.scenario.name,

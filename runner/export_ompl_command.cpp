@@ -3,9 +3,11 @@
 // `ompl_benchmark_statistics OUT/*.log -d DB.sqlite` builds the database Planner Arena reads.
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "runner/args.h"
 #include "runner/commands.h"
+#include "runner/dir_lock.h"
 #include "runner/ompl_log.h"
 #include "runner/runs_csv.h"
 
@@ -23,6 +25,9 @@ int export_ompl_command(const std::vector<std::string>& argv) {
   const std::filesystem::path out = owned ? dir / "ompl" : std::filesystem::path(*args.get("out"));
   const std::vector<RunRow> rows = read_runs_csv((dir / "runs.csv").string());
   if (rows.empty()) throw UsageError((dir / "runs.csv").string() + " has no runs");
+  // The directory's own ompl/ is written by one process at a time, as the rest of it is.
+  std::optional<DirLock> lock;
+  if (owned) lock.emplace(dir.string());
   write_ompl_logs(rows, ompl_log_header(dir), out, owned);
   std::cout << out.string() << "\n";
   return 0;

@@ -29,8 +29,9 @@ int main(int argc, char** argv) {
   const OptionHelp jobs = {"--jobs N", "worker threads; results do not depend on N (default: every hardware thread)"};
   const OptionHelp max_iterations = {"--max-iterations N", "the iteration budget (default: the scenario's planner.max_iterations)"};
   const OptionHelp time_limit = {"--time-limit S",
-                                 "also stop a run after S seconds of wall time; results then depend on the machine "
-                                 "(default: the scenario's planner.time_limit_s, usually none)"};
+                                 "also stop a run after S seconds of wall time, results then depending on the machine; "
+                                 "none: no limit, also where the scenario sets one (default: the scenario's "
+                                 "planner.time_limit_s, usually none)"};
   const CommandTable commands = {
       {"validate",
        {"rrtbench validate FILE...", validate_command,
@@ -77,8 +78,9 @@ int main(int argc, char** argv) {
          {"--out DIR", "the results directory (default results/latest)"},
          {"--shard K/N", "run only the K-th of N deterministic shards (default 1/1)"},
          {"--max-runs N", "stop after N runs; the same command resumes (default: no limit)"},
-         {"--time-limit S", "every run's wall-time limit, collections' included; the report warns that results then "
-                            "depend on the machine (default: each scenario's planner.time_limit_s, usually none)"},
+         {"--time-limit S", "every run's wall-time limit (not the collections': Algorithm 1 stays the same on every "
+                            "machine and shard); the report warns that results then depend on the machine; none: no "
+                            "limit (default: each scenario's planner.time_limit_s, usually none)"},
          {"--paper DIR", "the paper's tables and claims (default results/paper)"}}}},
       {"batch",
        {"rrtbench batch --scenario F [--planner rrt|sst] --sampler NAME [--distribution DIST.json] "

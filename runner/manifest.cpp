@@ -118,7 +118,7 @@ bool write_merge_manifest(const std::string& dir, const std::vector<std::string>
   manifest["git_dirty"] = dirty;
   manifest["merged_by"] = git_commit() + (git_dirty() ? " (with uncommitted changes)" : "");
   manifest["config"] = merged_config;
-  OrderedJson machine;
+  OrderedJson machine = OrderedJson::object();
   if (!machines.empty())
     for (const auto& [key, value] : machines.front().items()) {
       const bool same = std::all_of(machines.begin(), machines.end(), [&](const OrderedJson& m) { return m.contains(key) && m[key] == value; });

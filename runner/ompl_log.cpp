@@ -251,11 +251,17 @@ void write_ompl_logs(const std::vector<RunRow>& rows, const OmplLogHeader& heade
     for (const auto& [name, text] : logs) write_file_atomically((out_dir / name).string(), text);
     return;
   }
-  // The new set beside the old one. A leftover of a write killed midway has the same name and
-  // is nobody's: it is replaced.
+  // The directory's own set: one writer at a time (the caller holds the results directory's
+  // lock), so the names beside it are this write's. What a write killed at any point left:
+  //  - `old` without out_dir (killed between the fallback's two renames): the whole old set,
+  //    put back first;
+  //  - `fresh`: a new set not yet swapped in, or after the swap the old one; either holds only
+  //    copies or links of files that are also in out_dir, so it is removed.
   // (appended: GCC 12's -Wrestrict misfires on "literal" + string chains)
   const auto beside = [&](const char* suffix) { return out_dir.parent_path() / std::string(".").append(out_dir.filename().string()).append(suffix); };
-  const fs::path fresh = beside(".new");
+  const fs::path fresh = beside(".new"), old = beside(".old");
+  if (!fs::exists(out_dir) && fs::exists(old)) fs::rename(old, out_dir);
+  fs::remove_all(old);
   fs::remove_all(fresh);
   fs::create_directories(fresh);
   for (const auto& [name, text] : logs) write_file_atomically((fresh / name).string(), text);
@@ -263,9 +269,18 @@ void write_ompl_logs(const std::vector<RunRow>& rows, const OmplLogHeader& heade
     fs::rename(fresh, out_dir);
     return;
   }
-  for (const auto& e : fs::directory_iterator(out_dir))  // what is not a log is not ours to drop
-    if (e.path().extension() != ".log" && !atomic_write_target(e.path().filename().string()))
-      fs::rename(e.path(), fresh / e.path().filename());
+  // What is not a log is not ours to drop: linked (copied where links fail) into the new set, so
+  // it stays in out_dir until the swap and is in the new set after it.
+  for (const auto& e : fs::directory_iterator(out_dir)) {
+    const std::string name = e.path().filename().string();
+    if (e.path().extension() == ".log" || atomic_write_target(name)) continue;
+    std::error_code linked;
+    fs::copy(e.path(), fresh / name, fs::copy_options::recursive | fs::copy_options::create_hard_links, linked);
+    if (linked) {
+      fs::remove_all(fresh / name);
+      fs::copy(e.path(), fresh / name, fs::copy_options::recursive);
+    }
+  }
   if (::renameat2(AT_FDCWD, fresh.c_str(), AT_FDCWD, out_dir.c_str(), RENAME_EXCHANGE) == 0) {
     fs::remove_all(fresh);  // now the old set
     return;
@@ -274,9 +289,8 @@ void write_ompl_logs(const std::vector<RunRow>& rows, const OmplLogHeader& heade
     throw std::runtime_error(out_dir.string() + ": cannot swap in the new logs (" + fresh.string() +
                              "): " + std::strerror(errno));
   // A filesystem without the exchange (some NFS): two renames, with a moment between them when
-  // out_dir is absent -- never a mix of the two sets.
-  const fs::path old = beside(".old");
-  fs::remove_all(old);
+  // out_dir is absent (a reader finds no logs, never a mix of two sets; the next write restores
+  // `old` if a kill lands there).
   fs::rename(out_dir, old);
   fs::rename(fresh, out_dir);
   fs::remove_all(old);

@@ -69,12 +69,13 @@ std::string iso_utc(std::time_t t);
 OmplLogHeader ompl_log_header(const std::filesystem::path& dir);
 
 /// Writes ompl_logs(rows, header) into out_dir (created). `owned`: out_dir is the results
-/// directory's own ompl/, replaced as a set: the logs are written into a new directory beside it,
-/// which is swapped with the old one in one step (renameat2's RENAME_EXCHANGE), so a reader
-/// sees the old set or the new one, never a mix; the old set's other *.log files (an earlier
-/// configuration's) go with it, files that are not logs are carried over. A directory named by
-/// the user gets each file atomically and keeps its other files. Throws std::runtime_error when
-/// rows is empty or a write fails.
+/// directory's own ompl/, and the caller holds that directory's lock (runner/dir_lock.h); it is
+/// replaced as a set: the logs are written into a new directory beside it (.ompl.new), which is
+/// swapped with the old one in one step (renameat2's RENAME_EXCHANGE), so a reader sees the old
+/// set or the new one, never a mix; the old set's other *.log files (an earlier configuration's)
+/// go with it, files that are not logs are linked into the new set; a kill at any point loses
+/// neither set. A directory named by the user gets each file atomically and keeps its other
+/// files. Throws std::runtime_error when rows is empty or a write fails.
 void write_ompl_logs(const std::vector<RunRow>& rows, const OmplLogHeader& header, const std::filesystem::path& out_dir,
                      bool owned);
 

@@ -92,7 +92,7 @@ Options parse_options(const std::vector<std::string>& argv) {
     o.plan.trials = static_cast<int>(parse_integer(*t, "--trials", 1, 1'000'000));
     for (PlanTask& pt : o.plan.tasks) pt.trials.reset();
   }
-  if (auto t = args.get("time-limit")) {  // every variant's, collections included
+  if (auto t = args.get("time-limit")) {  // every variant's (the collections ignore it: runner/collection.cpp)
     const double limit = parse_time_limit(*t);
     for (PlanTask& pt : o.plan.tasks)
       for (PlanVariant& v : pt.variants) v.scenario.planner.time_limit_s = limit;

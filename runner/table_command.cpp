@@ -286,6 +286,9 @@ void merge(const std::vector<std::string>& dirs, const std::string& out, const s
     } catch (const std::runtime_error& e) {
       std::cerr << "table: warning: no OMPL benchmark logs: " << e.what() << "\n";
     }
+  } else {
+    std::cerr << "table: warning: no manifest.json and no OMPL benchmark logs: " << dirs.front()
+              << " has no run_config.json, so nothing says what its runs are of\n";
   }
   if (header) write_ompl_logs(rows, *header, fs::path(out) / "ompl", true);
   std::string csv = runs_csv_header();

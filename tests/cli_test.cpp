@@ -1,13 +1,12 @@
 // The rrtbench executable as a researcher calls it: records, replay, errors, tree output.
 #include <gtest/gtest.h>
 
-#include <sstream>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <sstream>
 #include <string>
 
 #include "shell_run.h"
@@ -79,6 +78,24 @@ TEST(Cli, TimeLimitIsRecordedAndATimedOutRunReplaysFromItsIterations) {
   EXPECT_EQ(j["timed_out"], true);
   EXPECT_EQ(j["success"], false);
   EXPECT_EQ(j["iterations"], 0);
+  // A scenario's own limit, removed from the command line for the replay.
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("rrtbench_limit_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::string text = rrtbench::testing::read_source_file("scenarios/task1.json");
+  const std::string key = "\"max_iterations\":";
+  ASSERT_NE(text.find(key), std::string::npos);
+  text.replace(text.find(key), key.size(), "\"time_limit_s\": 1e-9, " + key);
+  const std::string limited_scenario = (dir / "task1.json").string();
+  std::ofstream(limited_scenario) << text;
+  const CliRun own = run("plan --scenario " + limited_scenario + " --sampler uniform --seed 4");
+  ASSERT_EQ(own.status, 0) << own.err;
+  EXPECT_EQ(nlohmann::json::parse(own.out)["timed_out"], true);
+  const CliRun removed = run("plan --scenario " + limited_scenario + " --sampler uniform --seed 4 --time-limit none");
+  ASSERT_EQ(removed.status, 0) << removed.err;
+  const auto r = nlohmann::json::parse(removed.out);
+  EXPECT_FALSE(r.contains("time_limit_s"));
+  EXPECT_EQ(r["iterations"], nlohmann::json::parse(plain.out)["iterations"]);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Cli, TreeOutWritesEveryVertexAndMarksThePath) {

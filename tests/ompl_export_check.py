@@ -134,6 +134,31 @@ check(sorted(os.listdir(os.path.join(run, "ompl"))) == sorted(["notes.txt"] + [o
 check(all(open(p).read() == text for p, text in before.items()), "export-ompl DIR rewrote the logs differently")
 check(not [n for n in os.listdir(run) if n.startswith(".ompl")], f"left beside ompl/: {sorted(os.listdir(run))}")
 
+
+def check_whole_set(label):
+    names = sorted(os.listdir(os.path.join(run, "ompl")))
+    check(names == sorted(["notes.txt"] + [os.path.basename(p) for p in logs]), f"{label}: ompl/ holds {names}")
+    check(all(open(p).read() == text for p, text in before.items()), f"{label}: the logs differ")
+    check(open(os.path.join(run, "ompl", "notes.txt")).read() == "the user's\n", f"{label}: notes.txt changed")
+    check(not [n for n in os.listdir(run) if n.startswith(".ompl")], f"{label}: left beside ompl/: {sorted(os.listdir(run))}")
+
+
+# A filesystem without renameat2's exchange (strace makes every renameat2 fail with EINVAL): the
+# two-rename fallback gives the same set.
+r = subprocess.run(["strace", "-f", "-o", os.devnull, "-e", "trace=renameat2", "-e", "inject=renameat2:error=EINVAL",
+                    exe, "export-ompl", run], capture_output=True, text=True)
+check(r.returncode == 0, f"export-ompl without the exchange: exit {r.returncode}: {r.stderr}")
+check_whole_set("without the exchange")
+# Killed between the fallback's two renames: no ompl/, the old set in .ompl.old, a new one in
+# .ompl.new. The next write puts the old set back (the user's file with it) and writes anew.
+os.rename(os.path.join(run, "ompl"), os.path.join(run, ".ompl.old"))
+os.makedirs(os.path.join(run, ".ompl.new"))
+with open(os.path.join(run, ".ompl.new", "task2.log"), "w") as f:
+    f.write("half a set\n")
+r = subprocess.run([exe, "export-ompl", run], capture_output=True, text=True)
+check(r.returncode == 0, f"export-ompl after a kill between the renames: exit {r.returncode}: {r.stderr}")
+check_whole_set("after a kill between the renames")
+
 # Two shards merged by `rrtbench table`: the merge's logs hold every run, and agree with its table.csv
 # (which equals the one-machine run's).
 shards = []

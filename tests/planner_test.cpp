@@ -150,10 +150,12 @@ TEST(PlannerTimeLimit, ARunStopsWhenItsTimeIsUpAndReplaysFromItsIterations) {
     std::vector<State> unlimited_tree, far_tree;
     const PlanOutcome unlimited = run(none, s.planner.max_iterations, s.start, &unlimited_tree);
     EXPECT_FALSE(unlimited.timed_out);
-    const PlanOutcome far = run(1e6, s.planner.max_iterations, s.start, &far_tree);
-    EXPECT_FALSE(far.timed_out);
-    EXPECT_EQ(far.iterations, unlimited.iterations);
-    EXPECT_EQ(far_tree, unlimited_tree);
+    for (const double far_limit : {1e6, 1e12, 1e300}) {  // (past the clock's integer range too)
+      const PlanOutcome far = run(far_limit, s.planner.max_iterations, s.start, &far_tree);
+      EXPECT_FALSE(far.timed_out) << far_limit;
+      EXPECT_EQ(far.iterations, unlimited.iterations) << far_limit;
+      EXPECT_EQ(far_tree, unlimited_tree) << far_limit;
+    }
 
     const PlanOutcome instant = run(1e-9, s.planner.max_iterations, s.start, nullptr);
     EXPECT_TRUE(instant.timed_out);

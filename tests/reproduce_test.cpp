@@ -238,6 +238,18 @@ TEST_F(Reproduce, ATimeLimitIsPartOfTheConfigurationAndTheOutputsSayIt) {
   EXPECT_NE(read(root_ / "plain" / "ompl" / "task2.log").find("\ninf seconds per run\n"), std::string::npos);
   // A limit no run reaches changes no run.
   expect_same_outputs("plain", "limited");
+  // One every run reaches at once cuts every run, but not the collection: Algorithm 1's S and
+  // distribution stay the same on every machine (and in every shard, which collects it again).
+  const Result cut = sh(run("cut", "--time-limit 1e-9"));
+  ASSERT_EQ(cut.status, 0) << cut.err;
+  EXPECT_EQ(read(root_ / "cut" / "distributions" / "task2.json"), read(root_ / "plain" / "distributions" / "task2.json"));
+  EXPECT_EQ(read(root_ / "cut" / "collection.csv"), read(root_ / "plain" / "collection.csv"));
+  const auto cut_runs = read_runs_csv((root_ / "cut" / "runs.csv").string());
+  ASSERT_FALSE(cut_runs.empty());
+  for (const RunRow& r : cut_runs) {
+    EXPECT_FALSE(r.success()) << r.key.text();
+    EXPECT_EQ(r.metric("iterations"), 0.0) << r.key.text();
+  }
   const Result bad = sh(run("bad", "--time-limit -1"));
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("--time-limit: \"-1\" is not a positive number of seconds"), std::string::npos) << bad.err;

@@ -15,19 +15,20 @@ class Deadline {
 
   Deadline() = default;
   /// A budget of limit_s seconds from `start`; an infinite limit is none.
-  Deadline(Clock::time_point start, double limit_s)
-      : limited_(std::isfinite(limit_s)),
-        end_(limited_ ? start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limit_s))
-                      : Clock::time_point::max()) {}
+  Deadline(Clock::time_point start, double limit_s) : limited_(std::isfinite(limit_s)), start_(start), limit_s_(limit_s) {}
 
-  /// Whether the time is up, looked at on every kIterationsPerCheck-th iteration only.
+  /// Whether the time is up, looked at on every kIterationsPerCheck-th iteration only. The
+  /// elapsed time is compared in seconds as a double: any finite limit, however large, is
+  /// representable (an end time in the clock's integer ticks would overflow past ~292 years).
   bool passed(long long iteration) const {
-    return limited_ && iteration % kIterationsPerCheck == 0 && Clock::now() >= end_;
+    return limited_ && iteration % kIterationsPerCheck == 0 &&
+           std::chrono::duration<double>(Clock::now() - start_).count() >= limit_s_;
   }
 
  private:
   bool limited_ = false;
-  Clock::time_point end_ = Clock::time_point::max();
+  Clock::time_point start_{};
+  double limit_s_ = INFINITY;
 };
 
 }  // namespace rrtbench

@@ -21,7 +21,7 @@ namespace rrtbench {
 
 namespace detail {
 
-/// Throws std::invalid_argument unless d was built for space's bounds and mix is in [0, 1].
+/// Throws std::invalid_argument unless d was built for space's bounds (UniformMix checks the mix).
 inline void check_custom_inputs(const char* sampler, const StateSpace& space, const Distribution& d) {
   const std::string who = std::string("sampler ") + sampler + ": ";
   if (d.dim != space.dim || d.names != space.names)

@@ -13,7 +13,7 @@
 #    able to run (it would pend for ever with reason PartitionConfig), not waited for.
 # 3. Submits reproduce.sbatch over the quick plan as 4 shards, the way a user resubmits after a
 #    failure: array tasks 1-3 first (nothing may be merged: shard 4 is missing), then task 4 alone,
-#    which merges. The script runs with its own #SBATCH requests, so a request this node cannot
+#    which merges, taking over a merge lock left by a job that no longer runs. The script runs with its own #SBATCH requests, so a request this node cannot
 #    meet (as a fixed --cpus-per-task=4 on 2 CPUs once was) fails the test with squeue's reason.
 # 4. Compares the merged tables with a one-machine `rrtbench reproduce` of the same plan: equal
 #    apart from the time column.
@@ -22,7 +22,9 @@
 #
 # Exit status: 0 passed (jobs ran and the tables agree), 1 failed, 2 usage, 77 skipped: Slurm or
 # munge is not installed, or the cluster did not start on this machine (the reason and the
-# daemons' logs are printed). With SLURM_SKIP_OK=1 a skip exits 0, still printing SKIPPED.
+# daemons' logs are printed). With SLURM_SKIP_OK=1 (CI) a skip for tools that are not installed
+# exits 0, still printing SKIPPED; a cluster that is installed but does not start stays 77, so CI
+# fails rather than pass without jobs (a broken slurm.conf must not look like a missing Slurm).
 set -euo pipefail
 
 repo=$(cd "$(dirname "$0")/../.." && pwd)
@@ -34,21 +36,21 @@ JOB_TIMEOUT_S=${JOB_TIMEOUT_S:-900}
 
 say() { echo "slurm-test: $*" >&2; }
 fail() { say "FAILED: $*"; exit 1; }
-skip() {
+skip() {  # the reason; "missing" as a second word when the tools are not installed
   {
     echo "================================================================================"
     echo "slurm-test: SKIPPED (no job was run, nothing was tested): $*"
     echo "================================================================================"
   } >&2
   skipped=1
-  [[ "${SLURM_SKIP_OK:-}" == 1 ]] && exit 0
+  [[ "${SLURM_SKIP_OK:-}" == 1 && "${2:-}" == missing ]] && exit 0
   exit 77
 }
 
 skipped=0
 [[ -x "$EXE" ]] || { say "$EXE is not an executable (run make build)"; exit 2; }
 for tool in munged mungekey slurmctld slurmd sbatch squeue sinfo scancel scontrol; do
-  command -v "$tool" >/dev/null || skip "$tool is not installed (scripts/install-deps.sh --with-slurm)"
+  command -v "$tool" >/dev/null || skip "$tool is not installed (scripts/install-deps.sh --with-slurm)" missing
 done
 
 # Where Slurm and munge keep state when not told otherwise: none of it may change.
@@ -85,6 +87,14 @@ teardown() {
   if [[ ${#left[@]} -gt 0 ]]; then
     say "killing ${#left[@]} process(es) the cluster left: $(ps -o pid=,comm= -p "${left[@]}" | tr '\n' ' ')"
     kill -KILL "${left[@]}" 2>/dev/null
+    sleep 0.5
+    for p in "${left[@]}" "${pids[@]}"; do
+      # (a zombie is dead, only not yet reaped by whoever inherited it)
+      if kill -0 "$p" 2>/dev/null && ! grep -q '^State:[[:space:]]*Z' "/proc/$p/status" 2>/dev/null; then
+        say "FAILED: process $p is still running after SIGKILL"
+        rc=1
+      fi
+    done
   fi
   if [[ $rc -ne 0 && $skipped -eq 0 && -d "$T/log" ]]; then
     for f in "$T"/log/*.log "$T"/jobs/*.log; do
@@ -237,11 +247,15 @@ wait_for_job "$first" || fail "the array did not run"
 check_completed "$first" || fail "shards 1-3 did not all complete"
 [[ ! -e "$T/out/array/merged" ]] || fail "merged with shard 4 missing"
 grep -q "still to finish: 4" "$T"/jobs/"${first}"_*.log || fail "no task's log names shard 4 as still to finish"
+# A merge lock left by a job killed while merging (one squeue does not know) must not stop the merge.
+mkdir "$T/out/array/.merging" && echo 999999 >"$T/out/array/.merging/job"
 second=$(submit 4)
 say "submitted job $second (shard 4, the one still missing)"
 wait_for_job "$second" || fail "shard 4 did not run"
 check_completed "$second" || fail "shard 4 did not complete"
 grep -q "merged $SHARDS shards" "$T"/jobs/"${second}"_4.log || fail "shard 4 finished last but did not merge"
+grep -q "taking over the merge lock" "$T"/jobs/"${second}"_4.log || fail "shard 4 did not say it took over the stale merge lock"
+[[ ! -e "$T/out/array/.merging" ]] || fail "the merge left its lock behind"
 say "the array ran and merged in $((SECONDS - started)) s"
 
 # ---- 4. the same plan on one machine

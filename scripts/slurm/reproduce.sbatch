@@ -15,7 +15,7 @@
 #
 # Requests. The #SBATCH lines below are defaults for a small cluster; options given to sbatch
 # override them. --cpus-per-task sets each shard's --jobs (one core when it is not given; results
-# do not depend on it). The paper's plan needs about 60 CPU-seconds in all and under 100 MB per
+# do not depend on it), so --jobs is not among REPRODUCE_OPTIONS. The paper's plan needs about 60 CPU-seconds in all and under 100 MB per
 # shard, so --time and --mem are generous; on a cluster whose partitions allow less, lower them,
 # or the array stays pending (squeue's reason says why: PartitionTimeLimit, PartitionConfig).
 #
@@ -50,6 +50,14 @@ if ((K < 1 || K > N)); then
   exit 2
 fi
 [[ -x "$EXE" ]] || { echo "reproduce.sbatch: $EXE is not an executable (run make build, or set EXE)" >&2; exit 2; }
+for option in "$@"; do
+  case "$option" in
+    --jobs | --jobs=* | --shard | --shard=* | --out | --out=* | --plan | --plan=*)
+      echo "reproduce.sbatch: $option is set by the script (--jobs from --cpus-per-task; --shard, --out and --plan" \
+        "from the array index, SHARDS, OUT and PLAN): leave it out of REPRODUCE_OPTIONS" >&2
+      exit 2 ;;
+  esac
+done
 
 mkdir -p "$OUT"
 "$EXE" reproduce --plan "$PLAN" --jobs "${SLURM_CPUS_PER_TASK:-1}" --shard "$K/$N" --out "$OUT/shard-$K" "$@"
@@ -61,15 +69,33 @@ if [[ ${#missing[@]} -gt 0 ]]; then
   echo "shard $K/$N done; still to finish: $(IFS=,; echo "${missing[*]}")"
   exit 0
 fi
-# Every shard is done: one task merges (mkdir is atomic, also on NFS). A merge that fails frees
-# the lock, so resubmitting any index merges again.
-if mkdir "$OUT/.merging" 2>/dev/null; then
-  shards=()
-  for ((i = 1; i <= N; i++)); do shards+=("$OUT/shard-$i"); done
-  if ! "$EXE" table "${shards[@]}" --out "$OUT/merged"; then
-    rmdir "$OUT/.merging"
-    exit 1
+# Every shard is done: one task merges. The lock is a directory (mkdir is atomic, also on NFS)
+# holding the merging job's id. A merge that fails frees it, so resubmitting any index merges
+# again; a lock left by a job that was killed while merging is taken over once squeue no longer
+# shows that job.
+lock="$OUT/.merging"
+me="${SLURM_JOB_ID:-$$}"
+if ! mkdir "$lock" 2>/dev/null; then
+  holder=""
+  for _ in 1 2 3 4 5; do  # (the job that made the lock may not have written its id yet)
+    holder=$(cat "$lock/job" 2>/dev/null || true)
+    [[ -n "$holder" ]] && break
+    sleep 1
+  done
+  if [[ -n "$holder" ]] && squeue -h -j "$holder" 2>/dev/null | grep -q .; then
+    echo "shard $K/$N done; job $holder is merging the shards"
+    exit 0
   fi
-  rmdir "$OUT/.merging"
-  echo "merged $N shards into $OUT/merged"
+  echo "reproduce.sbatch: taking over the merge lock $lock of job ${holder:-unknown}, which is no longer running"
+  rm -rf "$lock"
+  mkdir "$lock" || { echo "reproduce.sbatch: cannot take $lock; remove it and resubmit any index" >&2; exit 1; }
 fi
+echo "$me" >"$lock/job"
+shards=()
+for ((i = 1; i <= N; i++)); do shards+=("$OUT/shard-$i"); done
+if ! "$EXE" table "${shards[@]}" --out "$OUT/merged"; then
+  rm -rf "$lock"
+  exit 1
+fi
+rm -rf "$lock"
+echo "merged $N shards into $OUT/merged"
