@@ -120,7 +120,10 @@ bool write_merge_manifest(const std::string& dir, const std::vector<std::string>
   manifest["config"] = merged_config;
   OrderedJson machine = OrderedJson::object();
   if (!machines.empty())
-    for (const auto& [key, value] : machines.front().items()) {
+    for (const auto& item : machines.front().items()) {
+      // (named, not structured bindings: clang 14, which builds the fuzz targets, cannot capture those)
+      const std::string& key = item.key();
+      const OrderedJson& value = item.value();
       const bool same = std::all_of(machines.begin(), machines.end(), [&](const OrderedJson& m) { return m.contains(key) && m[key] == value; });
       machine[key] = same ? value : OrderedJson(joined(machines, key));
     }
