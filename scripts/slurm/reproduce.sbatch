@@ -15,8 +15,9 @@
 #
 # Requests. The #SBATCH lines below are defaults for a small cluster; options given to sbatch
 # override them. --cpus-per-task sets each shard's --jobs (one core when it is not given; results
-# do not depend on it), so --jobs is not among REPRODUCE_OPTIONS. The paper's plan needs about 60 CPU-seconds in all and under 100 MB per
-# shard, so --time and --mem are generous; on a cluster whose partitions allow less, lower them,
+# do not depend on it), so --jobs is not among REPRODUCE_OPTIONS. The paper's plan takes about 25
+# CPU-seconds on one machine (each shard also repeats the collection, about 3 s) and under 100 MB
+# a shard, so --time and --mem are generous; on a cluster whose partitions allow less, lower them,
 # or the array stays pending (squeue's reason says why: PartitionTimeLimit, PartitionConfig).
 #
 # Where results land. OUT/shard-k is a complete reproduce directory for shard k (its own
