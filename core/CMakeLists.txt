@@ -39,3 +39,9 @@ target_include_directories(rrtbench_core SYSTEM PRIVATE ${BOOST_MATH_INCLUDE_DIR
 set_source_files_properties(nearest_kdtree.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 # Box2D is an implementation detail of world.cpp: no public header includes it.
 target_link_libraries(rrtbench_core PRIVATE box2d::box2d Eigen3::Eigen PUBLIC nlohmann_json::nlohmann_json)
+# Eigen (used here only) stays inside this file: its template instantiations are hidden, so an
+# executable that also links OMPL, which instantiates the same Eigen templates in libompl.so,
+# never lends OMPL ours. Exported, a sanitized build's handmade-aligned allocator (Eigen picks
+# it under ASan) served OMPL's allocations, which OMPL's own build then freed with free():
+# "attempting free on address which was not malloc()-ed" in rrtbench-ompl.
+set_source_files_properties(gaussian_mixture.cpp PROPERTIES COMPILE_OPTIONS -fvisibility=hidden)

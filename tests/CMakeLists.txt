@@ -345,7 +345,12 @@ if(EXISTS /usr/bin/python3)
 else()
   add_test(NAME ompl_export COMMAND sh -c "echo 'skipped: no /usr/bin/python3'; exit 77")
 endif()
-set_tests_properties(ompl_export PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+# (about 8 s here; ten times that and more under ASan, which runs its three reproduces and a merge)
+if(RRTBENCH_SANITIZE)
+  set_tests_properties(ompl_export PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+else()
+  set_tests_properties(ompl_export PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()
 
 # scripts/learning_curve.py on a real tiny samplers run, its numbers recomputed from runs.csv.
 if(EXISTS /usr/bin/python3)
