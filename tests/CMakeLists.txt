@@ -238,7 +238,12 @@ if(EXISTS /usr/bin/python3)
 else()
   add_test(NAME figure_scripts COMMAND sh -c "echo 'skipped: no /usr/bin/python3'; exit 77")
 endif()
-set_tests_properties(figure_scripts PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+# (under 30 s here; the replays with their edges take longer than a minute under ASan)
+if(RRTBENCH_SANITIZE)
+  set_tests_properties(figure_scripts PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+else()
+  set_tests_properties(figure_scripts PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+endif()
 
 # scripts/make_report.py on a small run made on the fly (task 2, one trial a query): every row of
 # table.csv and comparison.csv appears cell by cell in a table of REPORT.md, and every claim id of
