@@ -366,7 +366,11 @@ if(EXISTS /usr/bin/python3)
 else()
   add_test(NAME learning_curve_script COMMAND sh -c "echo 'skipped: no /usr/bin/python3'; exit 77")
 endif()
-set_tests_properties(learning_curve_script PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+if(RRTBENCH_SANITIZE)  # (its collections and EM fits take minutes under ASan)
+  set_tests_properties(learning_curve_script PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+else()
+  set_tests_properties(learning_curve_script PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()
 
 # docs/FIDELITY.md cites what committed plans regenerate: its calibration table is the one
 # scenarios/experiments/calibration.json produces now (docs/calibration/table.csv, byte for byte),

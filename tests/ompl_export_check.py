@@ -145,8 +145,10 @@ def check_whole_set(label):
 
 # A filesystem without renameat2's exchange (strace makes every renameat2 fail with EINVAL): the
 # two-rename fallback gives the same set.
+# (LeakSanitizer cannot stop the world under strace's ptrace: off for this one run of a sanitized build)
 r = subprocess.run(["strace", "-f", "-o", os.devnull, "-e", "trace=renameat2", "-e", "inject=renameat2:error=EINVAL",
-                    exe, "export-ompl", run], capture_output=True, text=True)
+                    exe, "export-ompl", run], capture_output=True, text=True,
+                   env=dict(os.environ, ASAN_OPTIONS=os.environ.get("ASAN_OPTIONS", "") + ":detect_leaks=0"))
 check(r.returncode == 0, f"export-ompl without the exchange: exit {r.returncode}: {r.stderr}")
 check_whole_set("without the exchange")
 # Killed between the fallback's two renames: no ompl/, the old set in .ompl.old, a new one in
