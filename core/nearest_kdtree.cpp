@@ -24,6 +24,12 @@ NearestKdTree::NearestKdTree(const Metric& metric, int capacity) : metric_(metri
   ids_.resize(static_cast<std::size_t>(max_leaves) * kBucket);
   columns_.assign(static_cast<std::size_t>(max_leaves) * kBucket * std::max(metric_.dim, 1), 0.0);
   stack_.resize(static_cast<std::size_t>(2 * max_leaves) + 1);
+  block_kernel_ = block_kernel_for(metric_);
+  static_assert(kMaxStateDim == 6, "one query per dimension");
+  constexpr Query queries[] = {&NearestKdTree::nearest_in<1>, &NearestKdTree::nearest_in<2>,
+                               &NearestKdTree::nearest_in<3>, &NearestKdTree::nearest_in<4>,
+                               &NearestKdTree::nearest_in<5>, &NearestKdTree::nearest_in<6>};
+  query_ = queries[std::clamp(metric_.dim, 1, kMaxStateDim) - 1];
   clear();
 }
 
@@ -157,12 +163,119 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) NearestKdTree::Bloc
   }
   return out;
 }
+
+// block_nearest for a metric whose first P coordinates are its Euclidean block and whose next
+// T each have a weighted term (and no others do): the layouts of the builtin metrics, where the
+// loops' bounds are known at compile time. The same operations in the same order as
+// block_nearest, so the same doubles. With no Euclidean block the weighted sum is the metric
+// itself (factor * sqrt(0) + t is t), so no slot needs a second look.
+template <int P, int T>
+[[gnu::always_inline]] inline NearestKdTree::BlockBest fixed_block_nearest(const Metric& metric, const double* rows,
+                                                                          const State& q, int count, double best,
+                                                                          double factor, double squared_factor) {
+  double sq[kBucket];
+  if constexpr (P == 0) {
+    for (int j = 0; j < kBucket; ++j) sq[j] = 0.0;
+  } else {
+    for (int j = 0; j < kBucket; ++j) sq[j] = (rows[j] - q[0]) * (rows[j] - q[0]);
+    for (int i = 1; i < P; ++i)
+      for (int j = 0; j < kBucket; ++j) sq[j] += (rows[i * kBucket + j] - q[i]) * (rows[i * kBucket + j] - q[i]);
+  }
+  double linear[kBucket];
+  NearestKdTree::BlockBest out;
+  const bool exact = P == 0 || best == INFINITY;
+  if (exact) {
+    for (int j = 0; j < kBucket; ++j) linear[j] = factor * std::sqrt(sq[j]);
+  }
+  for (int t = 0; t < T; ++t) {
+    const int i = P + t;
+    const double w = metric.term_weight[i];
+    const double* c = rows + i * kBucket;
+    const double qi = q[i];
+    const bool angle = metric.is_angle[i];
+    if (t == 0 && !exact) {
+      for (int j = 0; j < kBucket; ++j) linear[j] = term(angle, w, c[j], qi);
+    } else {
+      for (int j = 0; j < kBucket; ++j) linear[j] += term(angle, w, c[j], qi);
+    }
+  }
+  if (exact) {
+    constexpr int kLanes = 8;
+    double lane[kLanes];
+    for (int l = 0; l < kLanes; ++l) lane[l] = INFINITY;
+    for (int j = 0; j < kBucket; j += kLanes)
+      for (int l = 0; l < kLanes; ++l) {
+        const double v = j + l < count ? linear[j + l] : INFINITY;
+        lane[l] = v < lane[l] ? v : lane[l];
+      }
+    for (int l = 0; l < kLanes; ++l) out.distance = lane[l] < out.distance ? lane[l] : out.distance;
+    if (out.distance < INFINITY)
+      for (out.slot = 0; linear[out.slot] != out.distance;) ++out.slot;
+    return out;
+  }
+  const auto exact_value = [&](int k) {
+    double rho = factor * std::sqrt(sq[k]);
+    for (int t = 0; t < T; ++t)
+      rho += term(metric.is_angle[P + t], metric.term_weight[P + t], rows[(P + t) * kBucket + k], q[P + t]);
+    return rho;
+  };
+  const double limit = best * NearestKdTree::kBoundMargin;
+  std::uint8_t keep[kBucket];
+  for (int j = 0; j < kBucket; ++j) {
+    const double rest = limit - linear[j];
+    keep[j] = (j < count) & (linear[j] <= limit) &
+              (squared_factor * sq[j] <= rest * rest * NearestKdTree::kBoundMargin);
+  }
+  for (int j = 0; j < count; j += 8) {
+    std::uint64_t eight;  // most slots are not kept: skip them eight at a time
+    std::memcpy(&eight, keep + j, sizeof eight);
+    for (int k = j; eight != 0; ++k, eight >>= 8) {
+      if (!(eight & 0xff)) continue;
+      const double rho = exact_value(k);
+      if (rho < out.distance) {
+        out.distance = rho;
+        out.slot = k;
+      }
+    }
+  }
+  return out;
+}
+
+#define RRTBENCH_FIXED_BLOCK(P, T)                                                                              \
+  __attribute__((target_clones("avx512f", "avx2", "default"))) NearestKdTree::BlockBest block_nearest_##P##_##T( \
+      const Metric& metric, const double* rows, const State& q, int count, double best, double factor,         \
+      double squared_factor) {                                                                                  \
+    return fixed_block_nearest<P, T>(metric, rows, q, count, best, factor, squared_factor);                     \
+  }
+RRTBENCH_FIXED_BLOCK(2, 1)  // the kinematic metric on (x, y, theta)
+RRTBENCH_FIXED_BLOCK(0, 6)  // the dynamic bicycle's weighted sum on six coordinates
+#undef RRTBENCH_FIXED_BLOCK
+
+// The P in "the first P coordinates are the Euclidean block and every later one has a weighted
+// term", or -1 when the metric is not laid out so.
+int fixed_layout(const Metric& m) {
+  for (int k = 0; k < m.position_count; ++k)
+    if (m.position_dims[k] != k || m.term_weight[k] != 0.0) return -1;
+  for (int i = m.position_count; i < m.dim; ++i)
+    if (m.term_weight[i] == 0.0) return -1;
+  return m.position_count;
+}
+}  // namespace
+
+NearestKdTree::BlockKernel NearestKdTree::block_kernel_for(const Metric& m) {
+  const int p = fixed_layout(m);
+  if (p == 2 && m.dim == 3) return block_nearest_2_1;
+  if (p == 0 && m.dim == 6) return block_nearest_0_6;
+  return block_nearest;
+}
+
+namespace {
 }  // namespace
 
 NearestKdTree::BlockBest NearestKdTree::leaf_nearest(const Node& leaf, const State& q, double best,
                                                      bool columns) const {
   if (columns) {
-    return block_nearest(metric_, &columns_[static_cast<std::size_t>(leaf.block) * metric_.dim * kBucket], q,
+    return block_kernel_(metric_, &columns_[static_cast<std::size_t>(leaf.block) * metric_.dim * kBucket], q,
                          leaf.count, best, metric_.position_factor(), squared_factor_);
   }
   BlockBest out;
@@ -267,11 +380,12 @@ void NearestKdTree::split(int leaf) {
   nodes_.push_back(right);
 }
 
+template <int D>
 NearestKdTree::Gap NearestKdTree::box_gap(const Node& node, const State& q) const {
-  // Branch-free over all kMaxStateDim coordinates (those past the metric's are 0 in q and in
-  // every box, and weigh nothing), so the compiler unrolls and pairs them.
+  // Branch-free over the metric's D coordinates, known at compile time, so the compiler
+  // unrolls and pairs them.
   Gap g;
-  for (int i = 0; i < kMaxStateDim; ++i) {
+  for (int i = 0; i < D; ++i) {
     const double lo = node.lo[i], hi = node.hi[i], qi = q[i];
     double gap = std::max(std::max(lo - qi, qi - hi), 0.0);
     // On the circle (q and the interval in [-pi, pi)), the other way round is
@@ -305,9 +419,12 @@ bool NearestKdTree::may_hold(const Gap& g, double best) const {
   return (g.linear <= limit) & (squared_factor_ * g.squared <= rest * rest * kBoundMargin);
 }
 
-int NearestKdTree::nearest(const State& raw) const {
+int NearestKdTree::nearest(const State& raw) const { return (this->*query_)(raw); }
+
+template <int D>
+int NearestKdTree::nearest_in(const State& raw) const {
   State q{};
-  for (int i = 0; i < metric_.dim; ++i) q[i] = metric_.is_angle[i] ? wrap_angle(raw[i]) : raw[i];
+  for (int i = 0; i < D; ++i) q[i] = metric_.is_angle[i] ? wrap_angle(raw[i]) : raw[i];
   double best = INFINITY;
   int best_id = -1;
   const bool columns = stored_angles_within_pi_ && angles_within_pi(raw);
@@ -329,7 +446,7 @@ int NearestKdTree::nearest(const State& raw) const {
       const Gap far_gap = plane_gap(node, q, far_is_right);
       stack[top] = {node.left + far_is_right, far_gap};
       top += may_hold(far_gap, best);
-      if (best < INFINITY && !may_hold(box_gap(nodes_[near], q), best)) {
+      if (best < INFINITY && !may_hold(box_gap<D>(nodes_[near], q), best)) {
         pruned = true;
         break;
       }
@@ -352,7 +469,7 @@ int NearestKdTree::nearest(const State& raw) const {
     n = -1;
     while (top > 0) {
       const Pending p = stack[--top];
-      if (may_hold(p.gap, best) && may_hold(box_gap(nodes_[p.node], q), best)) {
+      if (may_hold(p.gap, best) && may_hold(box_gap<D>(nodes_[p.node], q), best)) {
         n = p.node;
         break;
       }

@@ -69,7 +69,17 @@ class NearestKdTree {
     int node;
     Gap gap;
   };
+  template <int D>
   Gap box_gap(const Node& node, const State& q) const;
+  /// nearest() for a metric of D coordinates.
+  template <int D>
+  int nearest_in(const State& q) const;
+  using Query = int (NearestKdTree::*)(const State&) const;
+  /// A leaf's scan (see block_nearest in the .cpp): the general one, or one for the layout of a
+  /// builtin metric.
+  using BlockKernel = BlockBest (*)(const Metric& metric, const double* rows, const State& q, int count,
+                                    double best, double factor, double squared_factor);
+  static BlockKernel block_kernel_for(const Metric& metric);
   /// A lower bound of the gap from q to the box of an internal node's child on the other side
   /// of its split from q: the gap to the split plane alone.
   Gap plane_gap(const Node& node, const State& q, bool far_is_right) const;
@@ -96,6 +106,8 @@ class NearestKdTree {
   bool stored_angles_within_pi_ = true;
   int blocks_ = 0;
   int size_ = 0;
+  Query query_ = nullptr;
+  BlockKernel block_kernel_ = nullptr;
   mutable std::vector<Pending> stack_;  // query scratch, sized once
 };
 
