@@ -54,31 +54,43 @@ Metric dynamic_metric(const MetricParams& params, const StateSpace& space) {
 
 void Metric::to_each(const State* a, int n, const State& b, double* out) const {
   constexpr double two_pi = 2.0 * std::numbers::pi;
-  // The operations of between() in its order, coordinate by coordinate across all j (loops
-  // the compiler vectorises). An angle difference beyond 2 pi needs angle_distance's fmod:
-  // those few are recomputed by between() at the end.
+  // The operations of between() in its order, for all j at once in loops the compiler
+  // vectorises. An angle difference beyond 2 pi needs angle_distance's fmod: those few are
+  // recomputed by between() at the end.
   bool refit = false;
-  for (int j = 0; j < n; ++j) out[j] = 0.0;
-  for (int k = 0; k < position_count; ++k) {
-    const int i = position_dims[k];
+  if (dim == 3 && position_count == 2 && position_dims[0] == 0 && position_dims[1] == 1 && is_angle[2] &&
+      term_weight[0] == 0.0 && term_weight[1] == 0.0 && term_weight[2] != 0.0) {
+    // The kinematic metric on (x, y, theta), in one pass (0 + dx * dx is dx * dx exactly).
+    const double factor = position_factor(), w = term_weight[2];
     for (int j = 0; j < n; ++j) {
-      const double d = a[j][i] - b[i];
-      out[j] += d * d;
+      const double dx = a[j][0] - b[0], dy = a[j][1] - b[1];
+      const double d = std::fabs(a[j][2] - b[2]), other = two_pi - d;
+      refit |= d > two_pi;
+      out[j] = factor * std::sqrt(dx * dx + dy * dy) + w * std::min(d, other);
     }
-  }
-  const double factor = position_factor();
-  for (int j = 0; j < n; ++j) out[j] = factor * std::sqrt(out[j]);
-  for (int i = 0; i < dim; ++i) {
-    const double w = term_weight[i];
-    if (w == 0.0) continue;
-    if (is_angle[i]) {
+  } else {  // any other layout, coordinate by coordinate
+    for (int j = 0; j < n; ++j) out[j] = 0.0;
+    for (int k = 0; k < position_count; ++k) {
+      const int i = position_dims[k];
       for (int j = 0; j < n; ++j) {
-        const double d = std::fabs(a[j][i] - b[i]), other = two_pi - d;
-        refit |= d > two_pi;
-        out[j] += w * std::min(d, other);
+        const double d = a[j][i] - b[i];
+        out[j] += d * d;
       }
-    } else {
-      for (int j = 0; j < n; ++j) out[j] += w * std::fabs(a[j][i] - b[i]);
+    }
+    const double factor = position_factor();
+    for (int j = 0; j < n; ++j) out[j] = factor * std::sqrt(out[j]);
+    for (int i = 0; i < dim; ++i) {
+      const double w = term_weight[i];
+      if (w == 0.0) continue;
+      if (is_angle[i]) {
+        for (int j = 0; j < n; ++j) {
+          const double d = std::fabs(a[j][i] - b[i]), other = two_pi - d;
+          refit |= d > two_pi;
+          out[j] += w * std::min(d, other);
+        }
+      } else {
+        for (int j = 0; j < n; ++j) out[j] += w * std::fabs(a[j][i] - b[i]);
+      }
     }
   }
   if (refit)

@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
+#include <vector>
 
 #include "core/metric.h"
 #include "test_support.h"
@@ -55,6 +58,35 @@ TEST(Metric, Task1UsesThePapersWeights) {
   EXPECT_EQ(s.metric_type, "kinematic");
   EXPECT_EQ(s.metric_params.at("position_weight"), 0.8);
   EXPECT_EQ(s.metric_params.at("heading_weight"), 0.2);
+}
+
+
+// to_each is between() for many states at once, bit for bit: on the kinematic layout (its own
+// pass), with a zero heading weight and under the dynamic metric (the general passes), and with
+// headings more than 2 pi apart (between's fmod).
+TEST(Metric, ToEachIsBetweenBitForBit) {
+  StateSpace dynamic_space;
+  dynamic_space.dim = 6;
+  dynamic_space.is_angle = {false, false, true, false, false, false};
+  const Metric dynamic = builtin_metrics().at("dynamic").build(
+      {{"x_weight", 0.4}, {"y_weight", 0.3}, {"heading_weight", 0.2}, {"velocity_weight", 0.05},
+       {"yaw_rate_weight", 0.05}},
+      dynamic_space);
+  Rng rng(11);
+  for (const Metric& m : {kinematic(0.8, 0.2), kinematic(1.0, 0.0), dynamic}) {
+    for (const double spread : {3.14, 20.0}) {
+      std::vector<State> a(77);
+      for (State& s : a)
+        for (int i = 0; i < m.dim; ++i) s[i] = rng.uniform(-spread, spread);
+      State b{};
+      for (int i = 0; i < m.dim; ++i) b[i] = rng.uniform(-spread, spread);
+      std::vector<double> out(a.size());
+      m.to_each(a.data(), static_cast<int>(a.size()), b, out.data());
+      for (std::size_t j = 0; j < a.size(); ++j)
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(out[j]), std::bit_cast<std::uint64_t>(m(a[j], b)))
+            << "dim " << m.dim << ", spread " << spread << ", state " << j;
+    }
+  }
 }
 
 }  // namespace
