@@ -296,11 +296,25 @@ void NearestKdTree::grow_box(Node& node, const State& s) const {
   }
 }
 
+State NearestKdTree::box_point(const State& raw) const {
+  State s{};  // the coordinates the metric ignores stay 0 in every box (box_gap relies on it)
+  for (int i = 0; i < metric_.dim; ++i)
+    if (axis_weight_[i] > 0.0) s[i] = metric_.is_angle[i] ? wrap_angle(raw[i]) : raw[i];
+  return s;
+}
+
 void NearestKdTree::insert(const State& raw) {
-  State s{};  // past the metric's coordinates every box stays 0 (box_gap relies on it)
-  for (int i = 0; i < metric_.dim; ++i) s[i] = metric_.is_angle[i] ? wrap_angle(raw[i]) : raw[i];
+  const State s = box_point(raw);
+  // A vertex with a coordinate the metric weighs that is not finite is at a NaN or infinite
+  // distance from every query, so it is never the nearest (the scan's strict '<' never takes
+  // it): it keeps its id but is not stored, and no box or split ever sees it.
+  for (int i = 0; i < metric_.dim; ++i)
+    if (!std::isfinite(s[i])) {
+      ++size_;
+      return;
+    }
   int n = 0;
-  if (size_ == 0) {
+  if (nodes_[0].left < 0 && nodes_[0].count == 0) {
     nodes_[0].lo = s;
     nodes_[0].hi = s;
   }
@@ -325,13 +339,7 @@ void NearestKdTree::insert(const State& raw) {
 // Splits a full leaf in two halves along the coordinate of widest weighted extent. Halving by
 // rank (not by value) always makes progress, even when states coincide.
 void NearestKdTree::split(int leaf) {
-  struct Slot {
-    State state;  // as inserted
-    int id;
-  };
-  Slot slots[kBucket];  // on the stack: inserting allocates nothing
   const int block = nodes_[leaf].block;
-  for (int k = 0; k < kBucket; ++k) slots[k] = {stored(block, k), ids_[static_cast<std::size_t>(block) * kBucket + k]};
   int dim = 0;
   double widest = -1.0;
   for (int i = 0; i < metric_.dim; ++i) {
@@ -341,17 +349,32 @@ void NearestKdTree::split(int leaf) {
       dim = i;
     }
   }
-  auto key = [&](const Slot& a) {
-    return metric_.is_angle[dim] ? wrap_angle(a.state[dim]) : a.state[dim];
-  };
-  std::sort(slots, slots + kBucket, [&](const Slot& a, const Slot& b) { return key(a) < key(b); });
+  // Stored states are finite where the metric looks (insert), so the keys are ordered.
+  double keys[kBucket], order[kBucket];  // on the stack: inserting allocates nothing
+  const double* column = &columns_[(static_cast<std::size_t>(block) * metric_.dim + dim) * kBucket];
+  for (int k = 0; k < kBucket; ++k) {
+    State one{};
+    one[dim] = column[k];
+    order[k] = keys[k] = box_point(one)[dim];
+  }
   constexpr int half = kBucket / 2;
-  const double split_value = key(slots[half]);
-  // Each half back in insertion order, so the first slot of a leaf at the least distance is
-  // the earliest vertex there (the query's tie rule needs no id comparison within a leaf).
-  auto by_id = [](const Slot& a, const Slot& b) { return a.id < b.id; };
-  std::sort(slots, slots + half, by_id);
-  std::sort(slots + half, slots + kBucket, by_id);
+  std::nth_element(order, order + half, order + kBucket);
+  const double split_value = order[half];
+  // The left half is the `half` first by (key, insertion order); slots are in insertion order,
+  // so each half stays in it: the first slot of a leaf at the least distance is the earliest
+  // vertex there (the query's tie rule needs no id comparison within a leaf).
+  int ties_left = half;
+  for (int k = 0; k < kBucket; ++k) ties_left -= keys[k] < split_value;
+  struct Slot {
+    State state;  // as inserted
+    int id;
+  };
+  Slot slots[kBucket];
+  int to_left = 0, to_right = half;
+  for (int k = 0; k < kBucket; ++k) {
+    const bool left_half = keys[k] < split_value || (keys[k] == split_value && ties_left-- > 0);
+    slots[left_half ? to_left++ : to_right++] = {stored(block, k), ids_[static_cast<std::size_t>(block) * kBucket + k]};
+  }
   Node left, right;
   left.block = block;
   right.block = blocks_++;
@@ -361,8 +384,7 @@ void NearestKdTree::split(int leaf) {
     for (int k = 0; k < half; ++k) {
       write_columns(child->block, k, cs[k].state);
       ids_[static_cast<std::size_t>(child->block) * kBucket + k] = cs[k].id;
-      State st{};
-      for (int i = 0; i < metric_.dim; ++i) st[i] = metric_.is_angle[i] ? wrap_angle(cs[k].state[i]) : cs[k].state[i];
+      const State st = box_point(cs[k].state);
       if (k == 0) {
         child->lo = child->hi = st;
       } else {

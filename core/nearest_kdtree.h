@@ -92,6 +92,8 @@ class NearestKdTree {
   /// The state in a slot as inserted (from the columns; 0 past the metric's coordinates).
   State stored(int block, int slot) const;
   bool angles_within_pi(const State& s) const;
+  /// A state as the boxes hold it: angles wrapped, the coordinates the metric ignores 0.
+  State box_point(const State& raw) const;
   void split(int leaf);
   void grow_box(Node& node, const State& s) const;
 

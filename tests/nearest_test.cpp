@@ -106,6 +106,31 @@ TEST(NearestKdTree, ManyCoincidentStatesStillSplitAndTieToTheFirst) {
   EXPECT_EQ(index.size(), kN + 1);
 }
 
+// A vertex with a NaN or infinite coordinate the metric weighs is never the nearest of a finite
+// query; one whose only non-finite coordinate has no weight (the heading, under the second
+// metric) is an ordinary vertex. Both as the linear scan has it, in trees of every mix.
+TEST(NearestKdTree, NonFiniteVerticesAreAsTheScanHasThem) {
+  for (const Metric& m : {metric(0.8, 0.2), metric(1.0, 0.0)}) {
+    for (int nan_every : {1, 2, 3}) {
+      Rng rng(40 + nan_every);
+      constexpr int kN = 600;
+      NearestKdTree index(m, kN);
+      LinearNearest scan(m, kN);
+      for (int i = 0; i < kN; ++i) {
+        State p{rng.uniform(0, 1.8), rng.uniform(0, 1.125), rng.uniform(-3.1, 3.1)};
+        if (i % nan_every == 0 && i % 5 != 0) p[i % 3] = i % 2 ? std::numeric_limits<double>::quiet_NaN() : INFINITY;
+        index.insert(p);
+        scan.insert(p);
+      }
+      for (int k = 0; k < 500; ++k) {
+        const State q{rng.uniform(0, 1.8), rng.uniform(0, 1.125), rng.uniform(-3.1, 3.1)};
+        ASSERT_EQ(index.nearest(q), scan.nearest(q))
+            << "query " << k << ", every " << nan_every << ", heading weight " << m.term_weight[2];
+      }
+    }
+  }
+}
+
 TEST(NearestKdTree, AngleWrapsAcrossPi) {
   // Headings just either side of +-pi are close: the bound must go the short way round.
   const Metric m = metric(0.0, 1.0);
