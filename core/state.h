@@ -33,6 +33,12 @@ inline double angle_distance(double a, double b) {
   return std::min(d, two_pi - d);
 }
 
+/// The cos and sin of a state's heading (coordinate 2), as a model composed them.
+struct HeadingRotation {
+  double cos = 1.0;
+  double sin = 0.0;
+};
+
 /// The coordinates of a model's state: names with units, sampling bounds, which are angles.
 /// Invariant: lower[i] < upper[i] for i < dim; angle coordinates are wrapped to [-pi, pi).
 struct StateSpace {

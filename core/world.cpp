@@ -34,6 +34,12 @@ namespace rrtbench {
 // Poses within margin of contact, with a NaN, or with |theta| above the limit take the
 // reference path, the code footprint_free ran before the pre-test existed.
 //
+// A model may give the heading's cos and sin composed from two rotations (within 1e-12, far
+// inside the margin) instead of std::cos and std::sin: the pre-test's verdicts hold for the
+// pose as footprint_free would turn it, a bounds test within the margin of a wall is taken
+// again with std::cos and std::sin, and so is every pose that reaches Box2D (whose circle
+// reject uses the centre), so the answer is the same on every path.
+//
 // Both verdicts pay: about 0.5% of the planner's pose/obstacle pairs are too close to call;
 // without the overlap verdict task 4's checks cost 3.5 times as much. Obstacles are few (<= 4
 // in the task scenarios) and scanned in order; a b2DynamicTree over them would pay off only
@@ -237,24 +243,39 @@ World::World(Rect bounds, std::vector<Obstacle> obstacles, FootprintDef footprin
 }
 
 bool World::footprint_free(double x, double y, double theta) const {
-  return free_at(x, y, theta, /*pretest=*/true);
+  return free_at(x, y, theta, std::cos(theta), std::sin(theta), /*exact_rotation=*/true, /*pretest=*/true);
+}
+
+bool World::footprint_free(double x, double y, double theta, HeadingRotation rotation) const {
+  return free_at(x, y, theta, rotation.cos, rotation.sin, /*exact_rotation=*/false, /*pretest=*/true);
 }
 
 bool World::footprint_free_box2d(double x, double y, double theta) const {
-  return free_at(x, y, theta, /*pretest=*/false);
+  return free_at(x, y, theta, std::cos(theta), std::sin(theta), /*exact_rotation=*/true, /*pretest=*/false);
 }
 
-bool World::free_at(double x, double y, double theta, bool pretest) const {
-  const double c = std::cos(theta), s = std::sin(theta);
+bool World::free_at(double x, double y, double theta, double c, double s, bool exact_rotation, bool pretest) const {
+  const auto with_exact_rotation = [&] {
+    return free_at(x, y, theta, std::cos(theta), std::sin(theta), /*exact_rotation=*/true, pretest);
+  };
   const double cx = x + c * centre_offset_, cy = y + s * centre_offset_;
   // Half extents of the rotated rectangle's axis-aligned box.
   const double ex = std::fabs(c) * half_length_ + std::fabs(s) * half_width_;
   const double ey = std::fabs(s) * half_length_ + std::fabs(c) * half_width_;
+  // A rotation within 1e-12 moves the box by under 1e-12 m per metre of footprint, far inside
+  // the margin: a box within it of a wall (or NaN) is tested again with the exact rotation.
+  if (!exact_rotation) {
+    const double m = shapes_->margin;
+    if (!(std::fabs(cx - ex - bounds_.min_x) > m && std::fabs(bounds_.max_x - (cx + ex)) > m &&
+          std::fabs(cy - ey - bounds_.min_y) > m && std::fabs(bounds_.max_y - (cy + ey)) > m))
+      return with_exact_rotation();
+  }
   if (cx - ex < bounds_.min_x || cx + ex > bounds_.max_x || cy - ey < bounds_.min_y ||
       cy + ey > bounds_.max_y)
     return false;
   // Past the bounds test x and y are finite or NaN; a NaN would be swallowed by fmin/fmax.
   pretest = pretest && std::fabs(theta) <= kMaxPretestTheta && !std::isnan(x + y);
+  if (!pretest && !exact_rotation) return with_exact_rotation();
   const FootprintAt f{cx, cy, c, s, half_length_, half_width_, ex, ey};
   b2Transform xf;
   bool have_xf = false;
@@ -263,7 +284,9 @@ bool World::free_at(double x, double y, double theta, bool pretest) const {
       switch (shapes_->verdict(i, f)) {
         case Verdict::kApart: continue;
         case Verdict::kOverlap: return false;
-        case Verdict::kTooClose: break;  // Box2D decides, as on the reference path
+        case Verdict::kTooClose:  // Box2D decides, as on the reference path
+          if (!exact_rotation) return with_exact_rotation();
+          break;
       }
     }
     if (shapes_->box2d_overlap(i, cx, cy, footprint_radius_, x, y, theta, xf, have_xf)) return false;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/polygon.h"
+#include "core/state.h"
 
 namespace rrtbench {
 
@@ -43,6 +44,10 @@ class World {
   /// exact double-precision test decides the poses whose geometry is certain and only the rest
   /// reach Box2D. Allocates nothing.
   bool footprint_free(double x, double y, double theta) const;
+  /// footprint_free(x, y, theta), given theta's cos and sin within 1e-12 (a model composed
+  /// them): the same answer for every pose. They serve the exact pre-test, whose margins are
+  /// far wider; a pose the pre-test cannot decide gets std::cos and std::sin, as always.
+  bool footprint_free(double x, double y, double theta, HeadingRotation rotation) const;
 
   /// The reference decision footprint_free must reproduce: the bounds test, then per obstacle
   /// a bounding-circle reject and Box2D's b2TestOverlap (GJK in float). For the oracle test and
@@ -57,7 +62,9 @@ class World {
 
  private:
   struct Shapes;  // the Box2D shapes, behind world.cpp so no other file sees Box2D
-  bool free_at(double x, double y, double theta, bool pretest) const;
+  /// exact_rotation: c and s are std::cos(theta) and std::sin(theta); otherwise within 1e-12
+  /// of them, and a decision they could change is taken again with those.
+  bool free_at(double x, double y, double theta, double c, double s, bool exact_rotation, bool pretest) const;
   Rect bounds_;
   std::vector<Obstacle> obstacles_;
   FootprintDef footprint_;

@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "core/models/kinematic_car.h"
 #include "test_support.h"
@@ -79,6 +81,37 @@ TEST(KinematicCar, MotionTableEqualsDirectRk4FromAnyPose) {
       EXPECT_LT(all[i][2], std::numbers::pi);
     }
   }
+}
+
+// The rotations the collision test takes from the car: the end states are propagate_all's,
+// and each end heading's cos and sin are std::cos's and std::sin's within a few units in the
+// last place (World::footprint_free allows 1e-12), across the wrap at +-pi too; a start
+// heading outside [-pi, pi] gets none.
+TEST(KinematicCar, ComposedRotationsAreTheEndHeadingsCosAndSin) {
+  std::vector<Input> inputs;
+  for (double v : {0.05, 0.01, -0.01})
+    for (int g = -45; g <= 45; g += 5) inputs.push_back({v, g * kDeg, 0, 0});
+  const KinematicCar car = car_with(inputs, {0.5, 3, Integrator::kRk4});
+  Rng rng(8);
+  std::vector<State> all(inputs.size()), plain(inputs.size());
+  std::vector<HeadingRotation> rotations(inputs.size());
+  double worst = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    const double th = k % 10 == 0 ? (k % 20 == 0 ? 1.0 : -1.0) * (std::numbers::pi - rng.uniform(0, 1e-3))
+                                  : rng.uniform(-std::numbers::pi, std::numbers::pi);
+    const State x{rng.uniform(0, 3), rng.uniform(0, 3), th};
+    ASSERT_TRUE(car.propagate_all_rotations(x, all, rotations));
+    car.propagate_all(x, plain);
+    for (int i = 0; i < car.input_count(); ++i) {
+      ASSERT_EQ(all[i], plain[i]);
+      worst = std::max({worst, std::fabs(rotations[i].cos - std::cos(all[i][2])),
+                        std::fabs(rotations[i].sin - std::sin(all[i][2]))});
+    }
+  }
+  EXPECT_LT(worst, 2e-15);  // 9e-16 measured: four units in the last place of 1
+  EXPECT_FALSE(car.propagate_all_rotations(State{1.0, 1.0, 7.0}, all, rotations));
+  car.propagate_all(State{1.0, 1.0, 7.0}, plain);
+  EXPECT_EQ(all, plain);
 }
 
 TEST(KinematicCar, StopInputLeavesTheStateExactlyUnchanged) {

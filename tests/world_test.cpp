@@ -161,6 +161,12 @@ struct Oracle {
                     << std::hexfloat << x << " " << y << " " << th << std::defaultfloat << " ("
                     << x << " " << y << " " << th << ")";
     free += box2d;
+    // The same answer from a rotation a model composed (KinematicCar::propagate_all_rotations):
+    // its cos and sin off by up to 1e-12.
+    const HeadingRotation r{std::cos(th) + perturb.uniform(-1e-12, 1e-12), std::sin(th) + perturb.uniform(-1e-12, 1e-12)};
+    if (world.footprint_free(x, y, th, r) != box2d && ++rotation_mismatches <= 10)
+      ADD_FAILURE() << "footprint_free with a composed rotation differs from Box2D's " << box2d << " at pose "
+                    << std::hexfloat << x << " " << y << " " << th << std::defaultfloat;
     // Box2D turns the footprint by float(th): beyond |th| = 16 that is no longer th to 1e-5 m,
     // and footprint_free leaves such poses to Box2D altogether.
     if (!std::isfinite(x) || !std::isfinite(y) || !(std::fabs(th) <= 16.0)) return;
@@ -185,7 +191,8 @@ struct Oracle {
 
   const World& world;
   std::vector<std::vector<Vec2>> polys;
-  long poses = 0, mismatches = 0, free = 0, near = 0, box2d_inexact = 0;
+  Rng perturb{12345};
+  long poses = 0, mismatches = 0, rotation_mismatches = 0, free = 0, near = 0, box2d_inexact = 0;
   double worst_box2d = 0.0;  // largest |SAT gap| at which Box2D's answer differed from exact
 };
 
@@ -289,6 +296,25 @@ void random_poses(Oracle& o, Rng& rng, int count) {
   }
 }
 
+// Poses whose footprint's bounding box is at signed distance d from a wall (inside for d > 0).
+void wall_contacts(Oracle& o, Rng& rng, int samples) {
+  const Rect& b = o.world.bounds();
+  for (double d0 : kOffsets)
+    for (double d : {d0, -d0})
+      for (int k = 0; k < samples; ++k) {
+        const double th = k % 4 == 0 ? (k / 4 % 4) * std::numbers::pi / 2 - std::numbers::pi
+                                     : rng.uniform(-std::numbers::pi, std::numbers::pi);
+        const auto c = corner_offsets(o.world, th);
+        double lo_x = INFINITY, hi_x = -INFINITY, lo_y = INFINITY, hi_y = -INFINITY;
+        for (const Vec2& p : c) lo_x = std::min(lo_x, p.x), hi_x = std::max(hi_x, p.x), lo_y = std::min(lo_y, p.y), hi_y = std::max(hi_y, p.y);
+        const double x = rng.uniform(b.min_x + 0.5, b.max_x - 0.5), y = rng.uniform(b.min_y + 0.5, b.max_y - 0.5);
+        o.check(b.min_x + d - lo_x, y, th);
+        o.check(b.max_x - d - hi_x, y, th);
+        o.check(x, b.min_y + d - lo_y, th);
+        o.check(x, b.max_y - d - hi_y, th);
+      }
+}
+
 // Headings far outside [-pi, pi] and non-finite coordinates, at near-contact positions.
 void hostile_poses(Oracle& o) {
   constexpr double kNan = std::numeric_limits<double>::quiet_NaN(), kInf = INFINITY;
@@ -323,8 +349,10 @@ void check_world(Oracle& o, std::uint64_t seed, int random_count, int samples) {
   edge_contacts(o, rng, /*aligned=*/false, samples);
   edge_contacts(o, rng, /*aligned=*/true, samples);
   vertex_contacts(o, rng, samples);
+  wall_contacts(o, rng, samples);
   hostile_poses(o);
   EXPECT_EQ(o.mismatches, 0) << "of " << o.poses << " poses";
+  EXPECT_EQ(o.rotation_mismatches, 0) << "of " << o.poses << " poses";
 }
 
 TEST(WorldOracle, AgreesWithBox2DOnEveryTaskWorld) {

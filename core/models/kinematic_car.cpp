@@ -21,6 +21,8 @@ KinematicCar::KinematicCar(KinematicCarParams params, std::vector<Input> inputs,
     motion_dx_.push_back(end[0]);
     motion_dy_.push_back(end[1]);
     motion_dtheta_.push_back(end[2]);
+    motion_cos_.push_back(std::cos(end[2]));
+    motion_sin_.push_back(std::sin(end[2]));
   }
 }
 
@@ -71,10 +73,23 @@ State KinematicCar::propagate(const State& x, int input) const {
   return apply(x, m, std::cos(x[2]), std::sin(x[2]));
 }
 
-void KinematicCar::propagate_all(const State& x, std::span<State> out) const {
+void KinematicCar::propagate_all(const State& x, std::span<State> out) const { propagate_inputs(x, out, nullptr); }
+
+bool KinematicCar::propagate_all_rotations(const State& x, std::span<State> out,
+                                           std::span<HeadingRotation> rotations) const {
+  // Past [-pi, pi] x's heading plus an input's rounds by more than an ulp of pi (only a start
+  // given unwrapped): then the rotations are not given.
+  const bool composed = std::fabs(x[2]) <= std::numbers::pi;
+  propagate_inputs(x, out, composed ? rotations.data() : nullptr);
+  return composed;
+}
+
+void KinematicCar::propagate_inputs(const State& x, std::span<State> out, HeadingRotation* rotations) const {
   // apply() for every input, a block at a time: the end poses are computed for the whole block
   // at once (loops the compiler vectorises, the same operations in the same order, so the same
-  // doubles), and wrap_angle runs only for a heading that leaves [-pi, pi).
+  // doubles), and wrap_angle runs only for a heading that leaves [-pi, pi). An end heading's
+  // rotation is x's composed with the input's: within a few units in the last place of its
+  // cos and sin, for the collision test's exact pre-test (World::footprint_free).
   const double c = std::cos(x[2]), s = std::sin(x[2]);
   constexpr int kBlock = 64;
   double ex[kBlock], ey[kBlock], eth[kBlock];
@@ -94,6 +109,11 @@ void KinematicCar::propagate_all(const State& x, std::span<State> out) const {
       out[static_cast<std::size_t>(start + k)] =
           State{ex[k], ey[k], th >= -std::numbers::pi && th < std::numbers::pi ? th : wrap_angle(th)};
     }
+    if (rotations == nullptr) continue;
+    const double* dc = &motion_cos_[static_cast<std::size_t>(start)];
+    const double* ds = &motion_sin_[static_cast<std::size_t>(start)];
+    HeadingRotation* r = rotations + start;
+    for (int k = 0; k < count; ++k) r[k] = {c * dc[k] - s * ds[k], s * dc[k] + c * ds[k]};
   }
 }
 

@@ -21,6 +21,8 @@ class KinematicCar final : public Model {
   State derivative(const State& x, int input) const override;
   State propagate(const State& x, int input) const override;
   void propagate_all(const State& x, std::span<State> out) const override;
+  bool propagate_all_rotations(const State& x, std::span<State> out,
+                               std::span<HeadingRotation> rotations) const override;
 
   /// Direct RK4 from x (no use of the motion table); the reference propagate() must match.
   State integrate_rk4(const State& x, int input) const;
@@ -32,6 +34,8 @@ class KinematicCar final : public Model {
     double dx, dy, dtheta;  // displacement in the body frame of the start pose
   };
   State apply(const State& x, const Motion& m, double c, double s) const;
+  /// propagate_all, and the end headings' rotations when `rotations` is not null.
+  void propagate_inputs(const State& x, std::span<State> out, HeadingRotation* rotations) const;
 
   KinematicCarParams params_;
   std::vector<Input> inputs_;
@@ -40,6 +44,7 @@ class KinematicCar final : public Model {
   // every Runge-Kutta step, so one step's body-frame displacement per input is computed once
   // (kept by coordinate, so propagate_all computes a block of inputs at once).
   std::vector<double> motion_dx_, motion_dy_, motion_dtheta_;
+  std::vector<double> motion_cos_, motion_sin_;  // of motion_dtheta_
 };
 
 }  // namespace rrtbench

@@ -40,6 +40,16 @@ class Model {
   /// propagate() for every input, in input order; out.size() >= input_count().
   /// The planner's hot path: must not allocate.
   virtual void propagate_all(const State& x, std::span<State> out) const = 0;
+  /// propagate_all, and, from a model that composes each end heading's rotation from x's and
+  /// its input's without calling cos and sin, the rotation of every out[i][2] within a few
+  /// units in the last place: then true (rotations.size() >= input_count()). By default
+  /// false, and `rotations` is left as it is. Must not allocate.
+  virtual bool propagate_all_rotations(const State& x, std::span<State> out,
+                                       std::span<HeadingRotation> rotations) const {
+    (void)rotations;
+    propagate_all(x, out);
+    return false;
+  }
 };
 
 /// What a scenario file says about its model, after unit conversion.

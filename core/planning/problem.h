@@ -38,4 +38,9 @@ inline bool state_valid(const Problem& p, const State& s) {
   return p.space->contains(s) && p.world->footprint_free(s[0], s[1], s[2]);
 }
 
+/// state_valid, given the cos and sin of s's heading within 1e-12: the same answer.
+inline bool state_valid(const Problem& p, const State& s, HeadingRotation rotation) {
+  return p.space->contains(s) && p.world->footprint_free(s[0], s[1], s[2], rotation);
+}
+
 }  // namespace rrtbench

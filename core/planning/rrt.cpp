@@ -8,7 +8,7 @@ namespace rrtbench {
 Rrt::Rrt(const Problem& problem)
     : Planner(problem),
       nearest_(*problem.metric, vertex_capacity(problem)),
-      candidates_(static_cast<std::size_t>(problem.model->input_count())) {}
+      candidates_(problem.model->input_count()) {}
 
 int Rrt::select_input(const State& x_near, const State& x_rand, State* x_new,
                       std::int64_t* checks) {

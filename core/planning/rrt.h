@@ -14,6 +14,7 @@
 
 #include "core/nearest_kdtree.h"
 #include "core/planning/planner.h"
+#include "core/planning/select_input.h"
 
 namespace rrtbench {
 
@@ -32,7 +33,7 @@ class Rrt final : public Planner {
   PlanOutcome do_plan(const State& start, Sampler& sampler, Rng& rng) override;
 
   NearestKdTree nearest_;
-  std::vector<State> candidates_;
+  Candidates candidates_;
 };
 
 }  // namespace rrtbench

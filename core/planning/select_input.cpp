@@ -4,10 +4,11 @@
 
 namespace rrtbench {
 
-int select_input(const Problem& problem, const State& x_near, const State& x_rand,
-                 std::span<State> candidates, State* x_new, std::int64_t* checks) {
+int select_input(const Problem& problem, const State& x_near, const State& x_rand, Candidates& scratch,
+                 State* x_new, std::int64_t* checks) {
   const Metric& metric = *problem.metric;
-  problem.model->propagate_all(x_near, candidates);
+  std::vector<State>& candidates = scratch.states;
+  const bool rotated = problem.model->propagate_all_rotations(x_near, candidates, scratch.rotations);
   double d_min = metric(x_near, x_rand);
   int best = -1;
   const int n = problem.model->input_count();
@@ -26,7 +27,9 @@ int select_input(const Problem& problem, const State& x_near, const State& x_ran
       const State& x = candidates[static_cast<std::size_t>(start + k)];
       if (x == x_near) continue;
       ++*checks;
-      if (state_valid(problem, x)) {
+      const bool valid = rotated ? state_valid(problem, x, scratch.rotations[static_cast<std::size_t>(start + k)])
+                                 : state_valid(problem, x);
+      if (valid) {
         d_min = d;
         best = start + k;
       }

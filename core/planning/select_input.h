@@ -5,16 +5,25 @@
 // x_rand than x_near is; it must differ from x_near; the validity check runs only for a
 // candidate that beats the best so far; ties keep the earlier input.
 #include <cstdint>
-#include <span>
+#include <vector>
 
 #include "core/planning/problem.h"
 
 namespace rrtbench {
 
+/// select_input's scratch, one entry per input: the end states and, when the model composes
+/// them, their headings' rotations (which the validity test then uses).
+struct Candidates {
+  explicit Candidates(int inputs)
+      : states(static_cast<std::size_t>(inputs)), rotations(static_cast<std::size_t>(inputs)) {}
+  std::vector<State> states;
+  std::vector<HeadingRotation> rotations;
+};
+
 /// The chosen input, or -1 when no candidate improves (then *x_new is untouched); *x_new
 /// receives the end state. Adds the validity tests it ran to *checks.
-/// `candidates` is scratch of at least problem.model->input_count() states; nothing allocates.
-int select_input(const Problem& problem, const State& x_near, const State& x_rand,
-                 std::span<State> candidates, State* x_new, std::int64_t* checks);
+/// `scratch` holds at least problem.model->input_count() entries; nothing allocates.
+int select_input(const Problem& problem, const State& x_near, const State& x_rand, Candidates& scratch,
+                 State* x_new, std::int64_t* checks);
 
 }  // namespace rrtbench

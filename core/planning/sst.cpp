@@ -33,7 +33,7 @@ std::optional<SstExtension> parse_sst_extension(std::string_view name) {
 Sst::Sst(const Problem& problem, const SstParams& params)
     : Planner(problem),
       params_(params),
-      candidates_(static_cast<std::size_t>(problem.model->input_count())),
+      candidates_(problem.model->input_count()),
       witness_index_(*problem.metric, vertex_capacity(problem)) {
   check_radius(params.selection_radius, "selection_radius");
   check_radius(params.pruning_radius, "pruning_radius");

@@ -33,6 +33,7 @@
 #include "core/json_reader.h"
 #include "core/nearest_kdtree.h"
 #include "core/planning/planner.h"
+#include "core/planning/select_input.h"
 
 namespace rrtbench {
 
@@ -111,7 +112,7 @@ class Sst final : public Planner {
   };
 
   SstParams params_;
-  std::vector<State> candidates_;       // SelectInput scratch, one per input
+  Candidates candidates_;               // SelectInput scratch, one per input
   std::vector<double> cost_;            // per vertex
   std::vector<int> children_;           // per vertex: live children
   std::vector<int> witness_of_;         // per vertex
