@@ -4,12 +4,15 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 #include <numbers>
 #include <stdexcept>
 
 namespace rrtbench {
 
-NearestKdTree::NearestKdTree(const Metric& metric, int capacity) : metric_(metric) {
+NearestKdTree::NearestKdTree(const Metric& metric, int capacity, LeafScan scan) : metric_(metric) {
   if (capacity < 1) throw std::invalid_argument("NearestKdTree: capacity must be >= 1");
   for (int k = 0; k < metric_.position_count; ++k) position_mask_[metric_.position_dims[k]] = 1.0;
   squared_factor_ = metric_.position_factor() * metric_.position_factor();
@@ -24,7 +27,7 @@ NearestKdTree::NearestKdTree(const Metric& metric, int capacity) : metric_(metri
   ids_.resize(static_cast<std::size_t>(max_leaves) * kBucket);
   columns_.assign(static_cast<std::size_t>(max_leaves) * kBucket * std::max(metric_.dim, 1), 0.0);
   stack_.resize(static_cast<std::size_t>(2 * max_leaves) + 1);
-  block_kernel_ = block_kernel_for(metric_);
+  block_kernel_ = block_kernel_for(metric_, scan);
   static_assert(kMaxStateDim == 6, "one query per dimension");
   constexpr Query queries[] = {&NearestKdTree::nearest_in<1>, &NearestKdTree::nearest_in<2>,
                                &NearestKdTree::nearest_in<3>, &NearestKdTree::nearest_in<4>,
@@ -251,6 +254,48 @@ RRTBENCH_FIXED_BLOCK(2, 1)  // the kinematic metric on (x, y, theta)
 RRTBENCH_FIXED_BLOCK(0, 6)  // the dynamic bicycle's weighted sum on six coordinates
 #undef RRTBENCH_FIXED_BLOCK
 
+#if defined(__x86_64__)
+// block_nearest_2_1 once a best is known, with AVX-512 written out: the slots that may beat it
+// come as a bit mask straight from the compares (the compiled loops pack them into bytes, half
+// the scan's cost). The tests are fixed_block_nearest's and each kept slot's exact value is
+// computed as there, so the same slot and the same double.
+__attribute__((target("avx512f"))) NearestKdTree::BlockBest block_nearest_2_1_avx512(
+    const Metric& metric, const double* rows, const State& q, int count, double best, double factor,
+    double squared_factor) {
+  if (best == INFINITY) return block_nearest_2_1(metric, rows, q, count, best, factor, squared_factor);
+  const double w = metric.term_weight[2];
+  const __m512d q0 = _mm512_set1_pd(q[0]), q1 = _mm512_set1_pd(q[1]), q2 = _mm512_set1_pd(q[2]);
+  const __m512d weight = _mm512_set1_pd(w), two_pi = _mm512_set1_pd(kTwoPi);
+  const __m512d limit = _mm512_set1_pd(best * NearestKdTree::kBoundMargin);
+  const __m512d sf = _mm512_set1_pd(squared_factor), margin = _mm512_set1_pd(NearestKdTree::kBoundMargin);
+  NearestKdTree::BlockBest out;
+  for (int j = 0; j < count; j += 8) {
+    const __mmask8 slots = count - j >= 8 ? 0xff : static_cast<__mmask8>((1u << (count - j)) - 1);
+    const __m512d dx = _mm512_sub_pd(_mm512_loadu_pd(rows + j), q0);
+    const __m512d dy = _mm512_sub_pd(_mm512_loadu_pd(rows + kBucket + j), q1);
+    const __m512d sq = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
+    const __m512d d = _mm512_abs_pd(_mm512_sub_pd(_mm512_loadu_pd(rows + 2 * kBucket + j), q2));
+    // term(): w * (other < d ? other : d); min_pd(d, other) is that for every pair
+    // (other when either is NaN, and then the test below fails as the compiled one does).
+    const __m512d linear = _mm512_mul_pd(weight, _mm512_maskz_min_pd(0xff, d, _mm512_sub_pd(two_pi, d)));
+    const __m512d rest = _mm512_sub_pd(limit, linear);
+    __mmask8 keep = _mm512_mask_cmp_pd_mask(slots, linear, limit, _CMP_LE_OQ);
+    keep = _mm512_mask_cmp_pd_mask(keep, _mm512_mul_pd(sf, sq), _mm512_mul_pd(_mm512_mul_pd(rest, rest), margin),
+                                   _CMP_LE_OQ);
+    for (unsigned bits = keep; bits != 0; bits &= bits - 1) {
+      const int k = j + __builtin_ctz(bits);
+      const double ex = rows[k] - q[0], ey = rows[kBucket + k] - q[1];
+      const double rho = factor * std::sqrt(ex * ex + ey * ey) + term(true, w, rows[2 * kBucket + k], q[2]);
+      if (rho < out.distance) {
+        out.distance = rho;
+        out.slot = k;
+      }
+    }
+  }
+  return out;
+}
+#endif
+
 // The P in "the first P coordinates are the Euclidean block and every later one has a weighted
 // term", or -1 when the metric is not laid out so.
 int fixed_layout(const Metric& m) {
@@ -262,15 +307,19 @@ int fixed_layout(const Metric& m) {
 }
 }  // namespace
 
-NearestKdTree::BlockKernel NearestKdTree::block_kernel_for(const Metric& m) {
+NearestKdTree::BlockKernel NearestKdTree::block_kernel_for(const Metric& m, LeafScan scan) {
   const int p = fixed_layout(m);
-  if (p == 2 && m.dim == 3) return block_nearest_2_1;
+  if (p == 2 && m.dim == 3) {
+#if defined(__x86_64__)
+    if (scan == LeafScan::kFastest && __builtin_cpu_supports("avx512f")) return block_nearest_2_1_avx512;
+#else
+    (void)scan;
+#endif
+    return block_nearest_2_1;
+  }
   if (p == 0 && m.dim == 6) return block_nearest_0_6;
   return block_nearest;
 }
-
-namespace {
-}  // namespace
 
 NearestKdTree::BlockBest NearestKdTree::leaf_nearest(const Node& leaf, const State& q, double best,
                                                      bool columns) const {

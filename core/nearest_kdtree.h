@@ -29,9 +29,12 @@ namespace rrtbench {
 
 class NearestKdTree {
  public:
+  /// How leaves are scanned: the fastest code this CPU runs, or the code compiled for every
+  /// x86-64 (what a CPU without AVX-512 runs; the tests check both). The same answers.
+  enum class LeafScan { kFastest, kPortable };
   /// Preconditions: capacity >= 1 is the most vertices ever inserted (nothing allocates after
   /// construction while size() <= capacity).
-  NearestKdTree(const Metric& metric, int capacity);
+  NearestKdTree(const Metric& metric, int capacity, LeafScan scan = LeafScan::kFastest);
   void clear();
   void insert(const State& s);  // the vertex id is the insertion index
   int size() const { return size_; }
@@ -79,7 +82,7 @@ class NearestKdTree {
   /// builtin metric.
   using BlockKernel = BlockBest (*)(const Metric& metric, const double* rows, const State& q, int count,
                                     double best, double factor, double squared_factor);
-  static BlockKernel block_kernel_for(const Metric& metric);
+  static BlockKernel block_kernel_for(const Metric& metric, LeafScan scan);
   /// A lower bound of the gap from q to the box of an internal node's child on the other side
   /// of its split from q: the gap to the split plane alone.
   Gap plane_gap(const Node& node, const State& q, bool far_is_right) const;

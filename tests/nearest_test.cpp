@@ -48,10 +48,11 @@ std::vector<State> tree_like_points(int n, Rng& rng) {
   return pts;
 }
 
-void expect_same_as_scan(const Metric& m, int n, std::uint64_t seed) {
+void expect_same_as_scan(const Metric& m, int n, std::uint64_t seed,
+                         NearestKdTree::LeafScan leaf_scan = NearestKdTree::LeafScan::kFastest) {
   Rng rng(seed);
   const auto pts = tree_like_points(n, rng);
-  NearestKdTree index(m, n);
+  NearestKdTree index(m, n, leaf_scan);
   LinearNearest scan(m, n);
   for (const State& p : pts) {
     index.insert(p);
@@ -72,7 +73,10 @@ void expect_same_as_scan(const Metric& m, int n, std::uint64_t seed) {
 }
 
 TEST(NearestKdTree, MatchesLinearScanIncludingTies) {
-  for (int n : {1, 2, 17, 33, 500, 5000}) expect_same_as_scan(metric(0.8, 0.2), n, 100 + n);
+  for (int n : {1, 2, 17, 33, 500, 5000}) {
+    expect_same_as_scan(metric(0.8, 0.2), n, 100 + n);
+    expect_same_as_scan(metric(0.8, 0.2), n, 100 + n, NearestKdTree::LeafScan::kPortable);
+  }
   expect_same_as_scan(metric(0.9, 0.1), 3000, 7);
 }
 
@@ -156,7 +160,8 @@ TEST(NearestKdTree, NonFiniteQueryIsAnErrorNotVertexMinusOne) {
 // queried by the planner's own U-PDF, by vertices themselves (exact ties), and by states with
 // unwrapped angles (the path that cannot use the leaf columns): under task 1's kinematic metric
 // and task 5's 6-D dynamic metric.
-void expect_planner_tree_matches_scan(const std::string& scenario_file, int max_iterations) {
+void expect_planner_tree_matches_scan(const std::string& scenario_file, int max_iterations,
+                                      NearestKdTree::LeafScan leaf_scan) {
   Scenario sc = testing::load_or_die(scenario_file);
   for (int i = 0; i < sc.space.dim; ++i) sc.planner.goal_tolerance[i] = 1e-9;  // never succeeds
   sc.planner.max_iterations = max_iterations;
@@ -168,7 +173,7 @@ void expect_planner_tree_matches_scan(const std::string& scenario_file, int max_
   (void)rrt.plan(p.start, sampler, rng);
   const std::vector<State>& vertices = rrt.tree().state;
   ASSERT_GT(vertices.size(), 300u) << scenario_file;
-  NearestKdTree index(setup.metric, static_cast<int>(vertices.size()));
+  NearestKdTree index(setup.metric, static_cast<int>(vertices.size()), leaf_scan);
   LinearNearest scan(setup.metric, static_cast<int>(vertices.size()));
   Rng q(4);
   for (std::size_t n = 0; n < vertices.size(); ++n) {
@@ -187,8 +192,10 @@ void expect_planner_tree_matches_scan(const std::string& scenario_file, int max_
 }
 
 TEST(NearestKdTree, MatchesLinearScanOnPlannerGrownTreesUnderEveryMetric) {
-  expect_planner_tree_matches_scan("scenarios/task1.json", 6000);  // kinematic, 3-D
-  expect_planner_tree_matches_scan("scenarios/task5.json", 10000);  // dynamic, 6-D
+  for (const auto leaf_scan : {NearestKdTree::LeafScan::kFastest, NearestKdTree::LeafScan::kPortable}) {
+    expect_planner_tree_matches_scan("scenarios/task1.json", 6000, leaf_scan);   // kinematic, 3-D
+    expect_planner_tree_matches_scan("scenarios/task5.json", 10000, leaf_scan);  // dynamic, 6-D
+  }
 }
 
 }  // namespace
