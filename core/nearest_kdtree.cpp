@@ -255,17 +255,46 @@ RRTBENCH_FIXED_BLOCK(0, 6)  // the dynamic bicycle's weighted sum on six coordin
 #undef RRTBENCH_FIXED_BLOCK
 
 #if defined(__x86_64__)
-// block_nearest_2_1 once a best is known, with AVX-512 written out: the slots that may beat it
+// block_nearest_2_1 with AVX-512 written out. Once a best is known, the slots that may beat it
 // come as a bit mask straight from the compares (the compiled loops pack them into bytes, half
-// the scan's cost). The tests are fixed_block_nearest's and each kept slot's exact value is
-// computed as there, so the same slot and the same double.
+// the scan's cost). The tests are fixed_block_nearest's and every exact value is computed as
+// there, so the same slot and the same double.
 __attribute__((target("avx512f"))) NearestKdTree::BlockBest block_nearest_2_1_avx512(
     const Metric& metric, const double* rows, const State& q, int count, double best, double factor,
     double squared_factor) {
-  if (best == INFINITY) return block_nearest_2_1(metric, rows, q, count, best, factor, squared_factor);
   const double w = metric.term_weight[2];
   const __m512d q0 = _mm512_set1_pd(q[0]), q1 = _mm512_set1_pd(q[1]), q2 = _mm512_set1_pd(q[2]);
   const __m512d weight = _mm512_set1_pd(w), two_pi = _mm512_set1_pd(kTwoPi);
+  if (best == INFINITY) {
+    // Every slot's exact value (Metric::between's operations in its order), the least, then
+    // the first slot holding it.
+    const __m512d f = _mm512_set1_pd(factor), inf = _mm512_set1_pd(INFINITY);
+    __m512d rho[NearestKdTree::kBucket / 8];
+    __m512d least = inf;
+    const int groups = (count + 7) / 8;
+    for (int g = 0; g < groups; ++g) {
+      const int j = 8 * g;
+      const __mmask8 slots = count - j >= 8 ? 0xff : static_cast<__mmask8>((1u << (count - j)) - 1);
+      const __m512d dx = _mm512_sub_pd(_mm512_loadu_pd(rows + j), q0);
+      const __m512d dy = _mm512_sub_pd(_mm512_loadu_pd(rows + kBucket + j), q1);
+      const __m512d d = _mm512_abs_pd(_mm512_sub_pd(_mm512_loadu_pd(rows + 2 * kBucket + j), q2));
+      const __m512d value = _mm512_add_pd(
+          _mm512_mul_pd(f, _mm512_maskz_sqrt_pd(0xff, _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)))),
+          _mm512_mul_pd(weight, _mm512_maskz_min_pd(0xff, d, _mm512_sub_pd(two_pi, d))));
+      rho[g] = _mm512_mask_mov_pd(inf, slots, value);
+      least = _mm512_maskz_min_pd(0xff, rho[g], least);  // a NaN value leaves `least` as it was
+    }
+    NearestKdTree::BlockBest out;
+    alignas(64) double lanes[8];
+    _mm512_store_pd(lanes, least);
+    double m = INFINITY;
+    for (const double v : lanes) m = v < m ? v : m;
+    if (!(m < INFINITY)) return out;
+    for (int g = 0;; ++g) {
+      const __mmask8 at = _mm512_cmp_pd_mask(rho[g], _mm512_set1_pd(m), _CMP_EQ_OQ);
+      if (at != 0) return {m, 8 * g + __builtin_ctz(at)};
+    }
+  }
   const __m512d limit = _mm512_set1_pd(best * NearestKdTree::kBoundMargin);
   const __m512d sf = _mm512_set1_pd(squared_factor), margin = _mm512_set1_pd(NearestKdTree::kBoundMargin);
   NearestKdTree::BlockBest out;
