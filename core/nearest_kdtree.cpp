@@ -323,6 +323,40 @@ __attribute__((target("avx512f"))) NearestKdTree::BlockBest block_nearest_2_1_av
   }
   return out;
 }
+
+// block_nearest_0_6 with AVX-512 written out: every slot's weighted sum (Metric::between's
+// terms in its order: with no Euclidean block it starts from factor * sqrt(0) = 0, and 0 + t
+// is t), the least, then the first slot holding it.
+__attribute__((target("avx512f"))) NearestKdTree::BlockBest block_nearest_0_6_avx512(
+    const Metric& metric, const double* rows, const State& q, int count, double, double, double) {
+  const __m512d two_pi = _mm512_set1_pd(kTwoPi), inf = _mm512_set1_pd(INFINITY);
+  __m512d rho[NearestKdTree::kBucket / 8];
+  __m512d least = inf;
+  const int groups = (count + 7) / 8;
+  for (int g = 0; g < groups; ++g) {
+    const int j = 8 * g;
+    const __mmask8 slots = count - j >= 8 ? 0xff : static_cast<__mmask8>((1u << (count - j)) - 1);
+    __m512d sum = _mm512_setzero_pd();
+    for (int i = 0; i < 6; ++i) {
+      const __m512d d = _mm512_abs_pd(_mm512_sub_pd(_mm512_loadu_pd(rows + i * kBucket + j), _mm512_set1_pd(q[i])));
+      const __m512d e = metric.is_angle[i] ? _mm512_maskz_min_pd(0xff, d, _mm512_sub_pd(two_pi, d)) : d;
+      const __m512d t = _mm512_mul_pd(_mm512_set1_pd(metric.term_weight[i]), e);
+      sum = i == 0 ? t : _mm512_add_pd(sum, t);
+    }
+    rho[g] = _mm512_mask_mov_pd(inf, slots, sum);
+    least = _mm512_maskz_min_pd(0xff, rho[g], least);  // a NaN value leaves `least` as it was
+  }
+  NearestKdTree::BlockBest out;
+  alignas(64) double lanes[8];
+  _mm512_store_pd(lanes, least);
+  double m = INFINITY;
+  for (const double v : lanes) m = v < m ? v : m;
+  if (!(m < INFINITY)) return out;
+  for (int g = 0;; ++g) {
+    const __mmask8 at = _mm512_cmp_pd_mask(rho[g], _mm512_set1_pd(m), _CMP_EQ_OQ);
+    if (at != 0) return {m, 8 * g + __builtin_ctz(at)};
+  }
+}
 #endif
 
 // The P in "the first P coordinates are the Euclidean block and every later one has a weighted
@@ -346,7 +380,12 @@ NearestKdTree::BlockKernel NearestKdTree::block_kernel_for(const Metric& m, Leaf
 #endif
     return block_nearest_2_1;
   }
-  if (p == 0 && m.dim == 6) return block_nearest_0_6;
+  if (p == 0 && m.dim == 6) {
+#if defined(__x86_64__)
+    if (scan == LeafScan::kFastest && __builtin_cpu_supports("avx512f")) return block_nearest_0_6_avx512;
+#endif
+    return block_nearest_0_6;
+  }
   return block_nearest;
 }
 
