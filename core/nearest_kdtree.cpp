@@ -1,6 +1,7 @@
 #include "core/nearest_kdtree.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -229,6 +230,7 @@ template <int P, int T>
     keep[j] = (j < count) & (linear[j] <= limit) &
               (squared_factor * sq[j] <= rest * rest * NearestKdTree::kBoundMargin);
   }
+  static_assert(std::endian::native == std::endian::little, "keep[j] is the low byte of `eight`");
   for (int j = 0; j < count; j += 8) {
     std::uint64_t eight;  // most slots are not kept: skip them eight at a time
     std::memcpy(&eight, keep + j, sizeof eight);
@@ -244,6 +246,7 @@ template <int P, int T>
   return out;
 }
 
+// One non-template function per layout: clang (the fuzz build) has no target_clones on templates.
 #define RRTBENCH_FIXED_BLOCK(P, T)                                                                              \
   __attribute__((target_clones("avx512f", "avx2", "default"))) NearestKdTree::BlockBest block_nearest_##P##_##T( \
       const Metric& metric, const double* rows, const State& q, int count, double best, double factor,         \
@@ -255,6 +258,25 @@ RRTBENCH_FIXED_BLOCK(0, 6)  // the dynamic bicycle's weighted sum on six coordin
 #undef RRTBENCH_FIXED_BLOCK
 
 #if defined(__x86_64__)
+// The AVX-512 scans below. Their operations are the compiled scans' (IEEE, no FMA), so their
+// values are the same doubles. The masked forms (maskz with all lanes) of sqrt and min are
+// the same instructions as the plain ones, which GCC 12 warns about (-Wmaybe-uninitialized on
+// their unused pass-through operand).
+
+// The least of the groups' values (a NaN in rho never lowers it), and the first slot holding
+// it, or {inf, -1}.
+__attribute__((target("avx512f"))) NearestKdTree::BlockBest first_least(const __m512d* rho, __m512d least) {
+  alignas(64) double lanes[8];
+  _mm512_store_pd(lanes, least);
+  double m = INFINITY;
+  for (const double v : lanes) m = v < m ? v : m;
+  if (!(m < INFINITY)) return {};
+  for (int g = 0;; ++g) {
+    const __mmask8 at = _mm512_cmp_pd_mask(rho[g], _mm512_set1_pd(m), _CMP_EQ_OQ);
+    if (at != 0) return {m, 8 * g + __builtin_ctz(at)};
+  }
+}
+
 // block_nearest_2_1 with AVX-512 written out. Once a best is known, the slots that may beat it
 // come as a bit mask straight from the compares (the compiled loops pack them into bytes, half
 // the scan's cost). The tests are fixed_block_nearest's and every exact value is computed as
@@ -282,18 +304,9 @@ __attribute__((target("avx512f"))) NearestKdTree::BlockBest block_nearest_2_1_av
           _mm512_mul_pd(f, _mm512_maskz_sqrt_pd(0xff, _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)))),
           _mm512_mul_pd(weight, _mm512_maskz_min_pd(0xff, d, _mm512_sub_pd(two_pi, d))));
       rho[g] = _mm512_mask_mov_pd(inf, slots, value);
-      least = _mm512_maskz_min_pd(0xff, rho[g], least);  // a NaN value leaves `least` as it was
+      least = _mm512_maskz_min_pd(0xff, rho[g], least);
     }
-    NearestKdTree::BlockBest out;
-    alignas(64) double lanes[8];
-    _mm512_store_pd(lanes, least);
-    double m = INFINITY;
-    for (const double v : lanes) m = v < m ? v : m;
-    if (!(m < INFINITY)) return out;
-    for (int g = 0;; ++g) {
-      const __mmask8 at = _mm512_cmp_pd_mask(rho[g], _mm512_set1_pd(m), _CMP_EQ_OQ);
-      if (at != 0) return {m, 8 * g + __builtin_ctz(at)};
-    }
+    return first_least(rho, least);
   }
   const __m512d limit = _mm512_set1_pd(best * NearestKdTree::kBoundMargin);
   const __m512d sf = _mm512_set1_pd(squared_factor), margin = _mm512_set1_pd(NearestKdTree::kBoundMargin);
@@ -344,24 +357,18 @@ __attribute__((target("avx512f"))) NearestKdTree::BlockBest block_nearest_0_6_av
       sum = i == 0 ? t : _mm512_add_pd(sum, t);
     }
     rho[g] = _mm512_mask_mov_pd(inf, slots, sum);
-    least = _mm512_maskz_min_pd(0xff, rho[g], least);  // a NaN value leaves `least` as it was
+    least = _mm512_maskz_min_pd(0xff, rho[g], least);
   }
-  NearestKdTree::BlockBest out;
-  alignas(64) double lanes[8];
-  _mm512_store_pd(lanes, least);
-  double m = INFINITY;
-  for (const double v : lanes) m = v < m ? v : m;
-  if (!(m < INFINITY)) return out;
-  for (int g = 0;; ++g) {
-    const __mmask8 at = _mm512_cmp_pd_mask(rho[g], _mm512_set1_pd(m), _CMP_EQ_OQ);
-    if (at != 0) return {m, 8 * g + __builtin_ctz(at)};
-  }
+  return first_least(rho, least);
 }
 #endif
 
 // The P in "the first P coordinates are the Euclidean block and every later one has a weighted
-// term", or -1 when the metric is not laid out so.
+// term", or -1 when the metric is not laid out so. The layout kernels also take the Euclidean
+// factor for finite (with no block, factor * sqrt(0) is then 0); a weight / scale that
+// overflows makes every value NaN, which the general scan reproduces.
 int fixed_layout(const Metric& m) {
+  if (!std::isfinite(m.position_factor())) return -1;
   for (int k = 0; k < m.position_count; ++k)
     if (m.position_dims[k] != k || m.term_weight[k] != 0.0) return -1;
   for (int i = m.position_count; i < m.dim; ++i)
@@ -372,20 +379,15 @@ int fixed_layout(const Metric& m) {
 
 NearestKdTree::BlockKernel NearestKdTree::block_kernel_for(const Metric& m, LeafScan scan) {
   const int p = fixed_layout(m);
-  if (p == 2 && m.dim == 3) {
 #if defined(__x86_64__)
-    if (scan == LeafScan::kFastest && __builtin_cpu_supports("avx512f")) return block_nearest_2_1_avx512;
+  const bool avx512 = scan == LeafScan::kFastest && __builtin_cpu_supports("avx512f");
 #else
-    (void)scan;
+  const bool avx512 = false;
+  (void)scan;
 #endif
-    return block_nearest_2_1;
-  }
-  if (p == 0 && m.dim == 6) {
-#if defined(__x86_64__)
-    if (scan == LeafScan::kFastest && __builtin_cpu_supports("avx512f")) return block_nearest_0_6_avx512;
-#endif
-    return block_nearest_0_6;
-  }
+  // The hand-written kinematic scan takes coordinate 2 for an angle, as the kinematic metric has it.
+  if (p == 2 && m.dim == 3) return avx512 && m.is_angle[2] ? block_nearest_2_1_avx512 : block_nearest_2_1;
+  if (p == 0 && m.dim == 6) return avx512 ? block_nearest_0_6_avx512 : block_nearest_0_6;
   return block_nearest;
 }
 
@@ -562,8 +564,8 @@ int NearestKdTree::nearest(const State& raw) const { return (this->*query_)(raw)
 
 template <int D>
 int NearestKdTree::nearest_in(const State& raw) const {
-  State q{};
-  for (int i = 0; i < D; ++i) q[i] = metric_.is_angle[i] ? wrap_angle(raw[i]) : raw[i];
+  // As the boxes hold it: a NaN where the metric does not look must not reach a box gap.
+  const State q = box_point(raw);
   double best = INFINITY;
   int best_id = -1;
   const bool columns = stored_angles_within_pi_ && angles_within_pi(raw);

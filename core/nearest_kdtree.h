@@ -15,10 +15,13 @@
 // Leaves keep their states coordinate by coordinate (structure of arrays, the only copy of
 // them) and in insertion order, so a leaf's distances are computed for all its slots at once,
 // in vectorised clones for AVX-512, AVX2 and the baseline, and the first slot at the least
-// distance is the leaf's earliest vertex. Each distance is computed with the operations of
-// Metric::operator() in its order, so it is the same double on every machine. That path needs
-// angles within [-pi, pi] (then no fmod is needed); any other query or stored state goes
-// through Metric::operator().
+// distance is the leaf's earliest vertex. The builtin metrics' layouts (kinematic: the (x, y)
+// block and a heading term; dynamic: six weighted terms) have scans of their own, compiled for
+// their shape and, on a CPU with AVX-512, written out with its intrinsics (chosen when the
+// tree is made). Each distance is computed with the operations of Metric::operator() in its
+// order, so it is the same double on every machine and in every scan. That path needs angles
+// within [-pi, pi] (then no fmod is needed); any other query or stored state goes through
+// Metric::operator().
 #include <array>
 #include <cmath>
 #include <vector>
@@ -29,8 +32,9 @@ namespace rrtbench {
 
 class NearestKdTree {
  public:
-  /// How leaves are scanned: the fastest code this CPU runs, or the code compiled for every
-  /// x86-64 (what a CPU without AVX-512 runs; the tests check both). The same answers.
+  /// How leaves are scanned: the fastest code this CPU runs, or only the compiled scans (the
+  /// clone for this CPU of those built for AVX-512, AVX2 and the baseline), without the
+  /// hand-written AVX-512 ones; so the tests check both on an AVX-512 machine. The same answers.
   enum class LeafScan { kFastest, kPortable };
   /// Preconditions: capacity >= 1 is the most vertices ever inserted (nothing allocates after
   /// construction while size() <= capacity).

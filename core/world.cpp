@@ -255,7 +255,7 @@ bool World::footprint_free_box2d(double x, double y, double theta) const {
 }
 
 bool World::free_at(double x, double y, double theta, double c, double s, bool exact_rotation, bool pretest) const {
-  const auto with_exact_rotation = [&] {
+  const auto with_exact_rotation = [this, x, y, theta, pretest] {  // the pretest asked for, not the one derived below
     return free_at(x, y, theta, std::cos(theta), std::sin(theta), /*exact_rotation=*/true, pretest);
   };
   const double cx = x + c * centre_offset_, cy = y + s * centre_offset_;

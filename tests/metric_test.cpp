@@ -60,7 +60,6 @@ TEST(Metric, Task1UsesThePapersWeights) {
   EXPECT_EQ(s.metric_params.at("heading_weight"), 0.2);
 }
 
-
 // to_each is between() for many states at once, bit for bit: on the kinematic layout (its own
 // pass), with a zero heading weight and under the dynamic metric (the general passes), and with
 // headings more than 2 pi apart (between's fmod).

@@ -80,6 +80,51 @@ TEST(NearestKdTree, MatchesLinearScanIncludingTies) {
   expect_same_as_scan(metric(0.9, 0.1), 3000, 7);
 }
 
+// A metric laid out as the kinematic one but whose third coordinate is not an angle: the
+// layout scans must not take it for one.
+TEST(NearestKdTree, MatchesLinearScanWhenTheThirdCoordinateIsNoAngle) {
+  Metric m = metric(0.8, 0.2);
+  m.is_angle[2] = false;
+  for (const auto leaf_scan : {NearestKdTree::LeafScan::kFastest, NearestKdTree::LeafScan::kPortable})
+    for (int n : {33, 2000}) expect_same_as_scan(m, n, 300 + n, leaf_scan);
+}
+
+// Under the six-coordinate dynamic metric: points on a coarse lattice and duplicates, so that
+// many weighted sums tie exactly, queried by stored points, lattice points and anything.
+TEST(NearestKdTree, MatchesLinearScanIncludingTiesUnderTheDynamicMetric) {
+  StateSpace space6;
+  space6.dim = 6;
+  space6.is_angle = {false, false, true, false, false, false};
+  const Metric m = builtin_metrics().at("dynamic").build(
+      {{"x_weight", 0.5}, {"y_weight", 0.25}, {"heading_weight", 0.125}, {"velocity_weight", 0.25},
+       {"yaw_rate_weight", 0.5}},
+      space6);
+  const auto lattice = [](Rng& rng) {
+    State p{};
+    for (int i = 0; i < 6; ++i) p[i] = std::round(rng.uniform(-3, 3) * 2) / 4;
+    return p;
+  };
+  for (const auto leaf_scan : {NearestKdTree::LeafScan::kFastest, NearestKdTree::LeafScan::kPortable}) {
+    Rng rng(77);
+    constexpr int kN = 3000;
+    NearestKdTree index(m, kN, leaf_scan);
+    LinearNearest scan(m, kN);
+    std::vector<State> pts;
+    for (int i = 0; i < kN; ++i) {
+      pts.push_back(i % 4 == 1 ? pts[static_cast<std::size_t>(rng.uniform(0, static_cast<double>(pts.size())))]
+                               : lattice(rng));
+      index.insert(pts.back());
+      scan.insert(pts.back());
+    }
+    for (int k = 0; k < 3000; ++k) {
+      State q = k % 3 == 0 ? pts[static_cast<std::size_t>(rng.uniform(0, kN))] : lattice(rng);
+      if (k % 3 == 2)
+        for (int i = 0; i < 6; ++i) q[i] = rng.uniform(-1.6, 1.6);
+      ASSERT_EQ(index.nearest(q), scan.nearest(q)) << "query " << k;
+    }
+  }
+}
+
 TEST(NearestKdTree, MatchesLinearScanWhenATermHasNoWeight) {
   expect_same_as_scan(metric(1.0, 0.0), 2000, 8);
   expect_same_as_scan(metric(0.0, 1.0), 2000, 9);
@@ -112,7 +157,9 @@ TEST(NearestKdTree, ManyCoincidentStatesStillSplitAndTieToTheFirst) {
 
 // A vertex with a NaN or infinite coordinate the metric weighs is never the nearest of a finite
 // query; one whose only non-finite coordinate has no weight (the heading, under the second
-// metric) is an ordinary vertex. Both as the linear scan has it, in trees of every mix.
+// metric) is an ordinary vertex, and so is a query's NaN there. All as the linear scan has it,
+// in trees of every mix. Vertex 0 stays finite: the scan (MSL's) starts from it whatever its
+// value, and for a planner it is the start state, which is always finite.
 TEST(NearestKdTree, NonFiniteVerticesAreAsTheScanHasThem) {
   for (const Metric& m : {metric(0.8, 0.2), metric(1.0, 0.0)}) {
     for (int nan_every : {1, 2, 3}) {
@@ -127,7 +174,8 @@ TEST(NearestKdTree, NonFiniteVerticesAreAsTheScanHasThem) {
         scan.insert(p);
       }
       for (int k = 0; k < 500; ++k) {
-        const State q{rng.uniform(0, 1.8), rng.uniform(0, 1.125), rng.uniform(-3.1, 3.1)};
+        State q{rng.uniform(0, 1.8), rng.uniform(0, 1.125), rng.uniform(-3.1, 3.1)};
+        if (m.term_weight[2] == 0.0 && k % 2 == 0) q[2] = std::numeric_limits<double>::quiet_NaN();
         ASSERT_EQ(index.nearest(q), scan.nearest(q))
             << "query " << k << ", every " << nan_every << ", heading weight " << m.term_weight[2];
       }

@@ -163,7 +163,8 @@ struct Oracle {
     free += box2d;
     // The same answer from a rotation a model composed (KinematicCar::propagate_all_rotations):
     // its cos and sin off by up to 1e-12.
-    const HeadingRotation r{std::cos(th) + perturb.uniform(-1e-12, 1e-12), std::sin(th) + perturb.uniform(-1e-12, 1e-12)};
+    const HeadingRotation r{std::cos(th) + perturb.uniform(-1e-12, 1e-12),
+                            std::sin(th) + perturb.uniform(-1e-12, 1e-12)};
     if (world.footprint_free(x, y, th, r) != box2d && ++rotation_mismatches <= 10)
       ADD_FAILURE() << "footprint_free with a composed rotation differs from Box2D's " << box2d << " at pose "
                     << std::hexfloat << x << " " << y << " " << th << std::defaultfloat;
@@ -306,7 +307,12 @@ void wall_contacts(Oracle& o, Rng& rng, int samples) {
                                      : rng.uniform(-std::numbers::pi, std::numbers::pi);
         const auto c = corner_offsets(o.world, th);
         double lo_x = INFINITY, hi_x = -INFINITY, lo_y = INFINITY, hi_y = -INFINITY;
-        for (const Vec2& p : c) lo_x = std::min(lo_x, p.x), hi_x = std::max(hi_x, p.x), lo_y = std::min(lo_y, p.y), hi_y = std::max(hi_y, p.y);
+        for (const Vec2& p : c) {
+          lo_x = std::min(lo_x, p.x);
+          hi_x = std::max(hi_x, p.x);
+          lo_y = std::min(lo_y, p.y);
+          hi_y = std::max(hi_y, p.y);
+        }
         const double x = rng.uniform(b.min_x + 0.5, b.max_x - 0.5), y = rng.uniform(b.min_y + 0.5, b.max_y - 0.5);
         o.check(b.min_x + d - lo_x, y, th);
         o.check(b.max_x - d - hi_x, y, th);

@@ -77,8 +77,9 @@ void KinematicCar::propagate_all(const State& x, std::span<State> out) const { p
 
 bool KinematicCar::propagate_all_rotations(const State& x, std::span<State> out,
                                            std::span<HeadingRotation> rotations) const {
-  // Past [-pi, pi] x's heading plus an input's rounds by more than an ulp of pi (only a start
-  // given unwrapped): then the rotations are not given.
+  // Within [-pi, pi], x's heading plus an input's rounds by at most an ulp of pi, so the
+  // composed rotation is within a few ulps of the end heading's, far inside the World's 1e-12;
+  // past it (only a start given unwrapped) the bound would grow with the heading, so none is given.
   const bool composed = std::fabs(x[2]) <= std::numbers::pi;
   propagate_inputs(x, out, composed ? rotations.data() : nullptr);
   return composed;

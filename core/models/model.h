@@ -45,8 +45,7 @@ class Model {
   /// units in the last place: then true (rotations.size() >= input_count()). By default
   /// false, and `rotations` is left as it is. Must not allocate.
   virtual bool propagate_all_rotations(const State& x, std::span<State> out,
-                                       std::span<HeadingRotation> rotations) const {
-    (void)rotations;
+                                       std::span<HeadingRotation> /*rotations*/) const {
     propagate_all(x, out);
     return false;
   }
