@@ -87,6 +87,56 @@ inline void add_terms(const Metric& metric, const double* rows, const State& q, 
   }
 }
 
+// The least of values[0, count) and the first slot holding it, or {inf, -1}: the least over
+// interleaved lanes (one running min is a chain of dependent compares; min is exact, so the
+// order does not matter), then its first slot. Inlined into each compiled scan, for its target.
+[[gnu::always_inline]] inline NearestKdTree::BlockBest first_least_of(const double* values, int count) {
+  constexpr int kLanes = 8;
+  double lane[kLanes];
+  for (int l = 0; l < kLanes; ++l) lane[l] = INFINITY;
+  for (int j = 0; j < kBucket; j += kLanes)
+    for (int l = 0; l < kLanes; ++l) {
+      const double v = j + l < count ? values[j + l] : INFINITY;
+      lane[l] = v < lane[l] ? v : lane[l];
+    }
+  NearestKdTree::BlockBest out;
+  for (int l = 0; l < kLanes; ++l) out.distance = lane[l] < out.distance ? lane[l] : out.distance;
+  if (out.distance < INFINITY)
+    for (out.slot = 0; values[out.slot] != out.distance;) ++out.slot;
+  return out;
+}
+
+// Once a best is known: which of the first `count` slots may be at most `best` away (may_hold's
+// sqrt-free test on each slot's squared Euclidean block and weighted terms), then the exact value
+// of those only; the first (in slot order) at the least value, or {inf, -1}.
+template <class ExactValue>
+[[gnu::always_inline]] inline NearestKdTree::BlockBest nearest_kept(const double* sq, const double* linear,
+                                                                    int count, double best, double squared_factor,
+                                                                    ExactValue exact_value) {
+  const double limit = best * NearestKdTree::kBoundMargin;
+  std::uint8_t keep[kBucket];
+  for (int j = 0; j < kBucket; ++j) {
+    const double rest = limit - linear[j];
+    keep[j] = (j < count) & (linear[j] <= limit) &
+              (squared_factor * sq[j] <= rest * rest * NearestKdTree::kBoundMargin);
+  }
+  static_assert(std::endian::native == std::endian::little, "keep[j] is the low byte of `eight`");
+  NearestKdTree::BlockBest out;
+  for (int j = 0; j < count; j += 8) {
+    std::uint64_t eight;  // most slots are not kept: skip them eight at a time
+    std::memcpy(&eight, keep + j, sizeof eight);
+    for (int k = j; eight != 0; ++k, eight >>= 8) {
+      if (!(eight & 0xff)) continue;
+      const double rho = exact_value(k);
+      if (rho < out.distance) {
+        out.distance = rho;
+        out.slot = k;
+      }
+    }
+  }
+  return out;
+}
+
 // The nearest of a block's first `count` slots to q that may be at most `best` away: the first
 // (in slot order) at the least metric value, or {inf, -1}.
 //
@@ -115,57 +165,23 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) NearestKdTree::Bloc
   }
   if (metric.position_count == 0)
     for (int j = 0; j < kBucket; ++j) sq[j] = 0.0;
-  NearestKdTree::BlockBest out;
   if (best == INFINITY) {
     double rho[kBucket];
     for (int j = 0; j < kBucket; ++j) rho[j] = factor * std::sqrt(sq[j]);
     add_terms(metric, rows, q, rho);
-    // The least over interleaved lanes (one running min is a chain of dependent compares; min
-    // is exact, so the order does not matter), then its first slot.
-    constexpr int kLanes = 8;
-    double lane[kLanes];
-    for (int l = 0; l < kLanes; ++l) lane[l] = INFINITY;
-    for (int j = 0; j < kBucket; j += kLanes)
-      for (int l = 0; l < kLanes; ++l) {
-        const double v = j + l < count ? rho[j + l] : INFINITY;
-        lane[l] = v < lane[l] ? v : lane[l];
-      }
-    for (int l = 0; l < kLanes; ++l) out.distance = lane[l] < out.distance ? lane[l] : out.distance;
-    if (out.distance < INFINITY)
-      for (out.slot = 0; rho[out.slot] != out.distance;) ++out.slot;
-    return out;
+    return first_least_of(rho, count);
   }
   double linear[kBucket];
   for (int j = 0; j < kBucket; ++j) linear[j] = 0.0;
   add_terms(metric, rows, q, linear);
-  const double limit = best * NearestKdTree::kBoundMargin;
-  std::uint8_t keep[kBucket];
-  for (int j = 0; j < kBucket; ++j) {
-    const double rest = limit - linear[j];
-    keep[j] = (j < count) & (linear[j] <= limit) &
-              (squared_factor * sq[j] <= rest * rest * NearestKdTree::kBoundMargin);
-  }
-  for (int j = 0; j < count; ++j) {
-    if (j % 8 == 0) {  // most slots are not kept: skip them eight at a time
-      std::uint64_t eight;
-      std::memcpy(&eight, keep + j, sizeof eight);
-      if (eight == 0) {
-        j += 7;
-        continue;
-      }
-    }
-    if (!keep[j]) continue;
-    double rho = factor * std::sqrt(sq[j]);
+  return nearest_kept(sq, linear, count, best, squared_factor, [&](int k) {
+    double rho = factor * std::sqrt(sq[k]);
     for (int i = 0; i < metric.dim; ++i) {
       const double w = metric.term_weight[i];
-      if (w != 0.0) rho += term(metric.is_angle[i], w, rows[i * kBucket + j], q[i]);
+      if (w != 0.0) rho += term(metric.is_angle[i], w, rows[i * kBucket + k], q[i]);
     }
-    if (rho < out.distance) {
-      out.distance = rho;
-      out.slot = j;
-    }
-  }
-  return out;
+    return rho;
+  });
 }
 
 // block_nearest for a metric whose first P coordinates are its Euclidean block and whose next
@@ -173,77 +189,51 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) NearestKdTree::Bloc
 // loops' bounds are known at compile time. The same operations in the same order as
 // block_nearest, so the same doubles. With no Euclidean block the weighted sum is the metric
 // itself (factor * sqrt(0) + t is t), so no slot needs a second look.
+// acc[j] += the weighted terms of coordinates P to P + T - 1 between slot j and q, in that order;
+// `initialise`: the first term is acc[j] (0 + t is t).
 template <int P, int T>
-[[gnu::always_inline]] inline NearestKdTree::BlockBest fixed_block_nearest(const Metric& metric, const double* rows,
-                                                                          const State& q, int count, double best,
-                                                                          double factor, double squared_factor) {
-  double sq[kBucket];
-  if constexpr (P == 0) {
-    for (int j = 0; j < kBucket; ++j) sq[j] = 0.0;
-  } else {
-    for (int j = 0; j < kBucket; ++j) sq[j] = (rows[j] - q[0]) * (rows[j] - q[0]);
-    for (int i = 1; i < P; ++i)
-      for (int j = 0; j < kBucket; ++j) sq[j] += (rows[i * kBucket + j] - q[i]) * (rows[i * kBucket + j] - q[i]);
-  }
-  double linear[kBucket];
-  NearestKdTree::BlockBest out;
-  const bool exact = P == 0 || best == INFINITY;
-  if (exact) {
-    for (int j = 0; j < kBucket; ++j) linear[j] = factor * std::sqrt(sq[j]);
-  }
+[[gnu::always_inline]] inline void add_fixed_terms(const Metric& metric, const double* rows, const State& q,
+                                                   double* acc, bool initialise) {
   for (int t = 0; t < T; ++t) {
     const int i = P + t;
     const double w = metric.term_weight[i];
     const double* c = rows + i * kBucket;
     const double qi = q[i];
     const bool angle = metric.is_angle[i];
-    if (t == 0 && !exact) {
-      for (int j = 0; j < kBucket; ++j) linear[j] = term(angle, w, c[j], qi);
+    if (t == 0 && initialise) {
+      for (int j = 0; j < kBucket; ++j) acc[j] = term(angle, w, c[j], qi);
     } else {
-      for (int j = 0; j < kBucket; ++j) linear[j] += term(angle, w, c[j], qi);
+      for (int j = 0; j < kBucket; ++j) acc[j] += term(angle, w, c[j], qi);
     }
   }
-  if (exact) {
-    constexpr int kLanes = 8;
-    double lane[kLanes];
-    for (int l = 0; l < kLanes; ++l) lane[l] = INFINITY;
-    for (int j = 0; j < kBucket; j += kLanes)
-      for (int l = 0; l < kLanes; ++l) {
-        const double v = j + l < count ? linear[j + l] : INFINITY;
-        lane[l] = v < lane[l] ? v : lane[l];
-      }
-    for (int l = 0; l < kLanes; ++l) out.distance = lane[l] < out.distance ? lane[l] : out.distance;
-    if (out.distance < INFINITY)
-      for (out.slot = 0; linear[out.slot] != out.distance;) ++out.slot;
-    return out;
-  }
-  const auto exact_value = [&](int k) {
-    double rho = factor * std::sqrt(sq[k]);
-    for (int t = 0; t < T; ++t)
-      rho += term(metric.is_angle[P + t], metric.term_weight[P + t], rows[(P + t) * kBucket + k], q[P + t]);
-    return rho;
-  };
-  const double limit = best * NearestKdTree::kBoundMargin;
-  std::uint8_t keep[kBucket];
-  for (int j = 0; j < kBucket; ++j) {
-    const double rest = limit - linear[j];
-    keep[j] = (j < count) & (linear[j] <= limit) &
-              (squared_factor * sq[j] <= rest * rest * NearestKdTree::kBoundMargin);
-  }
-  static_assert(std::endian::native == std::endian::little, "keep[j] is the low byte of `eight`");
-  for (int j = 0; j < count; j += 8) {
-    std::uint64_t eight;  // most slots are not kept: skip them eight at a time
-    std::memcpy(&eight, keep + j, sizeof eight);
-    for (int k = j; eight != 0; ++k, eight >>= 8) {
-      if (!(eight & 0xff)) continue;
-      const double rho = exact_value(k);
-      if (rho < out.distance) {
-        out.distance = rho;
-        out.slot = k;
-      }
+}
+
+template <int P, int T>
+[[gnu::always_inline]] inline NearestKdTree::BlockBest fixed_block_nearest(const Metric& metric, const double* rows,
+                                                                          const State& q, int count, double best,
+                                                                          double factor, double squared_factor) {
+  double linear[kBucket];
+  if constexpr (P == 0) {
+    add_fixed_terms<P, T>(metric, rows, q, linear, true);
+    return first_least_of(linear, count);
+  } else {
+    double sq[kBucket];
+    for (int j = 0; j < kBucket; ++j) sq[j] = (rows[j] - q[0]) * (rows[j] - q[0]);
+    for (int i = 1; i < P; ++i)
+      for (int j = 0; j < kBucket; ++j) sq[j] += (rows[i * kBucket + j] - q[i]) * (rows[i * kBucket + j] - q[i]);
+    if (best == INFINITY) {
+      for (int j = 0; j < kBucket; ++j) linear[j] = factor * std::sqrt(sq[j]);
+      add_fixed_terms<P, T>(metric, rows, q, linear, false);
+      return first_least_of(linear, count);
     }
+    add_fixed_terms<P, T>(metric, rows, q, linear, true);
+    return nearest_kept(sq, linear, count, best, squared_factor, [&](int k) {
+      double rho = factor * std::sqrt(sq[k]);
+      for (int t = 0; t < T; ++t)
+        rho += term(metric.is_angle[P + t], metric.term_weight[P + t], rows[(P + t) * kBucket + k], q[P + t]);
+      return rho;
+    });
   }
-  return out;
 }
 
 // One non-template function per layout: clang (the fuzz build) has no target_clones on templates.
