@@ -14,6 +14,15 @@ namespace {
 constexpr double kL = 0.255;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
+// The paper's inputs without u1 (stop): speeds 0.05, 0.01, -0.01 by steering -45 to 45 degrees in
+// steps of 5.
+std::vector<Input> paper_inputs_but_stop() {
+  std::vector<Input> inputs;
+  for (double v : {0.05, 0.01, -0.01})
+    for (int g = -45; g <= 45; g += 5) inputs.push_back({v, g * kDeg, 0, 0});
+  return inputs;
+}
+
 KinematicCar car_with(std::vector<Input> inputs, StepParams step = {}) {
   return KinematicCar(KinematicCarParams{kL}, std::move(inputs), step);
 }
@@ -62,9 +71,7 @@ TEST(KinematicCar, Rk4ConvergesToTheExactArc) {
 }
 
 TEST(KinematicCar, MotionTableEqualsDirectRk4FromAnyPose) {
-  std::vector<Input> inputs;
-  for (double v : {0.05, 0.01, -0.01})
-    for (int g = -45; g <= 45; g += 5) inputs.push_back({v, g * kDeg, 0, 0});
+  const std::vector<Input> inputs = paper_inputs_but_stop();
   const KinematicCar car = car_with(inputs, {0.5, 3, Integrator::kRk4});
   Rng rng(7);
   for (int k = 0; k < 200; ++k) {
@@ -88,9 +95,7 @@ TEST(KinematicCar, MotionTableEqualsDirectRk4FromAnyPose) {
 // last place (World::footprint_free allows 1e-12), across the wrap at +-pi too; a start
 // heading outside [-pi, pi] gets none.
 TEST(KinematicCar, ComposedRotationsAreTheEndHeadingsCosAndSin) {
-  std::vector<Input> inputs;
-  for (double v : {0.05, 0.01, -0.01})
-    for (int g = -45; g <= 45; g += 5) inputs.push_back({v, g * kDeg, 0, 0});
+  const std::vector<Input> inputs = paper_inputs_but_stop();
   const KinematicCar car = car_with(inputs, {0.5, 3, Integrator::kRk4});
   Rng rng(8);
   std::vector<State> all(inputs.size()), plain(inputs.size());

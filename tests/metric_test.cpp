@@ -64,13 +64,7 @@ TEST(Metric, Task1UsesThePapersWeights) {
 // pass), with a zero heading weight and under the dynamic metric (the general passes), and with
 // headings more than 2 pi apart (between's fmod).
 TEST(Metric, ToEachIsBetweenBitForBit) {
-  StateSpace dynamic_space;
-  dynamic_space.dim = 6;
-  dynamic_space.is_angle = {false, false, true, false, false, false};
-  const Metric dynamic = builtin_metrics().at("dynamic").build(
-      {{"x_weight", 0.4}, {"y_weight", 0.3}, {"heading_weight", 0.2}, {"velocity_weight", 0.05},
-       {"yaw_rate_weight", 0.05}},
-      dynamic_space);
+  const Metric dynamic = testing::dynamic_metric(0.4, 0.3, 0.2, 0.05, 0.05);
   Rng rng(11);
   for (const Metric& m : {kinematic(0.8, 0.2), kinematic(1.0, 0.0), dynamic}) {
     for (const double spread : {3.14, 20.0}) {

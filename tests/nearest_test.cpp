@@ -92,13 +92,7 @@ TEST(NearestKdTree, MatchesLinearScanWhenTheThirdCoordinateIsNoAngle) {
 // Under the six-coordinate dynamic metric: points on a coarse lattice and duplicates, so that
 // many weighted sums tie exactly, queried by stored points, lattice points and anything.
 TEST(NearestKdTree, MatchesLinearScanIncludingTiesUnderTheDynamicMetric) {
-  StateSpace space6;
-  space6.dim = 6;
-  space6.is_angle = {false, false, true, false, false, false};
-  const Metric m = builtin_metrics().at("dynamic").build(
-      {{"x_weight", 0.5}, {"y_weight", 0.25}, {"heading_weight", 0.125}, {"velocity_weight", 0.25},
-       {"yaw_rate_weight", 0.5}},
-      space6);
+  const Metric m = testing::dynamic_metric(0.5, 0.25, 0.125, 0.25, 0.5);
   const auto lattice = [](Rng& rng) {
     State p{};
     for (int i = 0; i < 6; ++i) p[i] = std::round(rng.uniform(-3, 3) * 2) / 4;

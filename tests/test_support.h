@@ -60,6 +60,21 @@ inline StateSpace task1_space() {
   return s;
 }
 
+/// The dynamic metric (task 5's shape: (x, y, theta, Vx, Vy, r), theta an angle) with these
+/// weights.
+inline Metric dynamic_metric(double x_weight, double y_weight, double heading_weight, double velocity_weight,
+                             double yaw_rate_weight) {
+  StateSpace space;
+  space.dim = 6;
+  space.is_angle = {false, false, true, false, false, false};
+  return builtin_metrics().at("dynamic").build({{"x_weight", x_weight},
+                                                {"y_weight", y_weight},
+                                                {"heading_weight", heading_weight},
+                                                {"velocity_weight", velocity_weight},
+                                                {"yaw_rate_weight", yaw_rate_weight}},
+                                               space);
+}
+
 /// A printed run record without its time fields, which differ from run to run.
 inline nlohmann::json record_without_time(const std::string& line) {
   nlohmann::json j = nlohmann::json::parse(line);
