@@ -46,7 +46,9 @@ class NearestKdTree {
   /// vertex is NaN or infinite (never returns -1).
   int nearest(const State& q) const;
 
-  static constexpr int kBucket = 64;  // slots per leaf
+  /// Slots per leaf. With leaf scans of about a nanosecond a slot (the vectorised filters), a
+  /// shallower tree pays more than it costs: 128 beat 64 on every task (docs/PERFORMANCE.md).
+  static constexpr int kBucket = 128;
   /// Relative margin by which a bound must exceed the best distance to prune: rounding in a
   /// bound must never prune a vertex the scan would pick.
   static constexpr double kBoundMargin = 1.0 + 1e-12;
