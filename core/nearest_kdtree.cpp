@@ -277,6 +277,55 @@ __attribute__((target("avx512f"))) NearestKdTree::BlockBest block_nearest_2_1_av
   const double w = metric.term_weight[2];
   const __m512d q0 = _mm512_set1_pd(q[0]), q1 = _mm512_set1_pd(q[1]), q2 = _mm512_set1_pd(q[2]);
   const __m512d weight = _mm512_set1_pd(w), two_pi = _mm512_set1_pd(kTwoPi);
+  if (best == INFINITY && count > 0) {
+    // With no best yet, an estimate of every slot's value first, without a square root (about a
+    // sixth of its cost): a = factor * sq * rsqrt14(sq) + linear, within 2^-13 of the value v
+    // (relative; rsqrt14 errs by under 2^-14, the rest is a few roundings). The least estimate m
+    // is then at least v* (1 - 2^-13), where v* is the least value, so every slot at v* has
+    // a <= v* (1 + 2^-13) <= m (1 + 2^-10): only those slots get their exact value, and the
+    // first at the least of those is the scan's answer. A square of under 2^-960 (or NaN) is
+    // left to the exact scan below, as is a least estimate that is not finite.
+    const __m512d f = _mm512_set1_pd(factor), inf = _mm512_set1_pd(INFINITY), tiny = _mm512_set1_pd(0x1p-960);
+    __m512d estimate[NearestKdTree::kBucket / 8];
+    __m512d least = inf;
+    bool estimable = true;
+    const int groups = (count + 7) / 8;
+    for (int g = 0; g < groups; ++g) {
+      const int j = 8 * g;
+      const __mmask8 slots = count - j >= 8 ? 0xff : static_cast<__mmask8>((1u << (count - j)) - 1);
+      const __m512d dx = _mm512_sub_pd(_mm512_loadu_pd(rows + j), q0);
+      const __m512d dy = _mm512_sub_pd(_mm512_loadu_pd(rows + kBucket + j), q1);
+      const __m512d sq = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
+      const __m512d d = _mm512_abs_pd(_mm512_sub_pd(_mm512_loadu_pd(rows + 2 * kBucket + j), q2));
+      const __m512d linear = _mm512_mul_pd(weight, _mm512_maskz_min_pd(0xff, d, _mm512_sub_pd(two_pi, d)));
+      const __mmask8 normal = _mm512_mask_cmp_pd_mask(slots, sq, tiny, _CMP_GE_OQ);
+      estimable = estimable && normal == slots;
+      const __m512d root = _mm512_maskz_mul_pd(normal, sq, _mm512_maskz_rsqrt14_pd(0xff, sq));
+      estimate[g] = _mm512_mask_mov_pd(inf, slots, _mm512_add_pd(_mm512_mul_pd(f, root), linear));
+      least = _mm512_maskz_min_pd(0xff, estimate[g], least);
+    }
+    alignas(64) double lanes[8];
+    _mm512_store_pd(lanes, least);
+    double m = INFINITY;
+    for (const double v : lanes) m = v < m ? v : m;
+    if (estimable && m < INFINITY) {
+      const __m512d threshold = _mm512_set1_pd(m * (1.0 + 0x1p-10));
+      NearestKdTree::BlockBest out;
+      for (int g = 0; g < groups; ++g) {
+        const unsigned near = _mm512_cmp_pd_mask(estimate[g], threshold, _CMP_LE_OQ);
+        for (unsigned bits = near; bits != 0; bits &= bits - 1) {
+          const int k = 8 * g + __builtin_ctz(bits);
+          const double ex = rows[k] - q[0], ey = rows[kBucket + k] - q[1];
+          const double rho = factor * std::sqrt(ex * ex + ey * ey) + term(true, w, rows[2 * kBucket + k], q[2]);
+          if (rho < out.distance) {
+            out.distance = rho;
+            out.slot = k;
+          }
+        }
+      }
+      return out;
+    }
+  }
   if (best == INFINITY) {
     // Every slot's exact value (Metric::between's operations in its order), the least, then
     // the first slot holding it.

@@ -125,6 +125,32 @@ TEST(NearestKdTree, MatchesLinearScanWhenATermHasNoWeight) {
   expect_same_as_scan(metric(0.0, 0.0), 300, 10);  // all distances tie: the first vertex wins
 }
 
+// A leaf scanned with no best yet is first estimated without square roots (within 2^-13 of
+// each value, relative): vertices in one leaf, all at distances that differ by less than
+// that, still give the linear scan's answer. On and off a ring around q, with the heading term
+// zero (the positions decide alone) and not.
+TEST(NearestKdTree, MatchesLinearScanWhenDistancesDifferBelowTheEstimatesError) {
+  for (const auto leaf_scan : {NearestKdTree::LeafScan::kFastest, NearestKdTree::LeafScan::kPortable}) {
+    const Metric m = metric(0.8, 0.2);
+    Rng rng(19);
+    for (int round = 0; round < 400; ++round) {
+      const State q{rng.uniform(0.6, 1.2), rng.uniform(0.4, 0.7), rng.uniform(-3.0, 3.0)};
+      const bool same_heading = round % 2 == 0;
+      NearestKdTree index(m, NearestKdTree::kBucket, leaf_scan);
+      LinearNearest scan(m, NearestKdTree::kBucket);
+      for (int k = 0; k < NearestKdTree::kBucket; ++k) {
+        const double angle = rng.uniform(0.0, 2.0 * std::numbers::pi);
+        const double radius = 0.3 * (1.0 + rng.uniform(0.0, 1e-5));
+        const double heading = same_heading ? q[2] : wrap_angle(q[2] + rng.uniform(-1e-6, 1e-6));
+        const State p{q[0] + radius * std::cos(angle), q[1] + radius * std::sin(angle), heading};
+        index.insert(p);
+        scan.insert(p);
+      }
+      ASSERT_EQ(index.nearest(q), scan.nearest(q)) << "round " << round;
+    }
+  }
+}
+
 TEST(NearestKdTree, EarliestOfEqualVerticesWins) {
   const Metric m = metric(0.8, 0.2);
   NearestKdTree index(m, 10);
