@@ -13,7 +13,8 @@
 
 namespace rrtbench {
 
-NearestKdTree::NearestKdTree(const Metric& metric, int capacity, LeafScan scan) : metric_(metric) {
+NearestKdTree::NearestKdTree(const Metric& metric, int capacity, LeafScan scan)
+    : metric_(metric), bucket_(bucket_for(metric.dim)) {
   if (capacity < 1) throw std::invalid_argument("NearestKdTree: capacity must be >= 1");
   for (int k = 0; k < metric_.position_count; ++k) position_mask_[metric_.position_dims[k]] = 1.0;
   squared_factor_ = metric_.position_factor() * metric_.position_factor();
@@ -21,12 +22,12 @@ NearestKdTree::NearestKdTree(const Metric& metric, int capacity, LeafScan scan) 
     circumference_[i] = i < metric_.dim && metric_.is_angle[i] ? 2.0 * std::numbers::pi : INFINITY;
   for (int i = 0; i < metric_.dim; ++i)
     axis_weight_[i] = metric_.term_weight[i] + position_mask_[i] * metric_.position_factor();
-  // A split leaves kBucket / 2 states in each half, so there are at most
-  // capacity / (kBucket / 2) + 1 leaves and twice as many nodes.
-  const int max_leaves = capacity / (kBucket / 2) + 2;
+  // A split leaves bucket_ / 2 states in each half, so there are at most
+  // capacity / (bucket_ / 2) + 1 leaves and twice as many nodes.
+  const int max_leaves = capacity / (bucket_ / 2) + 2;
   nodes_.reserve(static_cast<std::size_t>(2 * max_leaves));
-  ids_.resize(static_cast<std::size_t>(max_leaves) * kBucket);
-  columns_.assign(static_cast<std::size_t>(max_leaves) * kBucket * std::max(metric_.dim, 1), 0.0);
+  ids_.resize(static_cast<std::size_t>(max_leaves) * bucket_);
+  columns_.assign(static_cast<std::size_t>(max_leaves) * bucket_ * std::max(metric_.dim, 1), 0.0);
   stack_.resize(static_cast<std::size_t>(2 * max_leaves) + 1);
   block_kernel_ = block_kernel_for(metric_, scan);
   static_assert(kMaxStateDim == 6, "one query per dimension");
@@ -52,19 +53,19 @@ bool NearestKdTree::angles_within_pi(const State& s) const {
 }
 
 State NearestKdTree::stored(int block, int slot) const {
-  const double* rows = &columns_[static_cast<std::size_t>(block) * metric_.dim * kBucket];
+  const double* rows = &columns_[static_cast<std::size_t>(block) * metric_.dim * bucket_];
   State s{};
-  for (int i = 0; i < metric_.dim; ++i) s[i] = rows[i * kBucket + slot];
+  for (int i = 0; i < metric_.dim; ++i) s[i] = rows[i * bucket_ + slot];
   return s;
 }
 
 void NearestKdTree::write_columns(int block, int slot, const State& s) {
-  double* rows = &columns_[static_cast<std::size_t>(block) * metric_.dim * kBucket];
-  for (int i = 0; i < metric_.dim; ++i) rows[i * kBucket + slot] = s[i];
+  double* rows = &columns_[static_cast<std::size_t>(block) * metric_.dim * bucket_];
+  for (int i = 0; i < metric_.dim; ++i) rows[i * bucket_ + slot] = s[i];
 }
 
 namespace {
-constexpr int kBucket = NearestKdTree::kBucket;
+constexpr int kMaxBucket = NearestKdTree::kMaxBucket;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 // The weighted absolute term of coordinate i (angle_distance without its fmod: |d| <= 2 pi).
@@ -75,15 +76,16 @@ inline double term(bool is_angle, double w, double c, double q) {
   return w * (other < d ? other : d);
 }
 
-// acc[j] += each weighted absolute term between slot j and q, in coordinate order.
-inline void add_terms(const Metric& metric, const double* rows, const State& q, double* acc) {
+// acc[j] += each weighted absolute term between slot j and q, in coordinate order (rows of
+// `bucket` slots).
+inline void add_terms(const Metric& metric, const double* rows, int bucket, const State& q, double* acc) {
   for (int i = 0; i < metric.dim; ++i) {
     const double w = metric.term_weight[i];
     if (w == 0.0) continue;
-    const double* c = rows + i * kBucket;
+    const double* c = rows + i * bucket;
     const double qi = q[i];
     const bool angle = metric.is_angle[i];
-    for (int j = 0; j < kBucket; ++j) acc[j] += term(angle, w, c[j], qi);
+    for (int j = 0; j < bucket; ++j) acc[j] += term(angle, w, c[j], qi);
   }
 }
 
@@ -94,7 +96,7 @@ inline void add_terms(const Metric& metric, const double* rows, const State& q, 
   constexpr int kLanes = 8;
   double lane[kLanes];
   for (int l = 0; l < kLanes; ++l) lane[l] = INFINITY;
-  for (int j = 0; j < kBucket; j += kLanes)
+  for (int j = 0; j < count; j += kLanes)
     for (int l = 0; l < kLanes; ++l) {
       const double v = j + l < count ? values[j + l] : INFINITY;
       lane[l] = v < lane[l] ? v : lane[l];
@@ -114,8 +116,9 @@ template <class ExactValue>
                                                                     int count, double best, double squared_factor,
                                                                     ExactValue exact_value) {
   const double limit = best * NearestKdTree::kBoundMargin;
-  std::uint8_t keep[kBucket];
-  for (int j = 0; j < kBucket; ++j) {
+  std::uint8_t keep[kMaxBucket];
+  const int groups_of_eight = (count + 7) / 8 * 8;  // the reads below take eight at a time
+  for (int j = 0; j < groups_of_eight; ++j) {
     const double rest = limit - linear[j];
     keep[j] = (j < count) & (linear[j] <= limit) &
               (squared_factor * sq[j] <= rest * rest * NearestKdTree::kBoundMargin);
@@ -151,37 +154,58 @@ template <class ExactValue>
 __attribute__((target_clones("avx512f", "avx2", "default"))) NearestKdTree::BlockBest block_nearest(
     const Metric& metric, const double* rows, const State& q, int count, double best, double factor,
     double squared_factor) {
+  const int bucket = NearestKdTree::bucket_for(metric.dim);
   // 0 + d * d is d * d exactly, so the first coordinate may initialise the sum.
-  double sq[kBucket];
+  double sq[kMaxBucket];
   for (int k = 0; k < metric.position_count; ++k) {
     const int i = metric.position_dims[k];
-    const double* c = rows + i * kBucket;
+    const double* c = rows + i * bucket;
     const double qi = q[i];
     if (k == 0) {
-      for (int j = 0; j < kBucket; ++j) sq[j] = (c[j] - qi) * (c[j] - qi);
+      for (int j = 0; j < bucket; ++j) sq[j] = (c[j] - qi) * (c[j] - qi);
     } else {
-      for (int j = 0; j < kBucket; ++j) sq[j] += (c[j] - qi) * (c[j] - qi);
+      for (int j = 0; j < bucket; ++j) sq[j] += (c[j] - qi) * (c[j] - qi);
     }
   }
   if (metric.position_count == 0)
-    for (int j = 0; j < kBucket; ++j) sq[j] = 0.0;
+    for (int j = 0; j < bucket; ++j) sq[j] = 0.0;
   if (best == INFINITY) {
-    double rho[kBucket];
-    for (int j = 0; j < kBucket; ++j) rho[j] = factor * std::sqrt(sq[j]);
-    add_terms(metric, rows, q, rho);
+    double rho[kMaxBucket];
+    for (int j = 0; j < bucket; ++j) rho[j] = factor * std::sqrt(sq[j]);
+    add_terms(metric, rows, bucket, q, rho);
     return first_least_of(rho, count);
   }
-  double linear[kBucket];
-  for (int j = 0; j < kBucket; ++j) linear[j] = 0.0;
-  add_terms(metric, rows, q, linear);
+  double linear[kMaxBucket];
+  for (int j = 0; j < bucket; ++j) linear[j] = 0.0;
+  add_terms(metric, rows, bucket, q, linear);
   return nearest_kept(sq, linear, count, best, squared_factor, [&](int k) {
     double rho = factor * std::sqrt(sq[k]);
     for (int i = 0; i < metric.dim; ++i) {
       const double w = metric.term_weight[i];
-      if (w != 0.0) rho += term(metric.is_angle[i], w, rows[i * kBucket + k], q[i]);
+      if (w != 0.0) rho += term(metric.is_angle[i], w, rows[i * bucket + k], q[i]);
     }
     return rho;
   });
+}
+
+// acc[j] += the weighted terms of coordinates P to P + T - 1 between slot j and q, in that order;
+// `initialise`: the first term is acc[j] (0 + t is t).
+template <int P, int T>
+[[gnu::always_inline]] inline void add_fixed_terms(const Metric& metric, const double* rows, const State& q,
+                                                   double* acc, bool initialise) {
+  constexpr int kB = NearestKdTree::bucket_for(P + T);
+  for (int t = 0; t < T; ++t) {
+    const int i = P + t;
+    const double w = metric.term_weight[i];
+    const double* c = rows + i * kB;
+    const double qi = q[i];
+    const bool angle = metric.is_angle[i];
+    if (t == 0 && initialise) {
+      for (int j = 0; j < kB; ++j) acc[j] = term(angle, w, c[j], qi);
+    } else {
+      for (int j = 0; j < kB; ++j) acc[j] += term(angle, w, c[j], qi);
+    }
+  }
 }
 
 // block_nearest for a metric whose first P coordinates are its Euclidean block and whose next
@@ -189,40 +213,22 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) NearestKdTree::Bloc
 // loops' bounds are known at compile time. The same operations in the same order as
 // block_nearest, so the same doubles. With no Euclidean block the weighted sum is the metric
 // itself (factor * sqrt(0) + t is t), so no slot needs a second look.
-// acc[j] += the weighted terms of coordinates P to P + T - 1 between slot j and q, in that order;
-// `initialise`: the first term is acc[j] (0 + t is t).
-template <int P, int T>
-[[gnu::always_inline]] inline void add_fixed_terms(const Metric& metric, const double* rows, const State& q,
-                                                   double* acc, bool initialise) {
-  for (int t = 0; t < T; ++t) {
-    const int i = P + t;
-    const double w = metric.term_weight[i];
-    const double* c = rows + i * kBucket;
-    const double qi = q[i];
-    const bool angle = metric.is_angle[i];
-    if (t == 0 && initialise) {
-      for (int j = 0; j < kBucket; ++j) acc[j] = term(angle, w, c[j], qi);
-    } else {
-      for (int j = 0; j < kBucket; ++j) acc[j] += term(angle, w, c[j], qi);
-    }
-  }
-}
-
 template <int P, int T>
 [[gnu::always_inline]] inline NearestKdTree::BlockBest fixed_block_nearest(const Metric& metric, const double* rows,
                                                                           const State& q, int count, double best,
                                                                           double factor, double squared_factor) {
-  double linear[kBucket];
+  constexpr int kB = NearestKdTree::bucket_for(P + T);
+  double linear[kB];
   if constexpr (P == 0) {
     add_fixed_terms<P, T>(metric, rows, q, linear, true);
     return first_least_of(linear, count);
   } else {
-    double sq[kBucket];
-    for (int j = 0; j < kBucket; ++j) sq[j] = (rows[j] - q[0]) * (rows[j] - q[0]);
+    double sq[kB];
+    for (int j = 0; j < kB; ++j) sq[j] = (rows[j] - q[0]) * (rows[j] - q[0]);
     for (int i = 1; i < P; ++i)
-      for (int j = 0; j < kBucket; ++j) sq[j] += (rows[i * kBucket + j] - q[i]) * (rows[i * kBucket + j] - q[i]);
+      for (int j = 0; j < kB; ++j) sq[j] += (rows[i * kB + j] - q[i]) * (rows[i * kB + j] - q[i]);
     if (best == INFINITY) {
-      for (int j = 0; j < kBucket; ++j) linear[j] = factor * std::sqrt(sq[j]);
+      for (int j = 0; j < kB; ++j) linear[j] = factor * std::sqrt(sq[j]);
       add_fixed_terms<P, T>(metric, rows, q, linear, false);
       return first_least_of(linear, count);
     }
@@ -230,7 +236,7 @@ template <int P, int T>
     return nearest_kept(sq, linear, count, best, squared_factor, [&](int k) {
       double rho = factor * std::sqrt(sq[k]);
       for (int t = 0; t < T; ++t)
-        rho += term(metric.is_angle[P + t], metric.term_weight[P + t], rows[(P + t) * kBucket + k], q[P + t]);
+        rho += term(metric.is_angle[P + t], metric.term_weight[P + t], rows[(P + t) * kB + k], q[P + t]);
       return rho;
     });
   }
@@ -255,6 +261,8 @@ RRTBENCH_FIXED_BLOCK(0, 6)  // the dynamic bicycle's weighted sum on six coordin
 
 // The least of the groups' values (a NaN in rho never lowers it), and the first slot holding
 // it, or {inf, -1}.
+constexpr int kBucket21 = NearestKdTree::bucket_for(3), kBucket06 = NearestKdTree::bucket_for(6);
+
 __attribute__((target("avx512f"))) NearestKdTree::BlockBest first_least(const __m512d* rho, __m512d least) {
   alignas(64) double lanes[8];
   _mm512_store_pd(lanes, least);
@@ -286,7 +294,7 @@ __attribute__((target("avx512f"))) NearestKdTree::BlockBest block_nearest_2_1_av
     // first at the least of those is the scan's answer. A square of under 2^-960 (or NaN) is
     // left to the exact scan below, as is a least estimate that is not finite.
     const __m512d f = _mm512_set1_pd(factor), inf = _mm512_set1_pd(INFINITY), tiny = _mm512_set1_pd(0x1p-960);
-    __m512d estimate[NearestKdTree::kBucket / 8];
+    __m512d estimate[kBucket21 / 8];
     __m512d least = inf;
     bool estimable = true;
     const int groups = (count + 7) / 8;
@@ -294,9 +302,9 @@ __attribute__((target("avx512f"))) NearestKdTree::BlockBest block_nearest_2_1_av
       const int j = 8 * g;
       const __mmask8 slots = count - j >= 8 ? 0xff : static_cast<__mmask8>((1u << (count - j)) - 1);
       const __m512d dx = _mm512_sub_pd(_mm512_loadu_pd(rows + j), q0);
-      const __m512d dy = _mm512_sub_pd(_mm512_loadu_pd(rows + kBucket + j), q1);
+      const __m512d dy = _mm512_sub_pd(_mm512_loadu_pd(rows + kBucket21 + j), q1);
       const __m512d sq = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
-      const __m512d d = _mm512_abs_pd(_mm512_sub_pd(_mm512_loadu_pd(rows + 2 * kBucket + j), q2));
+      const __m512d d = _mm512_abs_pd(_mm512_sub_pd(_mm512_loadu_pd(rows + 2 * kBucket21 + j), q2));
       const __m512d linear = _mm512_mul_pd(weight, _mm512_maskz_min_pd(0xff, d, _mm512_sub_pd(two_pi, d)));
       const __mmask8 normal = _mm512_mask_cmp_pd_mask(slots, sq, tiny, _CMP_GE_OQ);
       estimable = estimable && normal == slots;
@@ -315,8 +323,8 @@ __attribute__((target("avx512f"))) NearestKdTree::BlockBest block_nearest_2_1_av
         const unsigned near = _mm512_cmp_pd_mask(estimate[g], threshold, _CMP_LE_OQ);
         for (unsigned bits = near; bits != 0; bits &= bits - 1) {
           const int k = 8 * g + __builtin_ctz(bits);
-          const double ex = rows[k] - q[0], ey = rows[kBucket + k] - q[1];
-          const double rho = factor * std::sqrt(ex * ex + ey * ey) + term(true, w, rows[2 * kBucket + k], q[2]);
+          const double ex = rows[k] - q[0], ey = rows[kBucket21 + k] - q[1];
+          const double rho = factor * std::sqrt(ex * ex + ey * ey) + term(true, w, rows[2 * kBucket21 + k], q[2]);
           if (rho < out.distance) {
             out.distance = rho;
             out.slot = k;
@@ -330,15 +338,15 @@ __attribute__((target("avx512f"))) NearestKdTree::BlockBest block_nearest_2_1_av
     // Every slot's exact value (Metric::between's operations in its order), the least, then
     // the first slot holding it.
     const __m512d f = _mm512_set1_pd(factor), inf = _mm512_set1_pd(INFINITY);
-    __m512d rho[NearestKdTree::kBucket / 8];
+    __m512d rho[kBucket21 / 8];
     __m512d least = inf;
     const int groups = (count + 7) / 8;
     for (int g = 0; g < groups; ++g) {
       const int j = 8 * g;
       const __mmask8 slots = count - j >= 8 ? 0xff : static_cast<__mmask8>((1u << (count - j)) - 1);
       const __m512d dx = _mm512_sub_pd(_mm512_loadu_pd(rows + j), q0);
-      const __m512d dy = _mm512_sub_pd(_mm512_loadu_pd(rows + kBucket + j), q1);
-      const __m512d d = _mm512_abs_pd(_mm512_sub_pd(_mm512_loadu_pd(rows + 2 * kBucket + j), q2));
+      const __m512d dy = _mm512_sub_pd(_mm512_loadu_pd(rows + kBucket21 + j), q1);
+      const __m512d d = _mm512_abs_pd(_mm512_sub_pd(_mm512_loadu_pd(rows + 2 * kBucket21 + j), q2));
       const __m512d value = _mm512_add_pd(
           _mm512_mul_pd(f, _mm512_maskz_sqrt_pd(0xff, _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)))),
           _mm512_mul_pd(weight, _mm512_maskz_min_pd(0xff, d, _mm512_sub_pd(two_pi, d))));
@@ -353,9 +361,9 @@ __attribute__((target("avx512f"))) NearestKdTree::BlockBest block_nearest_2_1_av
   for (int j = 0; j < count; j += 8) {
     const __mmask8 slots = count - j >= 8 ? 0xff : static_cast<__mmask8>((1u << (count - j)) - 1);
     const __m512d dx = _mm512_sub_pd(_mm512_loadu_pd(rows + j), q0);
-    const __m512d dy = _mm512_sub_pd(_mm512_loadu_pd(rows + kBucket + j), q1);
+    const __m512d dy = _mm512_sub_pd(_mm512_loadu_pd(rows + kBucket21 + j), q1);
     const __m512d sq = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
-    const __m512d d = _mm512_abs_pd(_mm512_sub_pd(_mm512_loadu_pd(rows + 2 * kBucket + j), q2));
+    const __m512d d = _mm512_abs_pd(_mm512_sub_pd(_mm512_loadu_pd(rows + 2 * kBucket21 + j), q2));
     // term(): w * (other < d ? other : d); min_pd(d, other) is that for every pair
     // (other when either is NaN, and then the test below fails as the compiled one does).
     const __m512d linear = _mm512_mul_pd(weight, _mm512_maskz_min_pd(0xff, d, _mm512_sub_pd(two_pi, d)));
@@ -365,8 +373,8 @@ __attribute__((target("avx512f"))) NearestKdTree::BlockBest block_nearest_2_1_av
                                    _CMP_LE_OQ);
     for (unsigned bits = keep; bits != 0; bits &= bits - 1) {
       const int k = j + __builtin_ctz(bits);
-      const double ex = rows[k] - q[0], ey = rows[kBucket + k] - q[1];
-      const double rho = factor * std::sqrt(ex * ex + ey * ey) + term(true, w, rows[2 * kBucket + k], q[2]);
+      const double ex = rows[k] - q[0], ey = rows[kBucket21 + k] - q[1];
+      const double rho = factor * std::sqrt(ex * ex + ey * ey) + term(true, w, rows[2 * kBucket21 + k], q[2]);
       if (rho < out.distance) {
         out.distance = rho;
         out.slot = k;
@@ -382,7 +390,7 @@ __attribute__((target("avx512f"))) NearestKdTree::BlockBest block_nearest_2_1_av
 __attribute__((target("avx512f"))) NearestKdTree::BlockBest block_nearest_0_6_avx512(
     const Metric& metric, const double* rows, const State& q, int count, double, double, double) {
   const __m512d two_pi = _mm512_set1_pd(kTwoPi), inf = _mm512_set1_pd(INFINITY);
-  __m512d rho[NearestKdTree::kBucket / 8];
+  __m512d rho[kBucket06 / 8];
   __m512d least = inf;
   const int groups = (count + 7) / 8;
   for (int g = 0; g < groups; ++g) {
@@ -390,7 +398,7 @@ __attribute__((target("avx512f"))) NearestKdTree::BlockBest block_nearest_0_6_av
     const __mmask8 slots = count - j >= 8 ? 0xff : static_cast<__mmask8>((1u << (count - j)) - 1);
     __m512d sum = _mm512_setzero_pd();
     for (int i = 0; i < 6; ++i) {
-      const __m512d d = _mm512_abs_pd(_mm512_sub_pd(_mm512_loadu_pd(rows + i * kBucket + j), _mm512_set1_pd(q[i])));
+      const __m512d d = _mm512_abs_pd(_mm512_sub_pd(_mm512_loadu_pd(rows + i * kBucket06 + j), _mm512_set1_pd(q[i])));
       const __m512d e = metric.is_angle[i] ? _mm512_maskz_min_pd(0xff, d, _mm512_sub_pd(two_pi, d)) : d;
       const __m512d t = _mm512_mul_pd(_mm512_set1_pd(metric.term_weight[i]), e);
       sum = i == 0 ? t : _mm512_add_pd(sum, t);
@@ -433,7 +441,7 @@ NearestKdTree::BlockKernel NearestKdTree::block_kernel_for(const Metric& m, Leaf
 NearestKdTree::BlockBest NearestKdTree::leaf_nearest(const Node& leaf, const State& q, double best,
                                                      bool columns) const {
   if (columns) {
-    return block_kernel_(metric_, &columns_[static_cast<std::size_t>(leaf.block) * metric_.dim * kBucket], q,
+    return block_kernel_(metric_, &columns_[static_cast<std::size_t>(leaf.block) * metric_.dim * bucket_], q,
                          leaf.count, best, metric_.position_factor(), squared_factor_);
   }
   BlockBest out;
@@ -482,7 +490,7 @@ void NearestKdTree::insert(const State& raw) {
     if (node.left < 0) break;
     n = s[node.split_dim] < node.split_value ? node.left : node.right;
   }
-  if (nodes_[n].count == kBucket) {
+  if (nodes_[n].count == bucket_) {
     split(n);
     Node& node = nodes_[n];
     n = s[node.split_dim] < node.split_value ? node.left : node.right;
@@ -490,7 +498,7 @@ void NearestKdTree::insert(const State& raw) {
   }
   Node& leaf = nodes_[n];
   write_columns(leaf.block, leaf.count, raw);
-  ids_[static_cast<std::size_t>(leaf.block) * kBucket + leaf.count++] = size_++;
+  ids_[static_cast<std::size_t>(leaf.block) * bucket_ + leaf.count++] = size_++;
   if (!angles_within_pi(raw)) stored_angles_within_pi_ = false;
 }
 
@@ -508,30 +516,32 @@ void NearestKdTree::split(int leaf) {
     }
   }
   // Stored states are finite where the metric looks (insert), so the keys are ordered.
-  double keys[kBucket], order[kBucket];  // on the stack: inserting allocates nothing
-  const double* column = &columns_[(static_cast<std::size_t>(block) * metric_.dim + dim) * kBucket];
-  for (int k = 0; k < kBucket; ++k) {
+  // On the stack: inserting allocates nothing. `order` is zeroed only because GCC cannot see
+  // that the first bucket_ entries, all nth_element reads, are written.
+  double keys[kMaxBucket], order[kMaxBucket] = {};
+  const double* column = &columns_[(static_cast<std::size_t>(block) * metric_.dim + dim) * bucket_];
+  for (int k = 0; k < bucket_; ++k) {
     State one{};
     one[dim] = column[k];
     order[k] = keys[k] = box_point(one)[dim];
   }
-  constexpr int half = kBucket / 2;
-  std::nth_element(order, order + half, order + kBucket);
+  const int half = bucket_ / 2;
+  std::nth_element(order, order + half, order + bucket_);
   const double split_value = order[half];
   // The left half is the `half` first by (key, insertion order); slots are in insertion order,
   // so each half stays in it: the first slot of a leaf at the least distance is the earliest
   // vertex there (the query's tie rule needs no id comparison within a leaf).
   int ties_left = half;
-  for (int k = 0; k < kBucket; ++k) ties_left -= keys[k] < split_value;
+  for (int k = 0; k < bucket_; ++k) ties_left -= keys[k] < split_value;
   struct Slot {
     State state;  // as inserted
     int id;
   };
-  Slot slots[kBucket];
+  Slot slots[kMaxBucket];
   int to_left = 0, to_right = half;
-  for (int k = 0; k < kBucket; ++k) {
+  for (int k = 0; k < bucket_; ++k) {
     const bool left_half = keys[k] < split_value || (keys[k] == split_value && ties_left-- > 0);
-    slots[left_half ? to_left++ : to_right++] = {stored(block, k), ids_[static_cast<std::size_t>(block) * kBucket + k]};
+    slots[left_half ? to_left++ : to_right++] = {stored(block, k), ids_[static_cast<std::size_t>(block) * bucket_ + k]};
   }
   Node left, right;
   left.block = block;
@@ -541,7 +551,7 @@ void NearestKdTree::split(int leaf) {
     const Slot* cs = child == &left ? slots : slots + half;
     for (int k = 0; k < half; ++k) {
       write_columns(child->block, k, cs[k].state);
-      ids_[static_cast<std::size_t>(child->block) * kBucket + k] = cs[k].id;
+      ids_[static_cast<std::size_t>(child->block) * bucket_ + k] = cs[k].id;
       const State st = box_point(cs[k].state);
       if (k == 0) {
         child->lo = child->hi = st;
@@ -637,7 +647,7 @@ int NearestKdTree::nearest_in(const State& raw) const {
       // Slots are in insertion order: the first at the least distance is the leaf's earliest.
       const BlockBest b = leaf_nearest(leaf, raw, best, columns);
       if (b.slot >= 0) {
-        const int id = ids_[static_cast<std::size_t>(leaf.block) * kBucket + b.slot];
+        const int id = ids_[static_cast<std::size_t>(leaf.block) * bucket_ + b.slot];
         if (b.distance < best || (b.distance == best && id < best_id)) {
           best = b.distance;
           best_id = id;

@@ -46,9 +46,13 @@ class NearestKdTree {
   /// vertex is NaN or infinite (never returns -1).
   int nearest(const State& q) const;
 
-  /// Slots per leaf. With leaf scans of about a nanosecond a slot (the vectorised filters), a
-  /// shallower tree pays more than it costs: 128 beat 64 on every task (docs/PERFORMANCE.md).
-  static constexpr int kBucket = 128;
+  /// Slots per leaf, by the metric's number of coordinates. With leaf scans of about a
+  /// nanosecond a slot (the vectorised filters), a shallower tree pays more than it costs: 128
+  /// beat 64 on every task, and in six coordinates, where a query scans many leaves of a tree
+  /// that splits each coordinate only a few times, 256 beat 128 (docs/PERFORMANCE.md).
+  static constexpr int bucket_for(int dim) { return dim <= 3 ? 128 : 256; }
+  static constexpr int kMaxBucket = 256;
+  int bucket() const { return bucket_; }
   /// Relative margin by which a bound must exceed the best distance to prune: rounding in a
   /// bound must never prune a vertex the scan would pick.
   static constexpr double kBoundMargin = 1.0 + 1e-12;
@@ -65,7 +69,7 @@ class NearestKdTree {
     int right = -1;
     int split_dim = 0;    // internal nodes: states with s[split_dim] < split_value go left
     double split_value = 0.0;
-    int block = 0;        // leaves: index of the node's block of kBucket slots
+    int block = 0;        // leaves: index of the node's block of bucket() slots
     int count = 0;        // leaves: slots in use
   };
   /// The least gap from q to a node's box along each coordinate, summed as the metric sums
@@ -107,13 +111,14 @@ class NearestKdTree {
   void grow_box(Node& node, const State& s) const;
 
   const Metric& metric_;
+  int bucket_;
   State axis_weight_{};            // the metric's weight on a lone gap along each coordinate
   State position_mask_{};          // 1 for the coordinates of the Euclidean block, else 0
   double squared_factor_ = 0.0;    // position_factor()^2
   State circumference_{};          // 2 pi for angles, inf for the other coordinates
   std::vector<Node> nodes_;
   std::vector<int> ids_;         // per block: the slots' vertex ids, ascending within a leaf
-  std::vector<double> columns_;  // per block: metric_.dim rows of kBucket coordinates
+  std::vector<double> columns_;  // per block: metric_.dim rows of bucket() coordinates
   bool stored_angles_within_pi_ = true;
   int blocks_ = 0;
   int size_ = 0;

@@ -136,9 +136,9 @@ TEST(NearestKdTree, MatchesLinearScanWhenDistancesDifferBelowTheEstimatesError) 
     for (int round = 0; round < 400; ++round) {
       const State q{rng.uniform(0.6, 1.2), rng.uniform(0.4, 0.7), rng.uniform(-3.0, 3.0)};
       const bool same_heading = round % 2 == 0;
-      NearestKdTree index(m, NearestKdTree::kBucket, leaf_scan);
-      LinearNearest scan(m, NearestKdTree::kBucket);
-      for (int k = 0; k < NearestKdTree::kBucket; ++k) {
+      NearestKdTree index(m, NearestKdTree::bucket_for(3), leaf_scan);
+      LinearNearest scan(m, NearestKdTree::bucket_for(3));
+      for (int k = 0; k < NearestKdTree::bucket_for(3); ++k) {
         const double angle = rng.uniform(0.0, 2.0 * std::numbers::pi);
         const double radius = 0.3 * (1.0 + rng.uniform(0.0, 1e-5));
         const double heading = same_heading ? q[2] : wrap_angle(q[2] + rng.uniform(-1e-6, 1e-6));
