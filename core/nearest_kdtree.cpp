@@ -259,10 +259,10 @@ RRTBENCH_FIXED_BLOCK(0, 6)  // the dynamic bicycle's weighted sum on six coordin
 // the same instructions as the plain ones, which GCC 12 warns about (-Wmaybe-uninitialized on
 // their unused pass-through operand).
 
-// The least of the groups' values (a NaN in rho never lowers it), and the first slot holding
-// it, or {inf, -1}.
 constexpr int kBucket21 = NearestKdTree::bucket_for(3), kBucket06 = NearestKdTree::bucket_for(6);
 
+// The least of the groups' values (a NaN in rho never lowers it), and the first slot holding
+// it, or {inf, -1}.
 __attribute__((target("avx512f"))) NearestKdTree::BlockBest first_least(const __m512d* rho, __m512d least) {
   alignas(64) double lanes[8];
   _mm512_store_pd(lanes, least);
@@ -285,14 +285,15 @@ __attribute__((target("avx512f"))) NearestKdTree::BlockBest block_nearest_2_1_av
   const double w = metric.term_weight[2];
   const __m512d q0 = _mm512_set1_pd(q[0]), q1 = _mm512_set1_pd(q[1]), q2 = _mm512_set1_pd(q[2]);
   const __m512d weight = _mm512_set1_pd(w), two_pi = _mm512_set1_pd(kTwoPi);
-  if (best == INFINITY && count > 0) {
+  if (best == INFINITY && count > 0 && factor >= 0.0 && w >= 0.0) {
     // With no best yet, an estimate of every slot's value first, without a square root (about a
     // sixth of its cost): a = factor * sq * rsqrt14(sq) + linear, within 2^-13 of the value v
-    // (relative; rsqrt14 errs by under 2^-14, the rest is a few roundings). The least estimate m
-    // is then at least v* (1 - 2^-13), where v* is the least value, so every slot at v* has
-    // a <= v* (1 + 2^-13) <= m (1 + 2^-10): only those slots get their exact value, and the
-    // first at the least of those is the scan's answer. A square of under 2^-960 (or NaN) is
-    // left to the exact scan below, as is a least estimate that is not finite.
+    // (relative, both terms being >= 0; rsqrt14 errs by under 2^-14, the rest is a few
+    // roundings). The least estimate m is then at least v* (1 - 2^-13), where v* is the least
+    // value, so every slot at v* has a <= v* (1 + 2^-13) <= m (1 + 2^-10): only those slots get
+    // their exact value, and the first at the least of those is the scan's answer. A square of
+    // under 2^-960 (or NaN) is left to the exact scan below, as is a least estimate that is not
+    // finite.
     const __m512d f = _mm512_set1_pd(factor), inf = _mm512_set1_pd(INFINITY), tiny = _mm512_set1_pd(0x1p-960);
     __m512d estimate[kBucket21 / 8];
     __m512d least = inf;
