@@ -204,20 +204,23 @@ TEST(NearestKdTree, NonFiniteVerticesAreAsTheScanHasThem) {
 }
 
 TEST(NearestKdTree, AngleWrapsAcrossPi) {
-  // Headings just either side of +-pi are close: the bound must go the short way round.
+  // Headings just either side of +-pi are close: the bound must go the short way round. Three
+  // leaves' worth of headings from -3.0 to 2.67, so that leaves' boxes are pruned by heading.
   const Metric m = metric(0.0, 1.0);
-  NearestKdTree index(m, 100);
-  for (int i = 0; i < 64; ++i) index.insert({0.5, 0.5, -3.0 + i * 0.09});  // -3.0 .. 2.67
+  const int n = 3 * NearestKdTree::bucket_for(3);
+  NearestKdTree index(m, n + 1);
+  for (int i = 0; i < n; ++i) index.insert({0.5, 0.5, -3.0 + i * (5.67 / n)});
   index.insert({0.5, 0.5, -3.14});
-  EXPECT_EQ(index.nearest({0.5, 0.5, 3.14}), 64);
+  EXPECT_EQ(index.nearest({0.5, 0.5, 3.14}), n);
 }
 
 TEST(NearestKdTree, NonFiniteQueryIsAnErrorNotVertexMinusOne) {
   // A NaN or infinite query makes every distance non-finite; the index must not answer -1,
   // which the planner would use as a vertex id.
   const Metric m = metric(0.8, 0.2);
-  NearestKdTree index(m, 200);
-  for (int i = 0; i < 130; ++i) index.insert({0.01 * i, 0.005 * i, 0.0});  // more than one leaf
+  const int n = 2 * NearestKdTree::bucket_for(3) + 2;  // more than one leaf
+  NearestKdTree index(m, n);
+  for (int i = 0; i < n; ++i) index.insert({0.01 * i, 0.005 * i, 0.0});
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
   EXPECT_THROW(index.nearest({nan, 0.5, 0.0}), std::domain_error);
   EXPECT_THROW(index.nearest({inf, 0.5, 0.0}), std::domain_error);
