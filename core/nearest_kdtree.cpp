@@ -254,25 +254,58 @@ RRTBENCH_FIXED_BLOCK(0, 6)  // the dynamic bicycle's weighted sum on six coordin
 #undef RRTBENCH_FIXED_BLOCK
 
 #if defined(__x86_64__)
-// The AVX-512 scans below. Their operations are the compiled scans' (IEEE, no FMA), so their
-// values are the same doubles. The masked forms (maskz with all lanes) of sqrt and min are
+// The AVX-512 scans below. Their values are the compiled scans' operations (IEEE, no FMA), so
+// the same doubles; the kinematic scan's estimates only choose which slots get one. The masked forms (maskz with all lanes) of sqrt and min are
 // the same instructions as the plain ones, which GCC 12 warns about (-Wmaybe-uninitialized on
 // their unused pass-through operand).
 
 constexpr int kBucket21 = NearestKdTree::bucket_for(3), kBucket06 = NearestKdTree::bucket_for(6);
 
+// The least of eight lanes (a NaN never lowers it).
+[[gnu::always_inline]] inline __attribute__((target("avx512f"))) double least_lane(__m512d v) {
+  alignas(64) double lanes[8];
+  _mm512_store_pd(lanes, v);
+  double m = INFINITY;
+  for (const double x : lanes) m = x < m ? x : m;
+  return m;
+}
+
 // The least of the groups' values (a NaN in rho never lowers it), and the first slot holding
 // it, or {inf, -1}.
 __attribute__((target("avx512f"))) NearestKdTree::BlockBest first_least(const __m512d* rho, __m512d least) {
-  alignas(64) double lanes[8];
-  _mm512_store_pd(lanes, least);
-  double m = INFINITY;
-  for (const double v : lanes) m = v < m ? v : m;
+  const double m = least_lane(least);
   if (!(m < INFINITY)) return {};
   for (int g = 0;; ++g) {
     const __mmask8 at = _mm512_cmp_pd_mask(rho[g], _mm512_set1_pd(m), _CMP_EQ_OQ);
     if (at != 0) return {m, 8 * g + __builtin_ctz(at)};
   }
+}
+
+// The slots j < count among the eight from j0.
+inline __mmask8 slots_from(int j0, int count) {
+  return count - j0 >= 8 ? 0xff : static_cast<__mmask8>((1u << (count - j0)) - 1);
+}
+
+// The kinematic layout's two parts for the eight slots from j: the squared (x, y) distance, and
+// the heading term (term(): w * (other < d ? other : d); min_pd(d, other) is that for every
+// pair, other when either is NaN).
+struct KinematicParts {
+  __m512d squared, linear;
+};
+[[gnu::always_inline]] inline __attribute__((target("avx512f"))) KinematicParts kinematic_parts(const double* rows, int j,
+                                                                                              const State& q,
+                                                                                              double w) {
+  const __m512d dx = _mm512_sub_pd(_mm512_loadu_pd(rows + j), _mm512_set1_pd(q[0]));
+  const __m512d dy = _mm512_sub_pd(_mm512_loadu_pd(rows + kBucket21 + j), _mm512_set1_pd(q[1]));
+  const __m512d d = _mm512_abs_pd(_mm512_sub_pd(_mm512_loadu_pd(rows + 2 * kBucket21 + j), _mm512_set1_pd(q[2])));
+  return {_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)),
+          _mm512_mul_pd(_mm512_set1_pd(w), _mm512_maskz_min_pd(0xff, d, _mm512_sub_pd(_mm512_set1_pd(kTwoPi), d)))};
+}
+
+// Slot k's exact value, as fixed_block_nearest<2, 1> computes it.
+inline double kinematic_value(const double* rows, int k, const State& q, double factor, double w) {
+  const double ex = rows[k] - q[0], ey = rows[kBucket21 + k] - q[1];
+  return factor * std::sqrt(ex * ex + ey * ey) + term(true, w, rows[2 * kBucket21 + k], q[2]);
 }
 
 // block_nearest_2_1 with AVX-512 written out. Once a best is known, the slots that may beat it
@@ -283,49 +316,40 @@ __attribute__((target("avx512f"))) NearestKdTree::BlockBest block_nearest_2_1_av
     const Metric& metric, const double* rows, const State& q, int count, double best, double factor,
     double squared_factor) {
   const double w = metric.term_weight[2];
-  const __m512d q0 = _mm512_set1_pd(q[0]), q1 = _mm512_set1_pd(q[1]), q2 = _mm512_set1_pd(q[2]);
-  const __m512d weight = _mm512_set1_pd(w), two_pi = _mm512_set1_pd(kTwoPi);
+  const int groups = (count + 7) / 8;
+  const __m512d inf = _mm512_set1_pd(INFINITY);
+  NearestKdTree::BlockBest out;
   if (best == INFINITY && count > 0 && factor >= 0.0 && w >= 0.0) {
     // With no best yet, an estimate of every slot's value first, without a square root (about a
     // sixth of its cost): a = factor * sq * rsqrt14(sq) + linear, within 2^-13 of the value v
-    // (relative, both terms being >= 0; rsqrt14 errs by under 2^-14, the rest is a few
-    // roundings). The least estimate m is then at least v* (1 - 2^-13), where v* is the least
-    // value, so every slot at v* has a <= v* (1 + 2^-13) <= m (1 + 2^-10): only those slots get
-    // their exact value, and the first at the least of those is the scan's answer. A square of
-    // under 2^-960 (or NaN) is left to the exact scan below, as is a least estimate that is not
-    // finite.
-    const __m512d f = _mm512_set1_pd(factor), inf = _mm512_set1_pd(INFINITY), tiny = _mm512_set1_pd(0x1p-960);
+    // (relative, both terms being >= 0 and normal; rsqrt14 errs by under 2^-14, the rest is a
+    // few roundings). The least estimate m is then at least v* (1 - 2^-13), where v* is the
+    // least value, so every slot at v* has a <= v* (1 + 2^-13) <= m (1 + 2^-10): only those
+    // slots get their exact value, and the first at the least of those is the scan's answer.
+    // Left to the exact scan below: a square under 2^-960 (or NaN), and a least estimate under
+    // 2^-1000 (where a subnormal product's absolute error could outweigh the relative bound) or
+    // not finite.
+    const __m512d f = _mm512_set1_pd(factor), tiny = _mm512_set1_pd(0x1p-960);
     __m512d estimate[kBucket21 / 8];
     __m512d least = inf;
     bool estimable = true;
-    const int groups = (count + 7) / 8;
     for (int g = 0; g < groups; ++g) {
-      const int j = 8 * g;
-      const __mmask8 slots = count - j >= 8 ? 0xff : static_cast<__mmask8>((1u << (count - j)) - 1);
-      const __m512d dx = _mm512_sub_pd(_mm512_loadu_pd(rows + j), q0);
-      const __m512d dy = _mm512_sub_pd(_mm512_loadu_pd(rows + kBucket21 + j), q1);
-      const __m512d sq = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
-      const __m512d d = _mm512_abs_pd(_mm512_sub_pd(_mm512_loadu_pd(rows + 2 * kBucket21 + j), q2));
-      const __m512d linear = _mm512_mul_pd(weight, _mm512_maskz_min_pd(0xff, d, _mm512_sub_pd(two_pi, d)));
-      const __mmask8 normal = _mm512_mask_cmp_pd_mask(slots, sq, tiny, _CMP_GE_OQ);
+      const __mmask8 slots = slots_from(8 * g, count);
+      const KinematicParts p = kinematic_parts(rows, 8 * g, q, w);
+      const __mmask8 normal = _mm512_mask_cmp_pd_mask(slots, p.squared, tiny, _CMP_GE_OQ);
       estimable = estimable && normal == slots;
-      const __m512d root = _mm512_maskz_mul_pd(normal, sq, _mm512_maskz_rsqrt14_pd(0xff, sq));
-      estimate[g] = _mm512_mask_mov_pd(inf, slots, _mm512_add_pd(_mm512_mul_pd(f, root), linear));
+      const __m512d root = _mm512_maskz_mul_pd(normal, p.squared, _mm512_maskz_rsqrt14_pd(0xff, p.squared));
+      estimate[g] = _mm512_mask_mov_pd(inf, slots, _mm512_add_pd(_mm512_mul_pd(f, root), p.linear));
       least = _mm512_maskz_min_pd(0xff, estimate[g], least);
     }
-    alignas(64) double lanes[8];
-    _mm512_store_pd(lanes, least);
-    double m = INFINITY;
-    for (const double v : lanes) m = v < m ? v : m;
-    if (estimable && m < INFINITY) {
-      const __m512d threshold = _mm512_set1_pd(m * (1.0 + 0x1p-10));
-      NearestKdTree::BlockBest out;
+    const double m = least_lane(least);
+    if (estimable && m >= 0x1p-1000 && m < INFINITY) {
+      const __m512d threshold = _mm512_set1_pd(m * (1.0 + 0x1p-10));  // may round to inf: then all slots
       for (int g = 0; g < groups; ++g) {
-        const unsigned near = _mm512_cmp_pd_mask(estimate[g], threshold, _CMP_LE_OQ);
+        const unsigned near = _mm512_mask_cmp_pd_mask(slots_from(8 * g, count), estimate[g], threshold, _CMP_LE_OQ);
         for (unsigned bits = near; bits != 0; bits &= bits - 1) {
           const int k = 8 * g + __builtin_ctz(bits);
-          const double ex = rows[k] - q[0], ey = rows[kBucket21 + k] - q[1];
-          const double rho = factor * std::sqrt(ex * ex + ey * ey) + term(true, w, rows[2 * kBucket21 + k], q[2]);
+          const double rho = kinematic_value(rows, k, q, factor, w);
           if (rho < out.distance) {
             out.distance = rho;
             out.slot = k;
@@ -338,44 +362,29 @@ __attribute__((target("avx512f"))) NearestKdTree::BlockBest block_nearest_2_1_av
   if (best == INFINITY) {
     // Every slot's exact value (Metric::between's operations in its order), the least, then
     // the first slot holding it.
-    const __m512d f = _mm512_set1_pd(factor), inf = _mm512_set1_pd(INFINITY);
+    const __m512d f = _mm512_set1_pd(factor);
     __m512d rho[kBucket21 / 8];
     __m512d least = inf;
-    const int groups = (count + 7) / 8;
     for (int g = 0; g < groups; ++g) {
-      const int j = 8 * g;
-      const __mmask8 slots = count - j >= 8 ? 0xff : static_cast<__mmask8>((1u << (count - j)) - 1);
-      const __m512d dx = _mm512_sub_pd(_mm512_loadu_pd(rows + j), q0);
-      const __m512d dy = _mm512_sub_pd(_mm512_loadu_pd(rows + kBucket21 + j), q1);
-      const __m512d d = _mm512_abs_pd(_mm512_sub_pd(_mm512_loadu_pd(rows + 2 * kBucket21 + j), q2));
-      const __m512d value = _mm512_add_pd(
-          _mm512_mul_pd(f, _mm512_maskz_sqrt_pd(0xff, _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)))),
-          _mm512_mul_pd(weight, _mm512_maskz_min_pd(0xff, d, _mm512_sub_pd(two_pi, d))));
-      rho[g] = _mm512_mask_mov_pd(inf, slots, value);
+      const KinematicParts p = kinematic_parts(rows, 8 * g, q, w);
+      const __m512d value = _mm512_add_pd(_mm512_mul_pd(f, _mm512_maskz_sqrt_pd(0xff, p.squared)), p.linear);
+      rho[g] = _mm512_mask_mov_pd(inf, slots_from(8 * g, count), value);
       least = _mm512_maskz_min_pd(0xff, rho[g], least);
     }
     return first_least(rho, least);
   }
   const __m512d limit = _mm512_set1_pd(best * NearestKdTree::kBoundMargin);
   const __m512d sf = _mm512_set1_pd(squared_factor), margin = _mm512_set1_pd(NearestKdTree::kBoundMargin);
-  NearestKdTree::BlockBest out;
-  for (int j = 0; j < count; j += 8) {
-    const __mmask8 slots = count - j >= 8 ? 0xff : static_cast<__mmask8>((1u << (count - j)) - 1);
-    const __m512d dx = _mm512_sub_pd(_mm512_loadu_pd(rows + j), q0);
-    const __m512d dy = _mm512_sub_pd(_mm512_loadu_pd(rows + kBucket21 + j), q1);
-    const __m512d sq = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
-    const __m512d d = _mm512_abs_pd(_mm512_sub_pd(_mm512_loadu_pd(rows + 2 * kBucket21 + j), q2));
-    // term(): w * (other < d ? other : d); min_pd(d, other) is that for every pair
-    // (other when either is NaN, and then the test below fails as the compiled one does).
-    const __m512d linear = _mm512_mul_pd(weight, _mm512_maskz_min_pd(0xff, d, _mm512_sub_pd(two_pi, d)));
-    const __m512d rest = _mm512_sub_pd(limit, linear);
-    __mmask8 keep = _mm512_mask_cmp_pd_mask(slots, linear, limit, _CMP_LE_OQ);
-    keep = _mm512_mask_cmp_pd_mask(keep, _mm512_mul_pd(sf, sq), _mm512_mul_pd(_mm512_mul_pd(rest, rest), margin),
-                                   _CMP_LE_OQ);
+  for (int g = 0; g < groups; ++g) {
+    const KinematicParts p = kinematic_parts(rows, 8 * g, q, w);
+    // may_hold's test on each slot (a NaN fails it, as in the compiled scan).
+    const __m512d rest = _mm512_sub_pd(limit, p.linear);
+    __mmask8 keep = _mm512_mask_cmp_pd_mask(slots_from(8 * g, count), p.linear, limit, _CMP_LE_OQ);
+    keep = _mm512_mask_cmp_pd_mask(keep, _mm512_mul_pd(sf, p.squared),
+                                   _mm512_mul_pd(_mm512_mul_pd(rest, rest), margin), _CMP_LE_OQ);
     for (unsigned bits = keep; bits != 0; bits &= bits - 1) {
-      const int k = j + __builtin_ctz(bits);
-      const double ex = rows[k] - q[0], ey = rows[kBucket21 + k] - q[1];
-      const double rho = factor * std::sqrt(ex * ex + ey * ey) + term(true, w, rows[2 * kBucket21 + k], q[2]);
+      const int k = 8 * g + __builtin_ctz(bits);
+      const double rho = kinematic_value(rows, k, q, factor, w);
       if (rho < out.distance) {
         out.distance = rho;
         out.slot = k;
@@ -396,7 +405,6 @@ __attribute__((target("avx512f"))) NearestKdTree::BlockBest block_nearest_0_6_av
   const int groups = (count + 7) / 8;
   for (int g = 0; g < groups; ++g) {
     const int j = 8 * g;
-    const __mmask8 slots = count - j >= 8 ? 0xff : static_cast<__mmask8>((1u << (count - j)) - 1);
     __m512d sum = _mm512_setzero_pd();
     for (int i = 0; i < 6; ++i) {
       const __m512d d = _mm512_abs_pd(_mm512_sub_pd(_mm512_loadu_pd(rows + i * kBucket06 + j), _mm512_set1_pd(q[i])));
@@ -404,7 +412,7 @@ __attribute__((target("avx512f"))) NearestKdTree::BlockBest block_nearest_0_6_av
       const __m512d t = _mm512_mul_pd(_mm512_set1_pd(metric.term_weight[i]), e);
       sum = i == 0 ? t : _mm512_add_pd(sum, t);
     }
-    rho[g] = _mm512_mask_mov_pd(inf, slots, sum);
+    rho[g] = _mm512_mask_mov_pd(inf, slots_from(j, count), sum);
     least = _mm512_maskz_min_pd(0xff, rho[g], least);
   }
   return first_least(rho, least);

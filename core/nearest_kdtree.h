@@ -52,7 +52,6 @@ class NearestKdTree {
   /// that splits each coordinate only a few times, 256 beat 128 (docs/PERFORMANCE.md).
   static constexpr int bucket_for(int dim) { return dim <= 3 ? 128 : 256; }
   static constexpr int kMaxBucket = 256;
-  int bucket() const { return bucket_; }
   /// Relative margin by which a bound must exceed the best distance to prune: rounding in a
   /// bound must never prune a vertex the scan would pick.
   static constexpr double kBoundMargin = 1.0 + 1e-12;
@@ -126,5 +125,9 @@ class NearestKdTree {
   BlockKernel block_kernel_ = nullptr;
   mutable std::vector<Pending> stack_;  // query scratch, sized once
 };
+
+static_assert(NearestKdTree::kMaxBucket == NearestKdTree::bucket_for(kMaxStateDim) &&
+                  NearestKdTree::bucket_for(1) % 8 == 0 && NearestKdTree::bucket_for(kMaxStateDim) % 8 == 0,
+              "every bucket fits the scans' arrays, which take slots eight at a time");
 
 }  // namespace rrtbench

@@ -360,27 +360,8 @@ TEST(DynamicBicycle, PropagateAllIsPropagateForNonFiniteStates) {
   }
 }
 
-StateSpace dynamic_space() {
-  StateSpace s;
-  s.dim = 6;
-  s.names = {"x_m", "y_m", "theta_rad", "vx_mps", "vy_mps", "r_radps"};
-  s.is_angle = {false, false, true, false, false, false};
-  s.lower = {0.0, 0.0, -kPi, -0.1, -0.1, -0.5};
-  s.upper = {1.2, 5.0, kPi, 0.5, 0.5, 0.5};
-  return s;
-}
-
-Metric dynamic(double kx, double ky, double kth, double kv, double kr, const StateSpace& space = dynamic_space()) {
-  return builtin_metrics().at("dynamic").build({{"x_weight", kx},
-                                                {"y_weight", ky},
-                                                {"heading_weight", kth},
-                                                {"velocity_weight", kv},
-                                                {"yaw_rate_weight", kr}},
-                                               space);
-}
-
 TEST(DynamicMetric, ByHand) {
-  const Metric m = dynamic(1.0, 0.2, 0.5, 2.0, 0.25);
+  const Metric m = testing::dynamic_metric(1.0, 0.2, 0.5, 2.0, 0.25);
   const State a{0.1, 0.5, 0.3, 0.4, 0.0, 0.1};
   const State b{0.4, 1.5, -0.2, 0.3, 0.05, -0.3};
   // 1 * 0.3 + 0.2 * 1.0 + 0.5 * 0.5 + 2 * (0.1 + 0.05) + 0.25 * 0.4
@@ -391,13 +372,13 @@ TEST(DynamicMetric, ByHand) {
 }
 
 TEST(DynamicMetric, HeadingWrapsAndIsNotDividedByPi) {
-  const Metric m = dynamic(0.0, 0.0, 0.5, 0.0, 0.0);
+  const Metric m = testing::dynamic_metric(0.0, 0.0, 0.5, 0.0, 0.0);
   EXPECT_NEAR(m(State{0, 0, 3.0, 0, 0, 0}, State{0, 0, -3.0, 0, 0, 0}), 0.5 * (2 * kPi - 6.0), 1e-15);
   EXPECT_NEAR(m(State{0, 0, 0.0, 0, 0, 0}, State{0, 0, -kPi, 0, 0, 0}), 0.5 * kPi, 1e-15);
 }
 
 TEST(DynamicMetric, ZeroYWeightIsThePapersXOnlyForm) {
-  const Metric m = dynamic(1.0, 0.0, 0.5, 1.0, 1.0);
+  const Metric m = testing::dynamic_metric(1.0, 0.0, 0.5, 1.0, 1.0);
   const State a{0.6, 0.3, 1.5, 0.4, 0.0, 0.0};
   State b = a;
   b[1] = 4.7;
@@ -411,13 +392,13 @@ TEST(DynamicMetric, RejectsOtherStateSpaces) {
   kin.dim = 3;
   kin.names = {"x_m", "y_m", "theta_rad"};
   kin.is_angle = {false, false, true};
-  EXPECT_THROW(dynamic(1, 1, 1, 1, 1, kin), std::invalid_argument);
-  StateSpace no_angle = dynamic_space();
+  EXPECT_THROW(testing::dynamic_metric(1, 1, 1, 1, 1, kin), std::invalid_argument);
+  StateSpace no_angle = testing::task5_space();
   no_angle.is_angle[2] = false;
-  EXPECT_THROW(dynamic(1, 1, 1, 1, 1, no_angle), std::invalid_argument);
-  StateSpace renamed = dynamic_space();
+  EXPECT_THROW(testing::dynamic_metric(1, 1, 1, 1, 1, no_angle), std::invalid_argument);
+  StateSpace renamed = testing::task5_space();
   renamed.names[5] = "omega_radps";
-  EXPECT_THROW(dynamic(1, 1, 1, 1, 1, renamed), std::invalid_argument);
+  EXPECT_THROW(testing::dynamic_metric(1, 1, 1, 1, 1, renamed), std::invalid_argument);
   // And the kinematic scenario refuses it at load time.
   const ScenarioLoad load = load_scenario_text(
       [] {
@@ -435,8 +416,8 @@ TEST(DynamicMetric, RejectsOtherStateSpaces) {
 }
 
 TEST(DynamicMetric, KdTreeMatchesLinearScan) {
-  const Metric m = dynamic(1.0, 0.2, 0.5, 1.0, 0.5);
-  const StateSpace space = dynamic_space();
+  const Metric m = testing::dynamic_metric(1.0, 0.2, 0.5, 1.0, 0.5);
+  const StateSpace space = testing::task5_space();
   NearestKdTree tree(m, 3000);
   LinearNearest scan(m, 3000);
   Rng rng(11);

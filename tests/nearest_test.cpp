@@ -126,28 +126,64 @@ TEST(NearestKdTree, MatchesLinearScanWhenATermHasNoWeight) {
 }
 
 // A leaf scanned with no best yet is first estimated without square roots (within 2^-13 of
-// each value, relative): vertices in one leaf, all at distances that differ by less than
-// that, still give the linear scan's answer. On and off a ring around q, with the heading term
-// zero (the positions decide alone) and not.
+// each value, relative): vertices in one leaf, all at values that differ by less than that,
+// still give the linear scan's answer. Values of every size from 1e-5 up, split between the
+// position and the heading term in every proportion, leaves not a whole number of eights, and
+// exact copies of earlier vertices (the first must win).
 TEST(NearestKdTree, MatchesLinearScanWhenDistancesDifferBelowTheEstimatesError) {
+  const Metric m = metric(0.8, 0.2);
+  const double factor = m.position_factor(), w = m.term_weight[2];
   for (const auto leaf_scan : {NearestKdTree::LeafScan::kFastest, NearestKdTree::LeafScan::kPortable}) {
-    const Metric m = metric(0.8, 0.2);
     Rng rng(19);
-    for (int round = 0; round < 400; ++round) {
+    for (int round = 0; round < 600; ++round) {
       const State q{rng.uniform(0.6, 1.2), rng.uniform(0.4, 0.7), rng.uniform(-3.0, 3.0)};
-      const bool same_heading = round % 2 == 0;
-      NearestKdTree index(m, NearestKdTree::bucket_for(3), leaf_scan);
-      LinearNearest scan(m, NearestKdTree::bucket_for(3));
-      for (int k = 0; k < NearestKdTree::bucket_for(3); ++k) {
-        const double angle = rng.uniform(0.0, 2.0 * std::numbers::pi);
-        const double radius = 0.3 * (1.0 + rng.uniform(0.0, 1e-5));
-        const double heading = same_heading ? q[2] : wrap_angle(q[2] + rng.uniform(-1e-6, 1e-6));
-        const State p{q[0] + radius * std::cos(angle), q[1] + radius * std::sin(angle), heading};
+      const double value = factor * 0.3 * std::pow(10.0, rng.uniform(-4.0, 0.5));
+      const int n = NearestKdTree::bucket_for(3) - round % 11;
+      NearestKdTree index(m, n, leaf_scan);
+      LinearNearest scan(m, n);
+      std::vector<State> inserted;
+      for (int k = 0; k < n; ++k) {
+        State p;
+        if (k > 0 && k % 37 == 0) {
+          p = inserted[static_cast<std::size_t>(rng.uniform(0.0, static_cast<double>(k)))];
+        } else {
+          const double target = value * (1.0 + rng.uniform(0.0, 1e-5));
+          const double heading_part = round % 3 == 0 ? 0.0 : rng.uniform(0.0, std::min(target, w * 3.0));
+          const double radius = (target - heading_part) / factor, angle = rng.uniform(0.0, 2.0 * std::numbers::pi);
+          p = {q[0] + radius * std::cos(angle), q[1] + radius * std::sin(angle),
+               wrap_angle(q[2] + (rng.uniform(0.0, 1.0) < 0.5 ? 1.0 : -1.0) * heading_part / w)};
+        }
+        inserted.push_back(p);
         index.insert(p);
         scan.insert(p);
       }
       ASSERT_EQ(index.nearest(q), scan.nearest(q)) << "round " << round;
     }
+  }
+}
+
+// Values near the largest double, in a leaf that is not a whole number of eights: the least
+// estimate times the slack rounds to inf, and the unused slots past the leaf's count (zeros
+// here) must still not be taken.
+TEST(NearestKdTree, EstimatesNearTheLargestDoubleKeepToTheLeafsSlots) {
+  Metric m = metric(1.0, 1.0);
+  m.position_weight = 8e307 * m.position_scale;  // factor 8e307
+  m.term_weight[2] = 1e-300;
+  ASSERT_DOUBLE_EQ(m.position_factor(), 8e307);
+  for (const auto leaf_scan : {NearestKdTree::LeafScan::kFastest, NearestKdTree::LeafScan::kPortable}) {
+    NearestKdTree index(m, 8, leaf_scan);
+    LinearNearest scan(m, 8);
+    const State q{2.0, 0.5, 0.0};
+    // Vertex 3 is 2.2457 from q: its value, 1.7966e308, is within 2^-10 of the largest double.
+    // The others are 2.4 away, and their values overflow to inf. The slots past the count hold
+    // zeros, 2.06 from q.
+    for (int k = 0; k < 5; ++k) {
+      const State p{q[0] + (k == 3 ? 2.2457 : 2.4), q[1], 0.0};
+      index.insert(p);
+      scan.insert(p);
+    }
+    ASSERT_EQ(scan.nearest(q), 3);
+    EXPECT_EQ(index.nearest(q), 3);
   }
 }
 

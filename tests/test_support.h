@@ -60,13 +60,20 @@ inline StateSpace task1_space() {
   return s;
 }
 
-/// The dynamic metric (task 5's shape: (x, y, theta, Vx, Vy, r), theta an angle) with these
-/// weights.
+/// Task 5's state space: (x, y, theta, Vx, Vy, r), theta an angle.
+inline StateSpace task5_space() {
+  StateSpace s;
+  s.dim = 6;
+  s.names = {"x_m", "y_m", "theta_rad", "vx_mps", "vy_mps", "r_radps"};
+  s.is_angle = {false, false, true, false, false, false};
+  s.lower = {0.0, 0.0, -std::numbers::pi, -0.1, -0.1, -0.5};
+  s.upper = {1.2, 5.0, std::numbers::pi, 0.5, 0.5, 0.5};
+  return s;
+}
+
+/// The dynamic metric with these weights, on task 5's space unless told.
 inline Metric dynamic_metric(double x_weight, double y_weight, double heading_weight, double velocity_weight,
-                             double yaw_rate_weight) {
-  StateSpace space;
-  space.dim = 6;
-  space.is_angle = {false, false, true, false, false, false};
+                             double yaw_rate_weight, const StateSpace& space = task5_space()) {
   return builtin_metrics().at("dynamic").build({{"x_weight", x_weight},
                                                 {"y_weight", y_weight},
                                                 {"heading_weight", heading_weight},
