@@ -46,7 +46,11 @@ double log_sum_exp(const double* v, int n) {
   for (int k = 0; k < n; ++k) top = std::max(top, v[k]);
   if (top == -INFINITY) return top;
   double s = 0.0;
-  for (int k = 0; k < n; ++k) s += std::exp(v[k] - top);
+  for (int k = 0; k < n; ++k) {
+    // exp(+-0) is 1 exactly (C Annex F), and the top term always gives 0: one call in k saved.
+    const double d = v[k] - top;
+    s += d == 0.0 ? 1.0 : std::exp(d);
+  }
   return top + std::log(s);
 }
 
@@ -157,8 +161,8 @@ struct Em {
     return out;
   }
 
-  // Responsibilities into r; returns the mean log-likelihood per point.
-  double e_step(Matrix& r) const {
+  // The mean log-likelihood per point; the responsibilities into *r unless r is null.
+  double e_step(Matrix* r) const {
     const Matrix lj = log_joint();
     double total = 0.0;
     for (Eigen::Index j = 0; j < x.cols(); ++j) {
@@ -166,7 +170,8 @@ struct Em {
       for (int c = 0; c < k; ++c) row[c] = lj(j, c);
       const double l = log_sum_exp(row, k);
       total += l;
-      for (int c = 0; c < k; ++c) r(j, c) = std::exp(row[c] - l);
+      if (r != nullptr)
+        for (int c = 0; c < k; ++c) (*r)(j, c) = std::exp(row[c] - l);
     }
     return total / static_cast<double>(x.cols());
   }
@@ -255,19 +260,24 @@ GmmFit fit_gaussian_mixture_k(const std::vector<State>& points, int dim, int k, 
   Rng rng(splitmix64(stream));
   GmmFit best;
   best.mean_log_likelihood = -INFINITY;
+  std::vector<std::vector<int>> earlier_labels;
   for (int init = 0; init < std::max(options.inits, 1); ++init) {
+    std::vector<int> label = k_means(x, k, rng);
+    // The same clusters as an earlier seeding (always so for one component) give the same EM
+    // run to the bit, whose likelihood cannot beat the one kept: skipped.
+    if (std::find(earlier_labels.begin(), earlier_labels.end(), label) != earlier_labels.end()) continue;
     Em em{x, dim, k, options.reg_covar, Vector(k), Matrix(dim, k), std::vector<Matrix>(static_cast<std::size_t>(k)),
           std::vector<Matrix>(static_cast<std::size_t>(k)), Vector(k)};
     Matrix r = Matrix::Zero(n, k);
-    const std::vector<int> label = k_means(x, k, rng);
     for (Eigen::Index j = 0; j < n; ++j) r(j, label[static_cast<std::size_t>(j)]) = 1.0;
+    earlier_labels.push_back(std::move(label));
     if (!em.m_step(r)) continue;
     double ll = -INFINITY;
     int iterations = 0;
     bool converged = false;
     bool failed = false;
     while (iterations < options.max_iterations) {
-      const double next = em.e_step(r);
+      const double next = em.e_step(&r);
       ++iterations;
       if (!em.m_step(r)) {
         failed = true;
@@ -280,7 +290,7 @@ GmmFit fit_gaussian_mixture_k(const std::vector<State>& points, int dim, int k, 
       ll = next;
     }
     if (failed) continue;
-    const double final_ll = em.e_step(r);  // of the parameters kept
+    const double final_ll = em.e_step(nullptr);  // of the parameters kept
     if (!(final_ll > best.mean_log_likelihood)) continue;
     std::vector<GaussianComponent> comps(static_cast<std::size_t>(k));
     for (int c = 0; c < k; ++c) {
