@@ -308,6 +308,19 @@ inline double kinematic_value(const double* rows, int k, const State& q, double 
   return factor * std::sqrt(ex * ex + ey * ey) + term(true, w, rows[2 * kBucket21 + k], q[2]);
 }
 
+// Folds into `out` the first slot at the least exact value among slots base + i, i a set bit.
+[[gnu::always_inline]] inline void keep_least_of(NearestKdTree::BlockBest& out, unsigned bits, int base,
+                                                 const double* rows, const State& q, double factor, double w) {
+  for (; bits != 0; bits &= bits - 1) {
+    const int k = base + __builtin_ctz(bits);
+    const double rho = kinematic_value(rows, k, q, factor, w);
+    if (rho < out.distance) {
+      out.distance = rho;
+      out.slot = k;
+    }
+  }
+}
+
 // block_nearest_2_1 with AVX-512 written out. Once a best is known, the slots that may beat it
 // come as a bit mask straight from the compares (the compiled loops pack them into bytes, half
 // the scan's cost). The tests are fixed_block_nearest's and every exact value is computed as
@@ -347,14 +360,7 @@ __attribute__((target("avx512f"))) NearestKdTree::BlockBest block_nearest_2_1_av
       const __m512d threshold = _mm512_set1_pd(m * (1.0 + 0x1p-10));  // may round to inf: then all slots
       for (int g = 0; g < groups; ++g) {
         const unsigned near = _mm512_mask_cmp_pd_mask(slots_from(8 * g, count), estimate[g], threshold, _CMP_LE_OQ);
-        for (unsigned bits = near; bits != 0; bits &= bits - 1) {
-          const int k = 8 * g + __builtin_ctz(bits);
-          const double rho = kinematic_value(rows, k, q, factor, w);
-          if (rho < out.distance) {
-            out.distance = rho;
-            out.slot = k;
-          }
-        }
+        keep_least_of(out, near, 8 * g, rows, q, factor, w);
       }
       return out;
     }
@@ -382,14 +388,7 @@ __attribute__((target("avx512f"))) NearestKdTree::BlockBest block_nearest_2_1_av
     __mmask8 keep = _mm512_mask_cmp_pd_mask(slots_from(8 * g, count), p.linear, limit, _CMP_LE_OQ);
     keep = _mm512_mask_cmp_pd_mask(keep, _mm512_mul_pd(sf, p.squared),
                                    _mm512_mul_pd(_mm512_mul_pd(rest, rest), margin), _CMP_LE_OQ);
-    for (unsigned bits = keep; bits != 0; bits &= bits - 1) {
-      const int k = 8 * g + __builtin_ctz(bits);
-      const double rho = kinematic_value(rows, k, q, factor, w);
-      if (rho < out.distance) {
-        out.distance = rho;
-        out.slot = k;
-      }
-    }
+    keep_least_of(out, keep, 8 * g, rows, q, factor, w);
   }
   return out;
 }
