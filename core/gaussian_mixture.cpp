@@ -47,7 +47,7 @@ double log_sum_exp(const double* v, int n) {
   if (top == -INFINITY) return top;
   double s = 0.0;
   for (int k = 0; k < n; ++k) {
-    // exp(+-0) is 1 exactly (C Annex F), and the top term always gives 0: one call in k saved.
+    // exp(+-0) is 1 exactly (C Annex F); a finite top's own term gives 0, so a call is saved.
     const double d = v[k] - top;
     s += d == 0.0 ? 1.0 : std::exp(d);
   }

@@ -255,9 +255,9 @@ RRTBENCH_FIXED_BLOCK(0, 6)  // the dynamic bicycle's weighted sum on six coordin
 
 #if defined(__x86_64__)
 // The AVX-512 scans below. Their values are the compiled scans' operations (IEEE, no FMA), so
-// the same doubles; the kinematic scan's estimates only choose which slots get one. The masked forms (maskz with all lanes) of sqrt and min are
-// the same instructions as the plain ones, which GCC 12 warns about (-Wmaybe-uninitialized on
-// their unused pass-through operand).
+// the same doubles; the kinematic scan's estimates only choose which slots get one. The maskz
+// forms (all lanes) of sqrt and min are the plain instructions, which GCC 12 warns about
+// (-Wmaybe-uninitialized on their unused pass-through operand).
 
 constexpr int kBucket21 = NearestKdTree::bucket_for(3), kBucket06 = NearestKdTree::bucket_for(6);
 
