@@ -14,6 +14,7 @@ add_library(rrtbench_core
   text_file.cpp
   world.cpp
   models/dynamic_bicycle.cpp
+  models/estimated_sincos.cpp
   models/edge_path.cpp
   models/kinematic_car.cpp
   models/model_registry.cpp
