@@ -97,6 +97,21 @@ void Metric::to_each(const State* a, int n, const State& b, double* out) const {
     for (int j = 0; j < n; ++j) out[j] = between(a[j], b);
 }
 
+void Metric::position_error_lower_bounds(const double* d, const double* position_error, int n, double* out) const {
+  // Moving x and y by e moves the Euclidean block by at most sqrt(2) e and each of their own
+  // terms by its weight times e. Every other term is the same double in both, and each value
+  // is within about 2 (dim + 2) roundings, relative to its sum of non-negative terms, of its
+  // real value: 1e-13 |d| is more than that twice over (and the Lipschitz part is taken a
+  // millionth larger for the roundings on x and y's own terms). The subtraction's own rounding
+  // is within the room of 1e-13 |d|. An infinite error or d gives -inf or NaN.
+  bool in_block = false;
+  for (int k = 0; k < position_count; ++k) in_block = in_block || position_dims[k] == 0 || position_dims[k] == 1;
+  const double lipschitz =
+      term_weight[0] + term_weight[1] + (in_block ? position_factor() * std::numbers::sqrt2 : 0.0);
+  const double per_error = lipschitz * (1.0 + 1e-6);
+  for (int j = 0; j < n; ++j) out[j] = d[j] - (per_error * position_error[j] + 1e-13 * std::fabs(d[j]));
+}
+
 std::map<std::string, MetricSpec> builtin_metrics() {
   std::map<std::string, MetricSpec> metrics;
   metrics["kinematic"] = {

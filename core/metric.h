@@ -34,6 +34,11 @@ struct Metric {
   /// out[j] = operator()(a[j], b) for j < n, the same doubles, computed for all j at once.
   void to_each(const State* a, int n, const State& b, double* out) const;
 
+  /// For j < n, a lower bound on to_each's value for every state that differs from a state
+  /// whose value is d[j] only in x and y (coordinates 0 and 1, neither an angle), each by at
+  /// most position_error[j]; rounding included. NaN when there is none.
+  void position_error_lower_bounds(const double* d, const double* position_error, int n, double* out) const;
+
   /// The metric between any two indexable coordinate sequences (State, or a peer library's
   /// double arrays): the same operations in the same order, so the same double.
   template <class A, class B>

@@ -9,6 +9,7 @@
 #include <iterator>
 #include <new>
 #include <numbers>
+#include <sstream>
 #include <string>
 #include <tuple>
 
@@ -18,7 +19,7 @@
 #include "core/nearest_kdtree.h"
 #include "core/samplers/sampler_registry.h"
 #include "core/planning/rrt.h"
-#include "core/samplers/sampler_registry.h"
+#include "core/planning/select_input.h"
 #include "test_support.h"
 
 #include "allocation_counter.h"
@@ -358,6 +359,160 @@ TEST(DynamicBicycle, PropagateAllIsPropagateForNonFiniteStates) {
             << "input " << i << " coordinate " << c << ": " << all[i][c] << " vs " << one[c];
     }
   }
+}
+
+// estimate_all: every coordinate but x and y is propagate()'s bit for bit, x and y are within
+// the error bound it gives (which must be small, or the estimate saves nothing), and
+// exact_position then gives propagate()'s x and y bit for bit. Same states and cars as above,
+// with one substep (more have no estimate).
+void expect_estimate_bounded_and_exact(const DynamicBicycle& car, const std::vector<State>& states) {
+  const std::size_t n = static_cast<std::size_t>(car.input_count());
+  std::vector<State> all(n);
+  std::vector<double> error(n);
+  std::vector<double> estimates(n * kPositionEstimateValues);
+  int failures = 0;
+  double worst_ratio = 0.0, largest_bound = 0.0;
+  for (std::size_t k = 0; k < states.size() && failures < 5; ++k) {
+    const State& x = states[k];
+    ASSERT_TRUE(car.estimate_all(x, all, error, estimates));
+    for (int i = 0; i < car.input_count() && failures < 5; ++i) {
+      const State one = car.propagate(x, i);
+      State end = all[i];
+      for (int c = 2; c < 6; ++c)
+        if (std::memcmp(&end[c], &one[c], sizeof(double)) != 0)
+          ++failures, ADD_FAILURE() << "state " << k << ", input " << i << ", coordinate " << c;
+      for (int c = 0; c < 2; ++c) {
+        const double off = std::fabs(end[c] - one[c]);
+        if (!(off <= error[i])) ++failures, ADD_FAILURE() << "state " << k << ", input " << i << ": " << off << " > " << error[i];
+        if (off > 0.0) worst_ratio = std::fmax(worst_ratio, off / error[i]);
+      }
+      largest_bound = std::fmax(largest_bound, error[i]);
+      car.exact_position(x, estimates, i, end);
+      if (std::memcmp(&end, &one, sizeof(State)) != 0)
+        ++failures, ADD_FAILURE() << std::setprecision(17) << "state " << k << ", input " << i << ": exact_position gives ("
+                                  << end[0] << ", " << end[1] << ") for (" << one[0] << ", " << one[1] << ")";
+    }
+  }
+  EXPECT_EQ(failures, 0);
+  EXPECT_LT(largest_bound, 1e-9);  // metres, on states up to three times task 5's bounds
+  std::ostringstream text;
+  text << worst_ratio;
+  ::testing::Test::RecordProperty("worst_error_over_bound", text.str());
+}
+
+TEST(DynamicBicycle, EstimateAllIsBoundedAndExactPositionIsPropagate) {
+  const std::vector<State> states = propagate_all_states();
+  expect_estimate_bounded_and_exact(bicycle(task5_inputs()), states);
+  Rng rng(9);
+  std::vector<Input> inputs(131);
+  for (Input& u : inputs)
+    u = {rng.uniform(-0.02, 0.02), rng.uniform(-0.02, 0.02), rng.uniform(-1.3, 1.3), rng.uniform(1e-4, 1e-2)};
+  const DynamicBicycleParams other{.mass_kg = 1.3, .inertia_kgm2 = 0.02, .cg_to_rear_m = 0.2,
+                                   .cg_to_front_m = 0.17, .min_speed_mps = 0.05};
+  expect_estimate_bounded_and_exact(DynamicBicycle(other, inputs, {0.3, 1, Integrator::kRk4}), states);
+}
+
+TEST(DynamicBicycle, NoEstimateWithSubsteps) {
+  const DynamicBicycle car = bicycle(task5_inputs(), {0.5, 3, Integrator::kRk4});
+  std::vector<State> all(58);
+  std::vector<double> error(58, -1.0);
+  std::vector<double> estimates(58 * kPositionEstimateValues);
+  EXPECT_FALSE(car.estimate_all(State{0.6, 1.0, 1.5, 0.4, 0.0, 0.0}, all, error, estimates));
+  EXPECT_EQ(error[0], -1.0);
+}
+
+// Non-finite states: the exact positions are still propagate()'s (NaN for NaN), and a bound
+// that is finite still holds.
+TEST(DynamicBicycle, EstimateOfNonFiniteStates) {
+  const DynamicBicycle car = bicycle(task5_inputs());
+  const double inf = INFINITY, nan = NAN;
+  std::vector<State> all(58);
+  std::vector<double> error(58);
+  std::vector<double> estimates(58 * kPositionEstimateValues);
+  for (const State& x : {State{0.6, 1.0, inf, 0.4, 0.0, 0.0}, State{0.6, 1.0, 1.0, inf, 0.0, 0.0},
+                         State{0.6, 1.0, 1.0, 0.3, nan, 0.0}, State{0.6, 1.0, 1.0, 0.3, 0.0, -inf},
+                         State{nan, 1.0, 1.0, 0.3, 0.0, 0.2}, State{0.6, 1.0, 1e300, 1e300, -1e300, 1e300},
+                         State{0.6, 1.0, 3e5, 0.3, 0.0, 0.2}}) {
+    ASSERT_TRUE(car.estimate_all(x, all, error, estimates));
+    for (int i = 0; i < 58; ++i) {
+      const State one = car.propagate(x, i);
+      for (int c = 0; c < 2; ++c)
+        if (std::isfinite(error[i]) && std::isfinite(one[c])) {
+          EXPECT_LE(std::fabs(all[i][c] - one[c]), error[i]);
+        }
+      State end = all[i];
+      car.exact_position(x, estimates, i, end);
+      for (int c = 0; c < 6; ++c)
+        ASSERT_TRUE(std::memcmp(&end[c], &one[c], sizeof(double)) == 0 || (std::isnan(end[c]) && std::isnan(one[c])))
+            << "input " << i << " coordinate " << c << ": " << end[c] << " vs " << one[c];
+    }
+  }
+}
+
+TEST(DynamicBicycle, EstimateAllAllocatesNothing) {
+  const DynamicBicycle car = bicycle(task5_inputs());
+  std::vector<State> all(58);
+  std::vector<double> error(58);
+  std::vector<double> estimates(58 * kPositionEstimateValues);
+  const long before = testing::allocation_count();
+  for (int k = 0; k < 100; ++k) {
+    car.estimate_all(State{0.6, 1.0, 1.5, 0.4, 0.01 * k, 0.0}, all, error, estimates);
+    car.exact_position(State{0.6, 1.0, 1.5, 0.4, 0.01 * k, 0.0}, estimates, k % 58, all[k % 58]);
+  }
+  EXPECT_EQ(testing::allocation_count() - before, 0);
+}
+
+// The bicycle without its estimate: select_input then makes every candidate exact at once.
+class WithoutEstimate final : public Model {
+ public:
+  explicit WithoutEstimate(const Model& m) : m_(m) {}
+  int state_dim() const override { return m_.state_dim(); }
+  int input_count() const override { return m_.input_count(); }
+  State derivative(const State& x, int input) const override { return m_.derivative(x, input); }
+  State propagate(const State& x, int input) const override { return m_.propagate(x, input); }
+  void propagate_all(const State& x, std::span<State> out) const override { m_.propagate_all(x, out); }
+
+ private:
+  const Model& m_;
+};
+
+// select_input with estimated positions makes the same choice, the same end state and the same
+// validity checks as with exact ones, on task 5: x_near over the states above, x_rand uniform
+// in the state bounds, x_rand at one candidate's exact end (a distance of 0 to beat, and ties
+// with an equal input), and x_rand at x_near (nothing can beat d_min = 0).
+TEST(SelectInput, EstimatedPositionsChangeNoChoiceAndNoCheck) {
+  const Scenario s = testing::load_or_die("scenarios/task5.json");
+  const ScenarioSetup setup = build_setup(s);
+  const WithoutEstimate plain(*setup.model);
+  const Problem estimated = setup.problem(s);
+  Problem exact = estimated;
+  exact.model = &plain;
+  const int n = setup.model->input_count();
+  Candidates a(n), b(n);
+  ASSERT_TRUE(setup.model->estimate_all(s.start, a.states, a.position_error, a.estimates));
+  Rng rng(21);
+  std::int64_t checks = 0;
+  int chosen = 0, calls = 0;
+  const std::vector<State> states = propagate_all_states();
+  for (std::size_t k = 0; k < states.size(); k += 2) {
+    const State& x_near = states[k];
+    State uniform{};
+    for (int i = 0; i < 6; ++i) uniform[i] = rng.uniform(s.space.lower[i], s.space.upper[i]);
+    for (const State& x_rand : {uniform, setup.model->propagate(x_near, static_cast<int>(k % 58)), x_near}) {
+      State new_a{}, new_b{};
+      std::int64_t checks_a = 0, checks_b = 0;
+      const int ia = select_input(estimated, x_near, x_rand, a, &new_a, &checks_a);
+      const int ib = select_input(exact, x_near, x_rand, b, &new_b, &checks_b);
+      ++calls;
+      ASSERT_EQ(ia, ib) << "state " << k;
+      ASSERT_EQ(checks_a, checks_b) << "state " << k;
+      ASSERT_EQ(std::memcmp(&new_a, &new_b, sizeof(State)), 0) << "state " << k;
+      chosen += ia >= 0;
+      checks += checks_a;
+    }
+  }
+  EXPECT_GT(chosen, calls / 8);  // the cases compared include many choices and checks
+  EXPECT_GT(checks, 4 * calls);
 }
 
 TEST(DynamicMetric, ByHand) {

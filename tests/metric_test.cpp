@@ -82,5 +82,37 @@ TEST(Metric, ToEachIsBetweenBitForBit) {
   }
 }
 
+// position_error_lower_bounds bounds how far to_each falls when x and y move by up to e each,
+// from either end (the bound is given the moved state's distance): every metric layout, e from
+// 1e-15 to 1e-2, moves of exactly e (the corners) and within, states spread wide and close to
+// b (where rounding is largest relative to the move).
+TEST(Metric, PositionErrorSlackBoundsTheMove) {
+  const Metric dynamic = testing::dynamic_metric(0.4, 0.3, 0.2, 0.05, 0.05);
+  const Metric x_only = testing::dynamic_metric(1.0, 0.0, 0.5, 1.0, 0.5);
+  Rng rng(12);
+  int tight = 0, compared = 0;
+  for (const Metric& m : {kinematic(0.8, 0.2), kinematic(1.0, 0.0), dynamic, x_only})
+    for (const double e : {1e-15, 1e-12, 1e-9, 1e-6, 1e-2})
+      for (const double spread : {1e-6, 1.0, 20.0})
+        for (int k = 0; k < 2000; ++k) {
+          State a{}, b{};
+          for (int i = 0; i < m.dim; ++i) b[i] = rng.uniform(-3.0, 3.0), a[i] = b[i] + rng.uniform(-spread, spread);
+          State moved = a;
+          for (int i = 0; i < 2; ++i) moved[i] += k % 4 == 0 ? (rng.uniform01() < 0.5 ? -e : e) : rng.uniform(-e, e);
+          const double e_actual = std::fmax(std::fabs(moved[0] - a[0]), std::fabs(moved[1] - a[1]));
+          double d = 0.0, d_moved = 0.0;
+          m.to_each(&a, 1, b, &d);
+          m.to_each(&moved, 1, b, &d_moved);
+          double from_moved = 0.0, from_a = 0.0;
+          m.position_error_lower_bounds(&d_moved, &e_actual, 1, &from_moved);
+          m.position_error_lower_bounds(&d, &e_actual, 1, &from_a);
+          ASSERT_LE(from_moved, d) << "dim " << m.dim << ", e " << e << ", spread " << spread;
+          ASSERT_LE(from_a, d_moved) << "dim " << m.dim << ", e " << e << ", spread " << spread;
+          tight += d - from_moved < 2.0 * std::fabs(d - d_moved);
+          ++compared;
+        }
+  EXPECT_GT(tight, compared / 100);  // the bound is not loose by orders of magnitude
+}
+
 }  // namespace
 }  // namespace rrtbench

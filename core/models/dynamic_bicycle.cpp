@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/models/estimated_sincos.h"
 #include "core/models/integrator.h"
 
 namespace rrtbench {
@@ -97,10 +98,43 @@ State DynamicBicycle::propagate(const State& x, int input) const {
 void DynamicBicycle::propagate_all(const State& x, std::span<State> out) const {
   const int n = input_count();
   for (int first = 0; first < n; first += kBlock)
-    propagate_block(x, first, std::min(kBlock, n - first), out.data() + first);
+    propagate_block<false>(x, first, std::min(kBlock, n - first), out.data() + first, nullptr, nullptr);
 }
 
-void DynamicBicycle::propagate_block(const State& x, int first, int m, State* out) const {
+// The estimate is propagate_all's work with estimated_sincos for the headings that differ
+// between inputs (k3's and k4's, two libm sincos an input), which only x and y use: the other
+// coordinates are exact. Each input keeps the first step's values its exact x and y are formed
+// from, so exact_position is two sincos and a few operations: value v of input i is
+// estimates[v * input_count() + i], v = EstimateValue. One RK4 step only: with more, later
+// steps start from estimated x and y.
+bool DynamicBicycle::estimate_all(const State& x, std::span<State> out, std::span<double> position_error,
+                                  std::span<double> estimates) const {
+  if (step_.substeps != 1) return false;
+  const int n = input_count();
+  for (int first = 0; first < n; first += kBlock)
+    propagate_block<true>(x, first, std::min(kBlock, n - first), out.data() + first, position_error.data() + first,
+                          estimates.data() + first);
+  return true;
+}
+
+// The last RK4 stages of propagate_block's first step for x and y, the same operations on the
+// same operands.
+void DynamicBicycle::exact_position(const State& x, std::span<const double> estimates, int input, State& end) const {
+  const std::size_t n = inputs_.size();
+  auto value = [&](EstimateValue v) { return estimates[static_cast<std::size_t>(v) * n + static_cast<std::size_t>(input)]; };
+  const double sixth = step_.step_s / step_.substeps / 6.0;
+  const double vx3 = value(kVx3), vy3 = value(kVy3), vx4 = value(kVx4), vy4 = value(kVy4);
+  const double cos3 = std::cos(value(kHeading3)), sin3 = std::sin(value(kHeading3));
+  const double cos4 = std::cos(value(kHeading4)), sin4 = std::sin(value(kHeading4));
+  const double k3x = vx3 * cos3 - vy3 * sin3, k3y = vx3 * sin3 + vy3 * cos3;
+  const double k4x = vx4 * cos4 - vy4 * sin4, k4y = vx4 * sin4 + vy4 * cos4;
+  end[0] = x[0] + sixth * ((value(kSumX) + 2.0 * k3x) + k4x);
+  end[1] = x[1] + sixth * ((value(kSumY) + 2.0 * k3y) + k4y);
+}
+
+template <bool Estimate>
+void DynamicBicycle::propagate_block(const State& x, int first, int m, State* out, double* position_error,
+                                     double* estimates) const {
   const double* const gamma = lanes_.gamma.data() + first;
   const double* const c_y = lanes_.c_y.data() + first;
   const double* const cos_g = lanes_.cos_g.data() + first;
@@ -121,9 +155,10 @@ void DynamicBicycle::propagate_block(const State& x, int first, int m, State* ou
   // Lane j is input first + j. xs: the lanes' states after the first RK4 step (before it,
   // every lane is at x); st: a stage's Vx, Vy, r (at [3..5]) from k2 on; sum: k1 + 2 k2 +
   // 2 k3 so far; (cs, sn), (next_cs, next_sn): cos and sin of this stage's headings and the
-  // next's, per lane.
+  // next's, per lane; heading: the next stage's headings (zeroed only because GCC 12 cannot
+  // see that the lanes read are lanes written).
   double xs[6][kBlock], st[6][kBlock], sum[6][kBlock];
-  double cs_a[kBlock], sn_a[kBlock], cs_b[kBlock], sn_b[kBlock];
+  double cs_a[kBlock], sn_a[kBlock], cs_b[kBlock], sn_b[kBlock], heading[kBlock] = {};
   double *cs = cs_a, *sn = sn_a, *next_cs = cs_b, *next_sn = sn_b;
   struct Shared {  // values every lane shares in the first step's k1 and k2
     double cos_th = 0.0, sin_th = 0.0, quotient_f = 0.0, alpha_r = 0.0;
@@ -169,12 +204,13 @@ void DynamicBicycle::propagate_block(const State& x, int first, int m, State* ou
   // One stage over all lanes. next_per_lane: the next stage's headings, start theta + factor
   // * this stage's r, differ between lanes: their cos/sin first, before st[5] moves on.
   auto stage = [&]<int S, bool First>(double factor, const Shared& shared, bool next_per_lane) {
-    if (next_per_lane)
-      for (int j = 0; j < m; ++j) {
-        const double theta = (First ? x[2] : xs[2][j]) + factor * (S == 1 ? xs[5][j] : st[5][j]);
-        next_cs[j] = std::cos(theta);
-        next_sn[j] = std::sin(theta);
-      }
+    if (next_per_lane) {
+      for (int j = 0; j < m; ++j) heading[j] = (First ? x[2] : xs[2][j]) + factor * (S == 1 ? xs[5][j] : st[5][j]);
+      if constexpr (Estimate)
+        estimated_sincos_all(heading, m, next_sn, next_cs);
+      else
+        for (int j = 0; j < m; ++j) next_cs[j] = std::cos(heading[j]), next_sn[j] = std::sin(heading[j]);
+    }
     for (int j = 0; j < m; ++j) lane.template operator()<S, First>(j, factor, shared);
     std::swap(cs, next_cs);
     std::swap(sn, next_sn);
@@ -195,10 +231,42 @@ void DynamicBicycle::propagate_block(const State& x, int first, int m, State* ou
     k2.sin_th = std::sin(theta2);
     stage.template operator()<1, true>(half, k1, false);
     stage.template operator()<2, true>(half, k2, true);
+    // estimate_all's values for exact_position (the argument points at this block's first).
+    const std::size_t stride = inputs_.size();
+    auto keep = [&](EstimateValue v, const double* from) {
+      if constexpr (Estimate) std::copy(from, from + m, estimates + static_cast<std::size_t>(v) * stride);
+    };
+    keep(kSumX, sum[0]);
+    keep(kSumY, sum[1]);
+    keep(kVx3, st[3]);
+    keep(kVy3, st[4]);
+    keep(kHeading3, heading);
     stage.template operator()<3, true>(h, Shared{}, true);
+    keep(kVx4, st[3]);
+    keep(kVy4, st[4]);
+    keep(kHeading4, heading);
     stage.template operator()<4, true>(0.0, Shared{}, false);
+    if constexpr (Estimate) {
+      // x and y differ from exact_position's only through k3's and k4's cos and sin (k1's and
+      // k2's are libm's): by at most sixth * (2 |dk3| + |dk4|), |dk| <= (|Vx| + |Vy|) * the
+      // sincos error; and each of the two evaluations is within 6 roundings (gamma_6 < 7e-16)
+      // of its real value, which is bounded by M below (|cos|, |sin| <= 1 + 1e-12). 1e-14 M
+      // covers both, with room.
+      auto kept = [&](EstimateValue v) { return estimates + static_cast<std::size_t>(v) * stride; };
+      const double *const sum_x = kept(kSumX), *const sum_y = kept(kSumY), *const vx3 = kept(kVx3),
+                          *const vy3 = kept(kVy3), *const vx4 = kept(kVx4), *const vy4 = kept(kVy4),
+                          *const heading3 = kept(kHeading3), *const heading4 = kept(kHeading4);
+      for (int j = 0; j < m; ++j) {
+        const double b = 2.0 * (std::fabs(vx3[j]) + std::fabs(vy3[j])) + std::fabs(vx4[j]) + std::fabs(vy4[j]);
+        const double magnitude =
+            std::fabs(x[0]) + std::fabs(x[1]) + sixth * (std::fabs(sum_x[j]) + std::fabs(sum_y[j]) + 2.0 * b);
+        const bool in_range =
+            std::fabs(heading3[j]) <= kEstimatedSinCosRange && std::fabs(heading4[j]) <= kEstimatedSinCosRange;
+        position_error[j] = in_range ? sixth * b * (2.0 * kEstimatedSinCosError) + 1e-14 * magnitude : INFINITY;
+      }
+    }
   }
-  for (int step = 1; step < step_.substeps; ++step) {
+  for (int step = 1; !Estimate && step < step_.substeps; ++step) {
     for (int j = 0; j < m; ++j) cs[j] = std::cos(xs[2][j]), sn[j] = std::sin(xs[2][j]);
     stage.template operator()<1, false>(half, Shared{}, true);
     stage.template operator()<2, false>(half, Shared{}, true);

@@ -50,6 +50,10 @@ class DynamicBicycle final : public Model {
   /// RK4 with step.substeps steps over step.step_s, theta wrapped at the end.
   State propagate(const State& x, int input) const override;
   void propagate_all(const State& x, std::span<State> out) const override;
+  /// With one RK4 step per planner step (substeps 1); otherwise false.
+  bool estimate_all(const State& x, std::span<State> out, std::span<double> position_error,
+                    std::span<double> estimates) const override;
+  void exact_position(const State& x, std::span<const double> estimates, int input, State& end) const override;
 
   /// propagate() over an arbitrary duration and substep count (for convergence tests).
   State integrate(const State& x, int input, double duration_s, int substeps) const;
@@ -71,8 +75,15 @@ class DynamicBicycle final : public Model {
     double max_slip = 0.0;
   };
 
-  /// propagate_all for inputs first .. first + count - 1 (count <= the block size).
-  void propagate_block(const State& x, int first, int count, State* out) const;
+  /// propagate_all for inputs first .. first + count - 1 (count <= the block size); with
+  /// Estimate, estimate_all's (one RK4 step) into out, position_error and estimates.
+  template <bool Estimate>
+  void propagate_block(const State& x, int first, int count, State* out, double* position_error,
+                       double* estimates) const;
+  /// What estimate_all keeps per input for exact_position: the first RK4 step's k1 + 2 k2 in
+  /// x and y, and k3's and k4's stage Vx, Vy and heading.
+  enum EstimateValue { kSumX, kSumY, kVx3, kVy3, kHeading3, kVx4, kVy4, kHeading4, kEstimateValues };
+  static_assert(kEstimateValues <= kPositionEstimateValues);
 
   DynamicBicycleParams params_;
   std::vector<Input> inputs_;

@@ -28,6 +28,9 @@ struct StepParams {
   Integrator integrator = Integrator::kRk4;
 };
 
+/// How many doubles per input a model's estimate_all may leave for exact_position.
+inline constexpr int kPositionEstimateValues = 8;
+
 class Model {
  public:
   virtual ~Model() = default;
@@ -49,6 +52,21 @@ class Model {
     propagate_all(x, out);
     return false;
   }
+  /// For a model whose end positions cost most of a propagation (libm's cos and sin), so that
+  /// select_input need only make exact the few candidates that can win: propagate_all's end
+  /// states with every coordinate but x and y (0 and 1) exactly propagate()'s, and x and y
+  /// each within position_error[i] of propagate()'s (+inf or NaN: no bound). `estimates`
+  /// keeps what exact_position needs, in the model's own layout. By default false, and nothing
+  /// is written. out and position_error hold at least input_count() entries, estimates
+  /// kPositionEstimateValues times that. Must not allocate.
+  virtual bool estimate_all(const State& /*x*/, std::span<State> /*out*/, std::span<double> /*position_error*/,
+                            std::span<double> /*estimates*/) const {
+    return false;
+  }
+  /// Sets end's x and y to propagate(x, input)'s, from the estimates that estimate_all(x, ...)
+  /// wrote with end. Called only after estimate_all returned true.
+  virtual void exact_position(const State& /*x*/, std::span<const double> /*estimates*/, int /*input*/,
+                              State& /*end*/) const {}
 };
 
 /// What a scenario file says about its model, after unit conversion.

@@ -12,12 +12,18 @@
 namespace rrtbench {
 
 /// select_input's scratch, one entry per input: the end states and, when the model composes
-/// them, their headings' rotations (which the validity test then uses).
+/// them, their headings' rotations (which the validity test then uses), or, when the model
+/// estimates positions (Model::estimate_all), their error bounds and what makes them exact.
 struct Candidates {
   explicit Candidates(int inputs)
-      : states(static_cast<std::size_t>(inputs)), rotations(static_cast<std::size_t>(inputs)) {}
+      : states(static_cast<std::size_t>(inputs)),
+        rotations(static_cast<std::size_t>(inputs)),
+        position_error(static_cast<std::size_t>(inputs)),
+        estimates(static_cast<std::size_t>(inputs) * kPositionEstimateValues) {}
   std::vector<State> states;
   std::vector<HeadingRotation> rotations;
+  std::vector<double> position_error;
+  std::vector<double> estimates;
 };
 
 /// The chosen input, or -1 when no candidate improves (then *x_new is untouched); *x_new

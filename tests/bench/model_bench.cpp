@@ -96,6 +96,26 @@ void BM_PropagateAll_Task5(benchmark::State& state) {
 }
 BENCHMARK(BM_PropagateAll_Task5);
 
+// Model::estimate_all, select_input's first step on task 5: x and y estimated, the rest exact.
+void BM_EstimateAll_Task5(benchmark::State& state) {
+  if (!task5_ok(state)) return;
+  const Task5& t = task5();
+  const Model& model = *t.problem->model;
+  const std::size_t n = static_cast<std::size_t>(model.input_count());
+  std::vector<State> out(n);
+  std::vector<double> error(n);
+  std::vector<double> estimates(n * kPositionEstimateValues);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    model.estimate_all(t.states[k], out, error, estimates);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+    if (++k == t.states.size()) k = 0;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_EstimateAll_Task5);
+
 // What propagate_all was before it shared work between inputs: propagate(x, i) in input order.
 void BM_PropagateEach_Task5(benchmark::State& state) {
   if (!task5_ok(state)) return;
