@@ -1,6 +1,9 @@
 #include "core/planning/select_input.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include "core/models/estimated_sincos.h"
 
 namespace rrtbench {
 
@@ -41,8 +44,17 @@ int select_input(const Problem& problem, const State& x_near, const State& x_ran
       const State& x = candidates[static_cast<std::size_t>(start + k)];
       if (x == x_near) continue;
       ++*checks;
-      const bool valid = rotated ? state_valid(problem, x, scratch.rotations[static_cast<std::size_t>(start + k)])
-                                 : state_valid(problem, x);
+      bool valid;
+      if (rotated) {
+        valid = state_valid(problem, x, scratch.rotations[static_cast<std::size_t>(start + k)]);
+      } else if (estimated && std::fabs(x[2]) <= kEstimatedSinCosRange) {
+        // The collision test's pre-test needs the heading's rotation only within 1e-12.
+        HeadingRotation rotation;
+        estimated_sincos(x[2], rotation.sin, rotation.cos);
+        valid = state_valid(problem, x, rotation);
+      } else {
+        valid = state_valid(problem, x);
+      }
       if (valid) {
         d_min = d;
         best = start + k;
