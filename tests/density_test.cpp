@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -191,6 +193,39 @@ TEST(GaussianMixtureFit, IsAFunctionOfThePointsAndOptions) {
     EXPECT_EQ(a.mixture.components[c].covariance, b.mixture.components[c].covariance);
   }
   EXPECT_EQ(a.bic, b.bic);
+}
+
+// The EM fit's doubles are part of every distribution file and of every gmm-sampler run, so a
+// faster fit must give the same ones: fits of 1 to 8 components (fit_gaussian_mixture_k) on
+// clouds of odd and even sizes in 2, 3 and 6 dimensions, hashed bit for bit against the values
+// the Eigen-only fit gave. Up to 300 points: beyond about 390 Eigen's products block their inner
+// dimension by the CPU's L1 cache size, and the sums then depend on the machine.
+std::uint64_t fit_bits(const GmmFit& fit) {
+  std::uint64_t h = 1469598103934665603ULL;
+  auto mix = [&](double v) { h = (h ^ std::bit_cast<std::uint64_t>(v)) * 1099511628211ULL; };
+  mix(fit.mean_log_likelihood);
+  for (const GaussianComponent& g : fit.mixture.components) {
+    mix(g.weight);
+    mix(g.log_det);
+    for (double v : g.mean) mix(v);
+    for (double v : g.covariance) mix(v);
+  }
+  return h;
+}
+
+TEST(GaussianMixtureFit, SameDoublesAsTheEigenFit) {
+  std::uint64_t all = 0;
+  for (const int dim : {2, 3, 6})
+    for (const int n : {37, 100, 257, 300}) {
+      Rng rng(static_cast<std::uint64_t>(100 * dim + n));
+      std::vector<State> points(static_cast<std::size_t>(n));
+      for (State& p : points) {
+        const double centre = rng.uniform01() < 0.5 ? 0.3 : 0.7;
+        for (int i = 0; i < dim; ++i) p[i] = centre + 0.1 * (rng.uniform01() + rng.uniform01() - 1.0) + 0.05 * i;
+      }
+      for (int k = 1; k <= 8; ++k) all = all * 31 + fit_bits(fit_gaussian_mixture_k(points, dim, k, {}));
+    }
+  EXPECT_EQ(all, 15694279841270065219ULL);
 }
 
 TEST(GaussianMixtureFit, HandlesDegenerateData) {
