@@ -161,13 +161,51 @@ struct Em {
     return out;
   }
 
+  // log_joint()'s row j in three dimensions, the same doubles without its matrices, from
+  // Eigen 3.4's operations for them (without FMA): its triangular solve of at most four rows
+  // is one small panel, z_i *= 1 / L_ii and then z_s -= z_i L_si for the rows below, in turn;
+  // its squared norm of a column of three sums the first two as one packet, then the third:
+  // (z0^2 + z1^2) + z2^2. The bit-for-bit test is GaussianMixtureFit.SameDoublesAsTheEigenFit.
+  struct Component3 {
+    double constant, m0, m1, m2, inv0, inv1, inv2, l10, l20, l21;
+  };
+  void components3(Component3* out) const {
+    for (int c = 0; c < k; ++c) {
+      const Matrix& l = lower[static_cast<std::size_t>(c)];
+      out[c] = {std::log(weight(c)) - 0.5 * (dim * kLog2Pi + log_det(c)),
+                mean(0, c), mean(1, c), mean(2, c), 1.0 / l(0, 0), 1.0 / l(1, 1), 1.0 / l(2, 2),
+                l(1, 0), l(2, 0), l(2, 1)};
+    }
+  }
+  void log_joint3(const Component3* comps, Eigen::Index j, double* row) const {
+    const double x0 = x(0, j), x1 = x(1, j), x2 = x(2, j);
+    for (int c = 0; c < k; ++c) {
+      const Component3& g = comps[c];
+      double z0 = x0 - g.m0, z1 = x1 - g.m1, z2 = x2 - g.m2;
+      z0 *= g.inv0;
+      z1 -= z0 * g.l10;
+      z2 -= z0 * g.l20;
+      z1 *= g.inv1;
+      z2 -= z1 * g.l21;
+      z2 *= g.inv2;
+      const double sq = (z0 * z0 + z1 * z1) + z2 * z2;
+      row[c] = g.constant - 0.5 * sq;
+    }
+  }
+
   // The mean log-likelihood per point; the responsibilities into *r unless r is null.
   double e_step(Matrix* r) const {
-    const Matrix lj = log_joint();
+    Component3 comps[kMaxComponents];
+    const bool three = dim == 3;
+    if (three) components3(comps);
+    const Matrix lj = three ? Matrix() : log_joint();
     double total = 0.0;
     for (Eigen::Index j = 0; j < x.cols(); ++j) {
       double row[kMaxComponents];
-      for (int c = 0; c < k; ++c) row[c] = lj(j, c);
+      if (three)
+        log_joint3(comps, j, row);
+      else
+        for (int c = 0; c < k; ++c) row[c] = lj(j, c);
       const double l = log_sum_exp(row, k);
       total += l;
       if (r != nullptr)
