@@ -68,6 +68,23 @@ void Metric::to_each(const State* a, int n, const State& b, double* out) const {
       refit |= d > two_pi;
       out[j] = factor * std::sqrt(dx * dx + dy * dy) + w * std::min(d, other);
     }
+  } else if (dim == 6 && position_count == 0 && std::all_of(term_weight.begin(), term_weight.begin() + 6,
+                                                              [](double w) { return w != 0.0; })) {
+    // The dynamic metric's layout, every coordinate a weighted term, in one pass: the terms
+    // in between()'s order, after its 0 for the empty Euclidean block (a finite factor times
+    // sqrt(0)).
+    for (int j = 0; j < n; ++j) {
+      double rho = 0.0;
+      for (int i = 0; i < 6; ++i) {
+        double d = std::fabs(a[j][i] - b[i]);
+        if (is_angle[i]) {
+          refit |= d > two_pi;
+          d = std::min(d, two_pi - d);
+        }
+        rho += term_weight[i] * d;
+      }
+      out[j] = rho;
+    }
   } else {  // any other layout, coordinate by coordinate
     for (int j = 0; j < n; ++j) out[j] = 0.0;
     for (int k = 0; k < position_count; ++k) {
