@@ -395,6 +395,10 @@ void expect_estimate_bounded_and_exact(const DynamicBicycle& car, const std::vec
   }
   EXPECT_EQ(failures, 0);
   EXPECT_LT(largest_bound, 1e-9);  // metres, on states up to three times task 5's bounds
+  // Nor loose by orders of magnitude (measured: the largest error is 0.0135 of its bound). The
+  // bound's terms are each larger than the errors seen, so the argument in propagate_block,
+  // not this test, shows each is needed.
+  EXPECT_GT(worst_ratio, 1e-3);
   std::ostringstream text;
   text << worst_ratio;
   ::testing::Test::RecordProperty("worst_error_over_bound", text.str());
@@ -476,29 +480,60 @@ class WithoutEstimate final : public Model {
   const Model& m_;
 };
 
+// x_rand's Vx moved so that candidate i's exact distance to it equals x_near's to within a few
+// units in the last place (bisection on the sign of the difference), and the values either side:
+// the ties and near-ties an estimate must not decide. None when the difference keeps its sign.
+std::vector<State> near_ties(const Metric& metric, const State& x_near, const State& end_i, State x_rand) {
+  auto gap = [&](double vx) {
+    x_rand[3] = vx;
+    return metric(x_near, x_rand) - metric(end_i, x_rand);
+  };
+  double lo = -50.0, hi = 50.0;
+  const bool lo_sign = std::signbit(gap(lo));
+  if (lo_sign == std::signbit(gap(hi))) return {};
+  for (int k = 0; k < 200; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    if (mid == lo || mid == hi) break;
+    (std::signbit(gap(mid)) == lo_sign ? lo : hi) = mid;
+  }
+  std::vector<State> out;
+  for (const double vx : {lo, hi, std::nextafter(lo, -100.0), std::nextafter(hi, 100.0)}) {
+    x_rand[3] = vx;
+    out.push_back(x_rand);
+  }
+  return out;
+}
+
 // select_input with estimated positions makes the same choice, the same end state and the same
-// validity checks as with exact ones, on task 5: x_near over the states above, x_rand uniform
-// in the state bounds, x_rand at one candidate's exact end (a distance of 0 to beat, and ties
-// with an equal input), and x_rand at x_near (nothing can beat d_min = 0).
-TEST(SelectInput, EstimatedPositionsChangeNoChoiceAndNoCheck) {
-  const Scenario s = testing::load_or_die("scenarios/task5.json");
-  const ScenarioSetup setup = build_setup(s);
-  const WithoutEstimate plain(*setup.model);
-  const Problem estimated = setup.problem(s);
+// validity checks as with every candidate exact: task 5's car and a car of 131 inputs (three
+// blocks of candidates), x_near over the states above, and x_rand uniform in the state bounds,
+// at one candidate's exact end (a distance of 0 to beat), at x_near (nothing beats d_min = 0),
+// and at near-ties of one candidate with x_near (where an estimate without its error bound
+// decides wrongly: with position_error_lower_bounds returning d itself, this test fails).
+void expect_estimate_changes_no_choice(const Scenario& s, const ScenarioSetup& setup, const Model& car) {
+  const WithoutEstimate plain(car);
+  Problem estimated = setup.problem(s);
+  estimated.model = &car;
   Problem exact = estimated;
   exact.model = &plain;
-  const int n = setup.model->input_count();
+  const int n = car.input_count();
   Candidates a(n), b(n);
-  ASSERT_TRUE(setup.model->estimate_all(s.start, a.states, a.position_error, a.estimates));
+  ASSERT_TRUE(car.estimate_all(s.start, a.states, a.position_error, a.estimates));
+  std::vector<State> ends(static_cast<std::size_t>(n));
   Rng rng(21);
   std::int64_t checks = 0;
-  int chosen = 0, calls = 0;
+  int chosen = 0, calls = 0, ties = 0;
   const std::vector<State> states = propagate_all_states();
   for (std::size_t k = 0; k < states.size(); k += 2) {
     const State& x_near = states[k];
     State uniform{};
     for (int i = 0; i < 6; ++i) uniform[i] = rng.uniform(s.space.lower[i], s.space.upper[i]);
-    for (const State& x_rand : {uniform, setup.model->propagate(x_near, static_cast<int>(k % 58)), x_near}) {
+    car.propagate_all(x_near, ends);
+    const State& end_i = ends[k % static_cast<std::size_t>(n)];
+    std::vector<State> queries = near_ties(*estimated.metric, x_near, end_i, uniform);
+    ties += static_cast<int>(queries.size());
+    for (const State& q : {uniform, end_i, x_near}) queries.push_back(q);
+    for (const State& x_rand : queries) {
       State new_a{}, new_b{};
       std::int64_t checks_a = 0, checks_b = 0;
       const int ia = select_input(estimated, x_near, x_rand, a, &new_a, &checks_a);
@@ -513,6 +548,18 @@ TEST(SelectInput, EstimatedPositionsChangeNoChoiceAndNoCheck) {
   }
   EXPECT_GT(chosen, calls / 8);  // the cases compared include many choices and checks
   EXPECT_GT(checks, 4 * calls);
+  EXPECT_GT(ties, calls / 8);
+}
+
+TEST(SelectInput, EstimatedPositionsChangeNoChoiceAndNoCheck) {
+  const Scenario s = testing::load_or_die("scenarios/task5.json");
+  const ScenarioSetup setup = build_setup(s);
+  expect_estimate_changes_no_choice(s, setup, *setup.model);
+  Rng rng(9);
+  std::vector<Input> inputs(131);
+  for (Input& u : inputs)
+    u = {rng.uniform(-0.02, 0.02), rng.uniform(-0.02, 0.02), rng.uniform(-1.3, 1.3), rng.uniform(1e-4, 1e-2)};
+  expect_estimate_changes_no_choice(s, setup, bicycle(inputs));
 }
 
 TEST(DynamicMetric, ByHand) {

@@ -51,9 +51,10 @@ TEST(EstimatedSinCos, ZeroIsExact) {
   EXPECT_EQ(c, 1.0);
 }
 
-// Beyond the range (and for non-finite angles) the values are unspecified but the call is
-// defined: no conversion of an out-of-range double to int, which the sanitizer build (make
-// asan) reports as a failure. Non-finite angles give NaN, as libm's.
+// Beyond the range the values are unspecified (the quadrant's conversion to int is guarded, so
+// the call is defined; GCC's -fsanitize=undefined, which make asan uses, does not include
+// float-cast-overflow, so only the guard's review says so). Non-finite angles give NaN, as
+// libm's do.
 TEST(EstimatedSinCos, DefinedBeyondItsRange) {
   for (const double theta : {1e9, -1e12, 1e300}) {
     double s = 0.0, c = 0.0;

@@ -60,13 +60,15 @@ TEST(Metric, Task1UsesThePapersWeights) {
   EXPECT_EQ(s.metric_params.at("heading_weight"), 0.2);
 }
 
-// to_each is between() for many states at once, bit for bit: on the kinematic layout (its own
-// pass), with a zero heading weight and under the dynamic metric (the general passes), and with
-// headings more than 2 pi apart (between's fmod).
+// to_each is between() for many states at once, bit for bit: on the kinematic layout and the
+// dynamic one with six weighted terms (their own passes), with a zero heading weight and under
+// the dynamic metric with a zero y weight, the paper's literal form (the general passes), and
+// with headings more than 2 pi apart (between's fmod).
 TEST(Metric, ToEachIsBetweenBitForBit) {
   const Metric dynamic = testing::dynamic_metric(0.4, 0.3, 0.2, 0.05, 0.05);
+  const Metric x_only = testing::dynamic_metric(1.0, 0.0, 0.5, 1.0, 0.5);
   Rng rng(11);
-  for (const Metric& m : {kinematic(0.8, 0.2), kinematic(1.0, 0.0), dynamic}) {
+  for (const Metric& m : {kinematic(0.8, 0.2), kinematic(1.0, 0.0), dynamic, x_only}) {
     for (const double spread : {3.14, 20.0}) {
       std::vector<State> a(77);
       for (State& s : a)

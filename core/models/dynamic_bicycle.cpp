@@ -12,7 +12,7 @@
 namespace rrtbench {
 namespace {
 // propagate_all integrates up to this many inputs side by side, its scratch on the stack
-// (22 arrays of kBlock doubles, 11 kB): the model is shared, const, between threads.
+// (23 arrays of kBlock doubles, 11.5 kB): the model is shared, const, between threads.
 constexpr int kBlock = 64;
 
 bool positive_finite(double v) { return v > 0.0 && std::isfinite(v); }
@@ -249,20 +249,22 @@ void DynamicBicycle::propagate_block(const State& x, int first, int m, State* ou
     if constexpr (Estimate) {
       // x and y differ from exact_position's only through k3's and k4's cos and sin (k1's and
       // k2's are libm's): by at most sixth * (2 |dk3| + |dk4|), |dk| <= (|Vx| + |Vy|) * the
-      // sincos error; and each of the two evaluations is within 6 roundings (gamma_6 < 7e-16)
-      // of its real value, which is bounded by M below (|cos|, |sin| <= 1 + 1e-12). 1e-14 M
-      // covers both, with room.
+      // sincos error, taken twice over for room; and each of the two evaluations is within 6
+      // roundings (gamma_6 < 7e-16) of its real value, relative to the sum of its terms'
+      // magnitudes, which M below bounds (|cos|, |sin| <= 1 + 1e-12): 1e-14 M covers both
+      // evaluations' roundings, with room.
       auto kept = [&](EstimateValue v) { return estimates + static_cast<std::size_t>(v) * stride; };
       const double *const sum_x = kept(kSumX), *const sum_y = kept(kSumY), *const vx3 = kept(kVx3),
                           *const vy3 = kept(kVy3), *const vx4 = kept(kVx4), *const vy4 = kept(kVy4),
                           *const heading3 = kept(kHeading3), *const heading4 = kept(kHeading4);
       for (int j = 0; j < m; ++j) {
-        const double b = 2.0 * (std::fabs(vx3[j]) + std::fabs(vy3[j])) + std::fabs(vx4[j]) + std::fabs(vy4[j]);
+        const double speeds =
+            2.0 * (std::fabs(vx3[j]) + std::fabs(vy3[j])) + std::fabs(vx4[j]) + std::fabs(vy4[j]);
         const double magnitude =
-            std::fabs(x[0]) + std::fabs(x[1]) + sixth * (std::fabs(sum_x[j]) + std::fabs(sum_y[j]) + 2.0 * b);
+            std::fabs(x[0]) + std::fabs(x[1]) + sixth * (std::fabs(sum_x[j]) + std::fabs(sum_y[j]) + 2.0 * speeds);
         const bool in_range =
             std::fabs(heading3[j]) <= kEstimatedSinCosRange && std::fabs(heading4[j]) <= kEstimatedSinCosRange;
-        position_error[j] = in_range ? sixth * b * (2.0 * kEstimatedSinCosError) + 1e-14 * magnitude : INFINITY;
+        position_error[j] = in_range ? sixth * speeds * (2.0 * kEstimatedSinCosError) + 1e-14 * magnitude : INFINITY;
       }
     }
   }
