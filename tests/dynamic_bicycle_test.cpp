@@ -304,6 +304,17 @@ std::vector<State> propagate_all_states() {
   return out;
 }
 
+// 131 random inputs beyond Table 5 (three blocks of 64), and another car to drive them.
+std::vector<Input> random_inputs() {
+  Rng rng(9);
+  std::vector<Input> inputs(131);
+  for (Input& u : inputs)
+    u = {rng.uniform(-0.02, 0.02), rng.uniform(-0.02, 0.02), rng.uniform(-1.3, 1.3), rng.uniform(1e-4, 1e-2)};
+  return inputs;
+}
+constexpr DynamicBicycleParams kOtherCar{.mass_kg = 1.3, .inertia_kgm2 = 0.02, .cg_to_rear_m = 0.2,
+                                         .cg_to_front_m = 0.17, .min_speed_mps = 0.05};
+
 void expect_propagate_all_is_propagate(const DynamicBicycle& car, const std::vector<State>& states) {
   std::vector<State> all(static_cast<std::size_t>(car.input_count()));
   int mismatches = 0;
@@ -329,16 +340,11 @@ TEST(DynamicBicycle, PropagateAllIsPropagateBitForBit) {
   ASSERT_GT(states.size(), 3500u);
   expect_propagate_all_is_propagate(bicycle(task5_inputs()), states);
   expect_propagate_all_is_propagate(bicycle(task5_inputs(), {0.5, 3, Integrator::kRk4}), states);
-  Rng rng(9);
-  std::vector<Input> inputs(131);
-  for (Input& u : inputs)
-    u = {rng.uniform(-0.02, 0.02), rng.uniform(-0.02, 0.02), rng.uniform(-1.3, 1.3), rng.uniform(1e-4, 1e-2)};
+  std::vector<Input> inputs = random_inputs();
   inputs[7] = {0.0, 0.0, 0.0, 0.001};
   inputs[64] = {0.005, 0.005, -0.0, 0.0};
-  const DynamicBicycleParams other{.mass_kg = 1.3, .inertia_kgm2 = 0.02, .cg_to_rear_m = 0.2,
-                                   .cg_to_front_m = 0.17, .min_speed_mps = 0.05};
-  expect_propagate_all_is_propagate(DynamicBicycle(other, inputs, {0.3, 1, Integrator::kRk4}), states);
-  expect_propagate_all_is_propagate(DynamicBicycle(other, inputs, {0.7, 2, Integrator::kRk4}), states);
+  expect_propagate_all_is_propagate(DynamicBicycle(kOtherCar, inputs, {0.3, 1, Integrator::kRk4}), states);
+  expect_propagate_all_is_propagate(DynamicBicycle(kOtherCar, inputs, {0.7, 2, Integrator::kRk4}), states);
 }
 
 // Beyond finite states the outputs must agree too, a NaN for a NaN.
@@ -407,13 +413,8 @@ void expect_estimate_bounded_and_exact(const DynamicBicycle& car, const std::vec
 TEST(DynamicBicycle, EstimateAllIsBoundedAndExactPositionIsPropagate) {
   const std::vector<State> states = propagate_all_states();
   expect_estimate_bounded_and_exact(bicycle(task5_inputs()), states);
-  Rng rng(9);
-  std::vector<Input> inputs(131);
-  for (Input& u : inputs)
-    u = {rng.uniform(-0.02, 0.02), rng.uniform(-0.02, 0.02), rng.uniform(-1.3, 1.3), rng.uniform(1e-4, 1e-2)};
-  const DynamicBicycleParams other{.mass_kg = 1.3, .inertia_kgm2 = 0.02, .cg_to_rear_m = 0.2,
-                                   .cg_to_front_m = 0.17, .min_speed_mps = 0.05};
-  expect_estimate_bounded_and_exact(DynamicBicycle(other, inputs, {0.3, 1, Integrator::kRk4}), states);
+  const std::vector<Input> inputs = random_inputs();
+  expect_estimate_bounded_and_exact(DynamicBicycle(kOtherCar, inputs, {0.3, 1, Integrator::kRk4}), states);
 }
 
 TEST(DynamicBicycle, NoEstimateWithSubsteps) {
@@ -555,10 +556,7 @@ TEST(SelectInput, EstimatedPositionsChangeNoChoiceAndNoCheck) {
   const Scenario s = testing::load_or_die("scenarios/task5.json");
   const ScenarioSetup setup = build_setup(s);
   expect_estimate_changes_no_choice(s, setup, *setup.model);
-  Rng rng(9);
-  std::vector<Input> inputs(131);
-  for (Input& u : inputs)
-    u = {rng.uniform(-0.02, 0.02), rng.uniform(-0.02, 0.02), rng.uniform(-1.3, 1.3), rng.uniform(1e-4, 1e-2)};
+  const std::vector<Input> inputs = random_inputs();
   expect_estimate_changes_no_choice(s, setup, bicycle(inputs));
 }
 

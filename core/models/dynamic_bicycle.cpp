@@ -105,8 +105,8 @@ void DynamicBicycle::propagate_all(const State& x, std::span<State> out) const {
 // between inputs (k3's and k4's, two libm sincos an input), which only x and y use: the other
 // coordinates are exact. Each input keeps the first step's values its exact x and y are formed
 // from, so exact_position is two sincos and a few operations: value v of input i is
-// estimates[v * input_count() + i], v = EstimateValue. One RK4 step only: with more, later
-// steps start from estimated x and y.
+// estimates[estimate_column(v) + i]. One RK4 step only: with more, later steps start from
+// estimated x and y.
 bool DynamicBicycle::estimate_all(const State& x, std::span<State> out, std::span<double> position_error,
                                   std::span<double> estimates) const {
   if (step_.substeps != 1) return false;
@@ -120,8 +120,7 @@ bool DynamicBicycle::estimate_all(const State& x, std::span<State> out, std::spa
 // The last RK4 stages of propagate_block's first step for x and y, the same operations on the
 // same operands.
 void DynamicBicycle::exact_position(const State& x, std::span<const double> estimates, int input, State& end) const {
-  const std::size_t n = inputs_.size();
-  auto value = [&](EstimateValue v) { return estimates[static_cast<std::size_t>(v) * n + static_cast<std::size_t>(input)]; };
+  auto value = [&](EstimateValue v) { return estimates[estimate_column(v) + static_cast<std::size_t>(input)]; };
   const double sixth = step_.step_s / step_.substeps / 6.0;
   const double vx3 = value(kVx3), vy3 = value(kVy3), vx4 = value(kVx4), vy4 = value(kVy4);
   const double cos3 = std::cos(value(kHeading3)), sin3 = std::sin(value(kHeading3));
@@ -232,9 +231,9 @@ void DynamicBicycle::propagate_block(const State& x, int first, int m, State* ou
     stage.template operator()<1, true>(half, k1, false);
     stage.template operator()<2, true>(half, k2, true);
     // estimate_all's values for exact_position (the argument points at this block's first).
-    const std::size_t stride = inputs_.size();
+    auto kept = [&](EstimateValue v) { return estimates + estimate_column(v); };
     auto keep = [&](EstimateValue v, const double* from) {
-      if constexpr (Estimate) std::copy(from, from + m, estimates + static_cast<std::size_t>(v) * stride);
+      if constexpr (Estimate) std::copy(from, from + m, kept(v));
     };
     keep(kSumX, sum[0]);
     keep(kSumY, sum[1]);
@@ -253,7 +252,6 @@ void DynamicBicycle::propagate_block(const State& x, int first, int m, State* ou
       // roundings (gamma_6 < 7e-16) of its real value, relative to the sum of its terms'
       // magnitudes, which M below bounds (|cos|, |sin| <= 1 + 1e-12): 1e-14 M covers both
       // evaluations' roundings, with room.
-      auto kept = [&](EstimateValue v) { return estimates + static_cast<std::size_t>(v) * stride; };
       const double *const sum_x = kept(kSumX), *const sum_y = kept(kSumY), *const vx3 = kept(kVx3),
                           *const vy3 = kept(kVy3), *const vx4 = kept(kVx4), *const vy4 = kept(kVy4),
                           *const heading3 = kept(kHeading3), *const heading4 = kept(kHeading4);

@@ -22,6 +22,7 @@
 // and inputs (the |Vx| floor alone bounds the slip angles, so a bound that never binds, 1e9,
 // keeps them finite too: the clamp off). For |Vx| >= min_speed_mps and |alpha| <= max_slip_rad
 // the equations are exactly eq. 9.
+#include <cstddef>
 #include <utility>
 #include <vector>
 
@@ -84,6 +85,8 @@ class DynamicBicycle final : public Model {
   /// x and y, and k3's and k4's stage Vx, Vy and heading.
   enum EstimateValue { kSumX, kSumY, kVx3, kVy3, kHeading3, kVx4, kVy4, kHeading4, kEstimateValues };
   static_assert(kEstimateValues <= kPositionEstimateValues);
+  /// Where value v of input 0 is in estimate_all's `estimates` (input i's is i further on).
+  std::size_t estimate_column(EstimateValue v) const { return static_cast<std::size_t>(v) * inputs_.size(); }
 
   DynamicBicycleParams params_;
   std::vector<Input> inputs_;

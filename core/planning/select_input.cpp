@@ -31,22 +31,23 @@ int select_input(const Problem& problem, const State& x_near, const State& x_ran
       metric.position_error_lower_bounds(distance, &scratch.position_error[static_cast<std::size_t>(start)], count,
                                          at_least);
     for (int k = 0; k < count; ++k) {
+      const int input = start + k;
+      const std::size_t i = static_cast<std::size_t>(input);
       double d = distance[k];
       if (estimated) {
         if (at_least[k] >= d_min) continue;
-        const std::size_t i = static_cast<std::size_t>(start + k);
-        model.exact_position(x_near, scratch.estimates, start + k, candidates[i]);
+        model.exact_position(x_near, scratch.estimates, input, candidates[i]);
         d = metric(candidates[i], x_rand);  // to_each's double (Metric.ToEachIsBetweenBitForBit)
       }
       if (!(d < d_min)) continue;
       // MSL tests validity before x != x_near; the order cannot change the outcome or the
       // number of checks, since x == x_near gives d == d_min, which never passes d < d_min.
-      const State& x = candidates[static_cast<std::size_t>(start + k)];
+      const State& x = candidates[i];
       if (x == x_near) continue;
       ++*checks;
       bool valid;
       if (rotated) {
-        valid = state_valid(problem, x, scratch.rotations[static_cast<std::size_t>(start + k)]);
+        valid = state_valid(problem, x, scratch.rotations[i]);
       } else if (estimated && std::fabs(x[2]) <= kEstimatedSinCosRange) {
         // The collision test's pre-test needs the heading's rotation only within 1e-12.
         HeadingRotation rotation;
@@ -57,7 +58,7 @@ int select_input(const Problem& problem, const State& x_near, const State& x_ran
       }
       if (valid) {
         d_min = d;
-        best = start + k;
+        best = input;
       }
     }
   }
