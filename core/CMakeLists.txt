@@ -8,7 +8,6 @@ add_library(rrtbench_core
   metric.cpp
   nearest_kdtree.cpp
   polygon.cpp
-  record.cpp
   scenario.cpp
   stats.cpp
   text_file.cpp

@@ -63,7 +63,7 @@ struct Contender {
 };
 
 struct Run {
-  cli::RunRow row;
+  cli::RunResult row;
   PlanOutcome outcome;
 };
 
@@ -135,7 +135,7 @@ int compare_command(const std::vector<std::string>& argv) {
   const cli::DirLock lock(out_dir);  // held to the end: one writer of the directory at a time
 
   std::string runs_csv = cli::runs_csv_header();
-  std::vector<cli::RunRow> all_rows;  // for the OMPL benchmark logs
+  std::vector<cli::RunResult> all_rows;  // for the OMPL benchmark logs
   std::ostringstream summary_csv, md;
   summary_csv << "scenario,planner,runs,successes,success_rate,success_lo,success_hi,"
                  "tree_density,tree_density_lo,tree_density_hi,iterations,time_s,iterations_per_s,"
@@ -206,7 +206,7 @@ int compare_command(const std::vector<std::string>& argv) {
           run.outcome = contenders[c].run(seed);
           cli::RunKey key = reference_key;
           key.planner = contenders[c].name;
-          run.row = cli::RunRow{key, seed, scenario.space.dim, problem.start,
+          run.row = cli::RunResult{key, seed, scenario.space.dim, problem.start,
                                 compute_run_metrics(problem, contenders[c].tree(), run.outcome)};
           runs[c].push_back(std::move(run));
         }
@@ -308,7 +308,7 @@ int compare_command(const std::vector<std::string>& argv) {
   log.date = cli::iso_utc(std::time(nullptr));
   log.base_seed = base_seed;
   bool time_limited = false;
-  for (const cli::RunRow& r : all_rows)
+  for (const cli::RunResult& r : all_rows)
     for (const Scenario& sc : scenarios)
       if (sc.name == r.key.task) {
         log.scenario_hash[{r.key.task, r.key.variant}] = hash_hex(sc.content_hash);
@@ -324,7 +324,7 @@ int compare_command(const std::vector<std::string>& argv) {
               (time_limited ? std::string(", or when its scenario's time limit is spent (then its results depend on "
                                           "the machine); no memory limit.")
                             : std::string("; no time or memory limit."));
-  for (const cli::RunRow& r : all_rows)
+  for (const cli::RunResult& r : all_rows)
     if (r.key.planner.rfind("ompl", 0) == 0)
       log.implementation[r.key.planner] = r.key.planner.find("sst") != std::string::npos ? sst_planner_name() : planner_name();
   cli::write_ompl_logs(all_rows, log, dir / "ompl", true);

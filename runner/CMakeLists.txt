@@ -7,7 +7,6 @@ add_library(rrtbench_cli STATIC
   csv.cpp
   dir_lock.cpp
   collect_command.cpp
-  collection.cpp
   command_table.cpp
   experiment.cpp
   experiment_plan.cpp
@@ -18,6 +17,11 @@ add_library(rrtbench_cli STATIC
   ompl_log.cpp
   paper_files.cpp
   describe_command.cpp
+  engine/collection.cpp
+  engine/engine.cpp
+  engine/experiment_run.cpp
+  engine/run_result.cpp
+  engine/sinks.cpp
   plan_command.cpp
   plan_request.cpp
   provenance.cpp

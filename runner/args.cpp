@@ -1,5 +1,7 @@
 #include "runner/args.h"
 
+#include <algorithm>
+
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -89,6 +91,28 @@ std::vector<double> parse_double_list(const std::string& text, const std::string
 void no_positional(const Args& args) {
   if (!args.positional().empty())
     throw UsageError("unexpected argument \"" + args.positional().front() + "\"");
+}
+
+std::vector<int> parse_task_list(const std::string& text) {
+  std::vector<int> out;
+  for (std::size_t begin = 0; begin <= text.size();) {
+    const std::size_t comma = std::min(text.find(',', begin), text.size());
+    const int task = static_cast<int>(parse_integer(text.substr(begin, comma - begin), "--tasks", 1, 1000));
+    if (std::find(out.begin(), out.end(), task) != out.end())
+      throw UsageError("--tasks: task " + std::to_string(task) + " is listed twice");
+    out.push_back(task);
+    begin = comma + 1;
+  }
+  return out;
+}
+
+std::pair<int, int> parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  if (slash == std::string::npos) throw UsageError("--shard: expected K/N, e.g. 2/4");
+  const int shard = static_cast<int>(parse_integer(text.substr(0, slash), "--shard", 1, 1'000'000));
+  const int shards = static_cast<int>(parse_integer(text.substr(slash + 1), "--shard", 1, 1'000'000));
+  if (shard > shards) throw UsageError("--shard: K must be in [1, N]");
+  return {shard, shards};
 }
 
 }  // namespace rrtbench::cli

@@ -34,6 +34,10 @@ double parse_double(const std::string& text, const std::string& what);
 /// scenario sets one).
 double parse_time_limit(const std::string& text);
 std::vector<double> parse_double_list(const std::string& text, const std::string& what);
+/// --tasks 1,3: task numbers in [1, 1000], none twice.
+std::vector<int> parse_task_list(const std::string& text);
+/// --shard K/N: 1 <= K <= N.
+std::pair<int, int> parse_shard(const std::string& text);
 
 /// Rejects positional arguments: the commands that use this take flags only.
 void no_positional(const Args& args);

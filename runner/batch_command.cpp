@@ -1,19 +1,14 @@
 // rrtbench batch: every random query of a scenario x trials with one planner and sampler, in
 // parallel, summarised with 95% intervals. The calibration tool; `reproduce` runs whole plans.
 #include <iostream>
-#include <sstream>
 
-#include "core/record.h"
 #include "core/run_metrics/summary.h"
-#include "core/scenario.h"
-#include "core/seeding.h"
 #include "runner/args.h"
-#include "runner/atomic_file.h"
 #include "runner/commands.h"
+#include "runner/engine/sinks.h"
 #include "runner/experiment.h"
 #include "runner/parallel.h"
 #include "runner/plan_request.h"
-#include "runner/sampler_choice.h"
 #include "runner/scenario_arg.h"
 
 namespace rrtbench::cli {
@@ -26,6 +21,40 @@ OrderedJson interval_json(const Interval& i) {
   return j;
 }
 
+/// The summary line: the configuration, success with its Wilson interval, every other metric but
+/// time as its spec summarises it (path metrics over successful runs), and successes per query.
+OrderedJson batch_summary(const RunUnit& unit, int trials, std::uint64_t base, const std::vector<RunResult>& results) {
+  const PlannerSetup& planner = unit.planners.front();
+  const SamplerSetup& sampler = unit.samplers.front();
+  std::vector<const MetricValues*> values;
+  for (const RunResult& r : results) values.push_back(&r.metrics);
+  const RunsSummary s = summarise_runs(values);
+  OrderedJson summary;
+  summary["scenario"] = unit.scenario->name;
+  summary["planner"] = planner.name;
+  summary["sampler"] = sampler.name;
+  if (sampler.spec->needs_distribution) summary["distribution"] = unit.distribution_file;
+  for (const auto& [key, value] : sampler.params.items()) summary[key] = value;
+  summary["queries"] = unit.queries;
+  summary["trials"] = trials;
+  summary["runs"] = results.size();
+  summary["base_seed"] = base;
+  summary["success_rule"] = planner.spec->success_rule;
+  const Interval& success = s.of("success");
+  summary["success_rate"] = {{"estimate", success.estimate}, {"wilson95", {success.lower, success.upper}}};
+  const auto& metrics = run_metrics();
+  for (std::size_t m = 0; m < metrics.size(); ++m) {
+    if (metrics[m].timing || metrics[m].column == "success") continue;
+    const std::string key = metrics[m].column +
+                            (metrics[m].summary == MetricSummary::kMeanOverSuccesses ? "_successful" : "");
+    summary[key] = interval_json(s.metric[m]);
+  }
+  std::vector<int> per_query(static_cast<std::size_t>(unit.queries), 0);
+  for (const RunResult& r : results) per_query[static_cast<std::size_t>(r.key.query)] += r.success();
+  summary["successes_per_query"] = per_query;
+  return summary;
+}
+
 }  // namespace
 
 int batch_command(const std::vector<std::string>& argv) {
@@ -35,7 +64,7 @@ int batch_command(const std::vector<std::string>& argv) {
   const Args args(argv, flags);
   no_positional(args);
   Scenario scenario = load_scenario_or_throw(args.required("scenario"));
-  const PlannerSpec& planner = planner_for(args.get("planner").value_or(std::string(kDefaultPlanner)), scenario);
+  const PlannerSetup planner = planner_for(args.get("planner").value_or(std::string(kDefaultPlanner)), scenario);
   const SamplerChoice sampler_choice(args, scenario);
   const int trials = static_cast<int>(parse_integer(args.get("trials").value_or("10"), "--trials", 1, 1'000'000));
   const std::uint64_t base = static_cast<std::uint64_t>(
@@ -49,74 +78,23 @@ int batch_command(const std::vector<std::string>& argv) {
   if (static_cast<long long>(scenario.random_queries.count) * trials > kMaxPlanRuns)
     throw UsageError("--queries x --trials: " + std::to_string(static_cast<long long>(scenario.random_queries.count) * trials) +
                      " runs, more than one batch holds (" + std::to_string(kMaxPlanRuns) + ")");
-  const ScenarioSetup setup = build_setup(scenario);
-  const Problem problem = setup.problem(scenario);
-  const std::vector<State> starts = random_query_starts(scenario, setup);
-  const int queries = static_cast<int>(starts.size());
-  const int runs = queries * trials;
-  const auto section = scenario.planner.sections.find(planner.name);
-  const Json* planner_section = section == scenario.planner.sections.end() ? nullptr : &section->second;
 
-  std::vector<RunRecord> records(static_cast<std::size_t>(runs));
-  std::vector<std::unique_ptr<Planner>> planners(static_cast<std::size_t>(jobs));
-  std::vector<std::unique_ptr<Sampler>> worker_samplers(static_cast<std::size_t>(jobs));
-  parallel_for(runs, jobs, [&](int index, int worker) {
-    if (!planners[worker]) {
-      planners[worker] = planner.build(problem, planner_section);
-      worker_samplers[worker] = sampler_choice.build();
+  RunUnit unit{.scenario = &scenario, .queries = scenario.random_queries.count, .planners = {planner},
+               .samplers = {sampler_choice.setup()}, .distribution = sampler_choice.distribution(),
+               .distribution_file = sampler_choice.distribution_file()};
+  std::vector<EngineRun> runs;
+  for (int q = 0; q < unit.queries; ++q)
+    for (int k = 0; k < trials; ++k) {
+      RunKey key{scenario.name, std::string(kBaseVariant), planner.name, sampler_choice.name(), q, k};
+      runs.push_back(EngineRun{0, 0, 0, key, run_seed(base, key.identity())});
     }
-    const int query = index / trials, trial = index % trials;
-    const std::uint64_t seed =
-        run_seed(base, RunIdentity{.task = scenario.name,
-                                   .variant = kBaseVariant,
-                                   .planner = planner.name,
-                                   .sampler = sampler_choice.name(),
-                                   .query = static_cast<std::uint64_t>(query),
-                                   .trial = static_cast<std::uint64_t>(trial)});
-    Planner& p = *planners[worker];
-    Rng rng(seed);
-    const PlanOutcome outcome = p.plan(starts[query], *worker_samplers[worker], rng);
-    RunRecord& r = records[index];
-    r = make_record(planner, scenario, sampler_choice, problem, seed, starts[query], outcome, p.tree());
-    r.query = query;
-    r.trial = trial;
-  });
-
-  if (auto out = args.get("out")) {
-    std::string lines;
-    for (const RunRecord& r : records) lines += record_to_json(r, scenario.space).dump() + "\n";
-    write_file_atomically(*out, lines);
-  }
-  std::vector<const MetricValues*> values;
-  for (const RunRecord& r : records) values.push_back(&r.metrics);
-  const RunsSummary s = summarise_runs(values);
-  OrderedJson summary;
-  summary["scenario"] = scenario.name;
-  summary["planner"] = planner.name;
-  summary["sampler"] = sampler_choice.name();
-  RunRecord options;
-  sampler_choice.annotate(options);
-  if (!options.distribution.empty()) summary["distribution"] = options.distribution;
-  for (const auto& [key, value] : options.sampler_params.items()) summary[key] = value;
-  summary["queries"] = queries;
-  summary["trials"] = trials;
-  summary["runs"] = runs;
-  summary["base_seed"] = base;
-  summary["success_rule"] = planner.success_rule;
-  const Interval& success = s.of("success");
-  summary["success_rate"] = {{"estimate", success.estimate}, {"wilson95", {success.lower, success.upper}}};
-  // Every other metric but time, as its spec summarises it (path metrics over successful runs).
-  const auto& metrics = run_metrics();
-  for (std::size_t m = 0; m < metrics.size(); ++m) {
-    if (metrics[m].timing || metrics[m].column == "success") continue;
-    const std::string key = metrics[m].column +
-                            (metrics[m].summary == MetricSummary::kMeanOverSuccesses ? "_successful" : "");
-    summary[key] = interval_json(s.metric[m]);
-  }
-  std::vector<int> per_query(static_cast<std::size_t>(queries), 0);
-  for (const RunRecord& r : records) per_query[r.query] += r.outcome.success;
-  summary["successes_per_query"] = per_query;
-  std::cout << summary.dump() << "\n";
+  RunEngine engine({unit}, jobs);
+  std::vector<RunSink*> sinks;
+  std::optional<JsonLinesSink> lines;
+  if (auto out = args.get("out")) sinks.push_back(&lines.emplace(*out, scenario.space));
+  const std::vector<RunResult> results = engine.run(runs, {});
+  for (RunSink* sink : sinks) sink->finish(results);
+  std::cout << batch_summary(engine.unit(0), trials, base, results).dump() << "\n";
   return 0;
 }
 

@@ -11,7 +11,7 @@
 
 namespace rrtbench::cli {
 
-ClaimResult evaluate_claim(const std::vector<RunRow>& rows, const Claim& claim) {
+ClaimResult evaluate_claim(const std::vector<RunResult>& rows, const Claim& claim) {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   const RunMetricSpec* metric = table_metric(claim.metric);
   if (!metric) throw std::invalid_argument("unknown metric " + claim.metric);
@@ -19,7 +19,7 @@ ClaimResult evaluate_claim(const std::vector<RunRow>& rows, const Claim& claim) 
   const std::string task = paper_task_name(claim.task);
   std::map<int, std::vector<double>> a, b;  // query -> the metric of its (successful) trials
   std::map<std::pair<bool, int>, int> runs;  // (side a, query) -> its runs
-  for (const RunRow& r : rows) {
+  for (const RunResult& r : rows) {
     if (r.key.task != task || r.key.planner != claim.planner || r.key.variant != kBaseVariant) continue;
     auto* side = r.key.sampler == claim.sampler_a ? &a : r.key.sampler == claim.sampler_b ? &b : nullptr;
     if (!side) continue;
@@ -66,7 +66,7 @@ ClaimResult evaluate_claim(const std::vector<RunRow>& rows, const Claim& claim) 
 }
 
 std::string claims_csv(const std::vector<Claim>& claims, const std::vector<PaperCell>& paper,
-                       const std::vector<RunRow>& rows) {
+                       const std::vector<RunResult>& rows) {
   std::map<std::tuple<int, std::string, std::string>, double> paper_value;
   for (const PaperCell& c : paper) paper_value[{c.task, c.sampler, c.metric}] = c.value;
   std::string out = csv_line({"id", "task", "planner", "metric", "sampler_a", "direction", "sampler_b",

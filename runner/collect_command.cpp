@@ -4,14 +4,11 @@
 #include <filesystem>
 #include <iostream>
 
-#include "core/distribution_file.h"
-#include "core/record.h"
 #include "core/stats.h"
 #include "runner/args.h"
-#include "runner/atomic_file.h"
 #include "runner/commands.h"
-#include "runner/collection.h"
 #include "runner/dir_lock.h"
+#include "runner/engine/engine.h"
 #include "runner/parallel.h"
 #include "runner/scenario_arg.h"
 
@@ -32,8 +29,9 @@ int collect_command(const std::vector<std::string>& argv) {
   // DIR's lock, so that the two exclude each other.
   const std::filesystem::path parent = std::filesystem::path(out).parent_path();
   const DirLock lock((parent.filename() == "distributions" ? parent.parent_path() : parent).string());
-  const CollectionOutcome c = run_collection(scenario, base, jobs);
-  write_file_atomically(out, distribution_to_json(c.distribution, c.info).dump() + "\n");
+  RunEngine engine({RunUnit{.scenario = &scenario, .distribution_file = out, .collect = true, .collection_seed = base}}, jobs);
+  (void)engine.run({}, {});  // the collection only: it writes `out`
+  const CollectionSummary& c = *engine.collected(0);
   const Interval rate = wilson_interval(c.successes, c.runs);
   OrderedJson summary;
   summary["scenario"] = scenario.name;
@@ -42,7 +40,7 @@ int collect_command(const std::vector<std::string>& argv) {
   summary["shape"] = c.shape;
   summary["successes"] = c.successes;
   summary["success_rate"] = {{"estimate", rate.estimate}, {"wilson95", {rate.lower, rate.upper}}};
-  summary["m"] = c.distribution.samples.size();
+  summary["m"] = engine.unit(0).distribution->samples.size();
   std::cout << summary.dump() << "\n";
   return 0;
 }

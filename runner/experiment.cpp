@@ -6,8 +6,41 @@
 #include "core/hashing.h"
 #include "core/samplers/discrete_draw.h"
 #include "core/seeding.h"
+#include "runner/args.h"
 
 namespace rrtbench::cli {
+
+void keep_tasks(ExperimentPlan& plan, const std::vector<int>& tasks) {
+  std::vector<PlanTask> kept;
+  for (int w : tasks) {
+    bool found = false;
+    for (PlanTask& pt : plan.tasks)
+      if (pt.task == w) {
+        kept.push_back(std::move(pt));
+        found = true;
+      }
+    if (!found) throw UsageError("--tasks: task " + std::to_string(w) + " is not in the plan " + plan.file);
+  }
+  plan.tasks = std::move(kept);
+}
+
+void set_trials(ExperimentPlan& plan, int trials) {
+  plan.trials = trials;
+  for (PlanTask& pt : plan.tasks) pt.trials.reset();
+}
+
+void set_time_limit(ExperimentPlan& plan, double limit_s) {
+  for (PlanTask& pt : plan.tasks)
+    for (PlanVariant& v : pt.variants) v.scenario.planner.time_limit_s = limit_s;
+}
+
+void check_run_count(const ExperimentPlan& plan) {
+  const long double runs = run_count(plan);
+  if (runs > kMaxPlanRuns)
+    throw std::runtime_error(plan.file + ": " + std::to_string(static_cast<double>(runs)) +
+                             " runs, more than one reproduce holds (" + std::to_string(kMaxPlanRuns) +
+                             "); use fewer trials or queries, or split the plan");
+}
 
 long double run_count(const ExperimentPlan& plan) {
   long double n = 0;

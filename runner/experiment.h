@@ -28,6 +28,16 @@ inline constexpr long long kMaxPlanRuns = 1'000'000;
 static_assert(kMaxPlanRuns * kMaxRunRowBytes <= kMaxInputFileBytes,
               "a plan's runs.csv must stay readable by read_text_file");
 
+/// The plan narrowed to `tasks` (paper task numbers), in that order. Throws UsageError
+/// (runner/args.h) naming a task the plan does not have.
+void keep_tasks(ExperimentPlan& plan, const std::vector<int>& tasks);
+/// Every task's trials per query, the tasks' own included.
+void set_trials(ExperimentPlan& plan, int trials);
+/// Every variant's time limit (the collections ignore it: runner/engine/collection.cpp).
+void set_time_limit(ExperimentPlan& plan, double limit_s);
+/// Throws std::runtime_error when the plan expands to more than kMaxPlanRuns runs.
+void check_run_count(const ExperimentPlan& plan);
+
 /// How many runs expand_plan would make, without making them (long double: no overflow).
 long double run_count(const ExperimentPlan& plan);
 

@@ -23,7 +23,7 @@ int export_ompl_command(const std::vector<std::string>& argv) {
   // loses the logs this set does not have.
   const bool owned = !args.get("out");
   const std::filesystem::path out = owned ? dir / "ompl" : std::filesystem::path(*args.get("out"));
-  const std::vector<RunRow> rows = read_runs_csv((dir / "runs.csv").string());
+  const std::vector<RunResult> rows = read_runs_csv((dir / "runs.csv").string());
   if (rows.empty()) throw UsageError((dir / "runs.csv").string() + " has no runs");
   // The directory's own ompl/ is written by one process at a time, as the rest of it is.
   std::optional<DirLock> lock;

@@ -13,10 +13,10 @@
 
 namespace rrtbench::cli {
 
-std::vector<RunRow> read_journal(const std::string& path) {
+std::vector<RunResult> read_journal(const std::string& path) {
   if (!std::filesystem::exists(path)) return {};
   const std::string text = read_text_file_or_throw(path);
-  std::vector<RunRow> rows;
+  std::vector<RunResult> rows;
   std::size_t begin = 0;
   int line = 1;
   for (std::size_t end; (end = text.find('\n', begin)) != std::string::npos; begin = end + 1, ++line) {
@@ -50,7 +50,7 @@ Journal::Journal(const std::string& path)
 
 Journal::~Journal() { ::close(fd_); }
 
-void Journal::append(const RunRow& row) {
+void Journal::append(const RunResult& row) {
   const std::string line = to_csv_line(row);
   std::lock_guard<std::mutex> lock(mutex_);
   if (failed_) throw std::runtime_error(path_ + ": an earlier write to the journal failed");

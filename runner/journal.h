@@ -13,7 +13,7 @@ namespace rrtbench::cli {
 /// mid-write) is dropped from the file so appending starts on a line of its own. Throws
 /// std::runtime_error naming the file and line, with how to recover, for a line that does not
 /// parse, and for a path that cannot be read (a directory, say). A missing file has no runs.
-std::vector<RunRow> read_journal(const std::string& path);
+std::vector<RunResult> read_journal(const std::string& path);
 
 class Journal {
  public:
@@ -25,7 +25,7 @@ class Journal {
   /// Appends one row in a single write; safe to call from several threads. Throws
   /// std::runtime_error (the disk is full, say) saying that rerunning resumes; after a failure
   /// every later call throws too, so a torn row stays the journal's last line.
-  void append(const RunRow& row);
+  void append(const RunResult& row);
 
  private:
   std::string path_;

@@ -60,7 +60,7 @@ std::string value_text(const RunMetricSpec& m, double v) {
 
 struct Block {
   std::string planner, sampler;
-  std::vector<const RunRow*> runs;
+  std::vector<const RunResult*> runs;
 };
 
 std::string log_text(const std::string& task, const std::string& variant, const std::vector<Block>& blocks,
@@ -79,7 +79,7 @@ std::string log_text(const std::string& task, const std::string& variant, const 
   const int time_index = run_metric_index("time_s");
   for (const Block& b : blocks) {
     runs_per_planner = std::max(runs_per_planner, b.runs.size());
-    for (const RunRow* r : b.runs) total_time += r->metrics[static_cast<std::size_t>(time_index)];
+    for (const RunResult* r : b.runs) total_time += r->metrics[static_cast<std::size_t>(time_index)];
   }
   const auto hash = h.scenario_hash.find({task, variant});
   const auto limit = h.time_limit_s.find({task, variant});
@@ -136,7 +136,7 @@ std::string log_text(const std::string& task, const std::string& variant, const 
     out += std::to_string(props.size()) + " properties for each run\n";
     for (const auto& p : props) out += p.first + "\n";
     out += std::to_string(b.runs.size()) + " runs\n";
-    for (const RunRow* r : b.runs) {
+    for (const RunResult* r : b.runs) {
       for (const auto& [name, index] : props) {
         switch (index) {
           case kStatus: out += std::to_string(r->success() ? kExactSolution : kTimeout); break;
@@ -174,13 +174,13 @@ const std::vector<std::string>& ompl_status_names() {
   return names;
 }
 
-std::map<std::string, std::string> ompl_logs(const std::vector<RunRow>& rows, const OmplLogHeader& header) {
+std::map<std::string, std::string> ompl_logs(const std::vector<RunResult>& rows, const OmplLogHeader& header) {
   // (task, variant) -> its blocks in (planner, sampler) order, runs in run order.
   std::map<std::pair<std::string, std::string>, std::map<std::pair<std::string, std::string>, Block>> groups;
-  std::vector<const RunRow*> ordered;
-  for (const RunRow& r : rows) ordered.push_back(&r);
-  std::sort(ordered.begin(), ordered.end(), [](const RunRow* a, const RunRow* b) { return a->key < b->key; });
-  for (const RunRow* r : ordered) {
+  std::vector<const RunResult*> ordered;
+  for (const RunResult& r : rows) ordered.push_back(&r);
+  std::sort(ordered.begin(), ordered.end(), [](const RunResult* a, const RunResult* b) { return a->key < b->key; });
+  for (const RunResult* r : ordered) {
     Block& b = groups[{r->key.task, r->key.variant}][{r->key.planner, r->key.sampler}];
     b.planner = r->key.planner;
     b.sampler = r->key.sampler;
@@ -242,7 +242,7 @@ std::string iso_utc(std::time_t t) {
   return text;
 }
 
-void write_ompl_logs(const std::vector<RunRow>& rows, const OmplLogHeader& header, const fs::path& out_dir,
+void write_ompl_logs(const std::vector<RunResult>& rows, const OmplLogHeader& header, const fs::path& out_dir,
                      bool owned) {
   if (rows.empty()) throw std::runtime_error("no runs to write as OMPL benchmark logs");
   const auto logs = ompl_logs(rows, header);

@@ -46,7 +46,7 @@ struct OmplLogHeader {
 const std::vector<std::string>& ompl_status_names();
 
 /// File name (TASK.log or TASK.VARIANT.log) -> the log's text, for every (task, variant) of rows.
-std::map<std::string, std::string> ompl_logs(const std::vector<RunRow>& rows, const OmplLogHeader& header);
+std::map<std::string, std::string> ompl_logs(const std::vector<RunResult>& rows, const OmplLogHeader& header);
 
 /// The header's machine text from a manifest's "machine" object (nlohmann::json or ordered_json):
 /// "CPU, N hardware threads, SYSTEM", a merge's joined values as they are.
@@ -76,7 +76,7 @@ OmplLogHeader ompl_log_header(const std::filesystem::path& dir);
 /// go with it, files that are not logs are linked into the new set; a kill at any point loses
 /// neither set. A directory named by the user gets each file atomically and keeps its other
 /// files. Throws std::runtime_error when rows is empty or a write fails.
-void write_ompl_logs(const std::vector<RunRow>& rows, const OmplLogHeader& header, const std::filesystem::path& out_dir,
+void write_ompl_logs(const std::vector<RunResult>& rows, const OmplLogHeader& header, const std::filesystem::path& out_dir,
                      bool owned);
 
 }  // namespace rrtbench::cli

@@ -1,11 +1,10 @@
+// rrtbench plan: one run, its record as JSON on stdout, its tree and edges as CSV when asked.
 #include <iostream>
 
-#include "core/record.h"
 #include "runner/args.h"
-#include "runner/atomic_file.h"
 #include "runner/commands.h"
+#include "runner/engine/sinks.h"
 #include "runner/plan_request.h"
-#include "runner/tree_csv.h"
 
 namespace rrtbench::cli {
 
@@ -16,18 +15,10 @@ int plan_command(const std::vector<std::string>& argv) {
   const Args args(argv, flags);
   no_positional(args);
   const PlanRequest request(args);
-  auto sampler = request.sampler().build();
-  auto planner = request.build_planner();
-  Rng rng(request.seed());
-  const PlanOutcome outcome = planner->plan(request.problem().start, *sampler, rng);
-  RunRecord record = request.record(outcome, planner->tree());
-  record.sampler_counters = sampler->counters();
-  if (auto tree_out = args.get("tree-out"))
-    write_file_atomically(*tree_out, tree_csv(planner->tree(), request.scenario().space, outcome.path));
-  if (auto edges_out = args.get("edges-out"))
-    write_file_atomically(*edges_out, edges_csv(planner->tree(), request.scenario().space, *request.problem().model,
-                                                request.scenario().model.step));
-  std::cout << record_to_json(record, request.scenario().space).dump() << "\n";
+  RunEngine engine({request.unit()}, 1);
+  TreeFilesSink trees(args.get("tree-out"), args.get("edges-out"));
+  const std::vector<RunResult> results = engine.run({request.run()}, {&trees});
+  std::cout << result_to_json(results.front(), request.scenario().space).dump() << "\n";
   return 0;
 }
 

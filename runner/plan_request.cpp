@@ -13,20 +13,21 @@ std::vector<std::string> plan_request_flags() {
   return flags;
 }
 
-const PlannerSpec& planner_for(const std::string& name, const Scenario& scenario) {
+PlannerSetup planner_for(const std::string& name, const Scenario& scenario) {
   const PlannerSpec* spec = nullptr;
   try {
     spec = &planner_spec(name);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
-  if (spec->needs_section && !scenario.planner.sections.count(name))
+  const auto section = scenario.planner.sections.find(name);
+  if (spec->needs_section && section == scenario.planner.sections.end())
     throw UsageError("planner " + name + " needs its parameters in " + scenario.file + " at /planner/" + name);
-  return *spec;
+  return PlannerSetup{name, spec, section == scenario.planner.sections.end() ? std::nullopt : std::optional(section->second)};
 }
 
 PlanRequest::PlanRequest(const Args& args) : scenario_(load_scenario_or_throw(args.required("scenario"))) {
-  planner_ = &planner_for(args.get("planner").value_or(std::string(kDefaultPlanner)), scenario_);
+  planner_ = planner_for(args.get("planner").value_or(std::string(kDefaultPlanner)), scenario_);
   sampler_ = std::make_unique<SamplerChoice>(args, scenario_);
   seed_ = static_cast<std::uint64_t>(parse_integer(args.get("seed").value_or("1"), "--seed", 0,
                                                    std::numeric_limits<long long>::max()));
@@ -34,8 +35,6 @@ PlanRequest::PlanRequest(const Args& args) : scenario_(load_scenario_or_throw(ar
     scenario_.planner.max_iterations =
         static_cast<int>(parse_integer(*m, "--max-iterations", 0, 100'000'000));
   if (auto t = args.get("time-limit")) scenario_.planner.time_limit_s = parse_time_limit(*t);
-  setup_ = build_setup(scenario_);
-  problem_ = setup_.problem(scenario_);
   if (auto s = args.get("start")) {
     const std::vector<double> v = parse_double_list(*s, "--start");
     const StateSpace& space = scenario_.space;
@@ -44,37 +43,27 @@ PlanRequest::PlanRequest(const Args& args) : scenario_(load_scenario_or_throw(ar
                        " comma-separated numbers, got " + std::to_string(v.size()));
     State start{};
     for (int i = 0; i < space.dim; ++i) start[i] = space.is_angle[i] ? wrap_angle(v[i]) : v[i];
-    if (!state_valid(problem_, start))
+    const ScenarioSetup setup = build_setup(scenario_);
+    if (!state_valid(setup.problem(scenario_), start))
       throw UsageError("--start: the state is outside the bounds or in collision");
-    problem_.start = start;
+    start_ = start;
   }
 }
 
-std::unique_ptr<Planner> PlanRequest::build_planner() const {
-  const auto it = scenario_.planner.sections.find(planner_->name);
-  return planner_->build(problem_, it == scenario_.planner.sections.end() ? nullptr : &it->second);
+RunUnit PlanRequest::unit() const {
+  RunUnit u;
+  u.scenario = &scenario_;
+  u.own_start = start_;
+  u.planners = {planner_};
+  u.samplers = {sampler_->setup()};
+  u.distribution = sampler_->distribution();
+  u.distribution_file = sampler_->distribution_file();
+  return u;
 }
 
-RunRecord make_record(const PlannerSpec& planner, const Scenario& scenario, const SamplerChoice& sampler,
-                      const Problem& problem, std::uint64_t seed, const State& start, const PlanOutcome& outcome,
-                      const Tree& tree) {
-  RunRecord record;
-  record.planner = planner.name;
-  record.success_rule = planner.success_rule;
-  record.scenario = scenario.name;
-  record.scenario_hash = scenario.content_hash;
-  record.seed = seed;
-  record.start = start;
-  record.goal = problem.goal;
-  record.time_limit_s = problem.time_limit_s;
-  record.outcome = outcome;
-  record.metrics = compute_run_metrics(problem, tree, outcome);
-  sampler.annotate(record);
-  return record;
-}
-
-RunRecord PlanRequest::record(const PlanOutcome& outcome, const Tree& tree) const {
-  return make_record(*planner_, scenario_, *sampler_, problem_, seed_, problem_.start, outcome, tree);
+EngineRun PlanRequest::run() const {
+  return EngineRun{0, 0, 0, RunKey{scenario_.name, std::string(kBaseVariant), planner_.name, sampler_->name(), -1, -1},
+                   seed_};
 }
 
 }  // namespace rrtbench::cli

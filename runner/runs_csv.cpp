@@ -41,7 +41,7 @@ double parse_metric(const RunMetricSpec& m, const std::string& text, const std::
   return 0.0;
 }
 
-std::vector<std::string> fields_of(const RunRow& r, bool with_timing) {
+std::vector<std::string> fields_of(const RunResult& r, bool with_timing) {
   const RunKey& k = r.key;
   std::vector<std::string> f = {k.task, k.variant, k.planner, k.sampler, std::to_string(k.query),
                                 std::to_string(k.trial), std::to_string(r.seed)};
@@ -55,18 +55,6 @@ std::vector<std::string> fields_of(const RunRow& r, bool with_timing) {
 
 }  // namespace
 
-std::string RunKey::text() const {
-  return task + " " + variant + " " + planner + " " + sampler + " query " + std::to_string(query) +
-         " trial " + std::to_string(trial);
-}
-
-RunIdentity RunKey::identity() const {
-  return RunIdentity{task, variant, planner, sampler, static_cast<std::uint64_t>(query),
-                     static_cast<std::uint64_t>(trial)};
-}
-
-bool RunRow::success() const { return metric("success") != 0.0; }
-
 std::string runs_csv_header() {
   std::vector<std::string> h = {"task", "variant", "planner", "sampler", "query", "trial", "seed"};
   for (const auto& c : kStartColumns) h.push_back("start_" + c);
@@ -74,22 +62,22 @@ std::string runs_csv_header() {
   return csv_line(h);
 }
 
-std::string to_csv_line(const RunRow& r) { return csv_line(fields_of(r, true)); }
+std::string to_csv_line(const RunResult& r) { return csv_line(fields_of(r, true)); }
 
-std::string to_csv_line_without_time(const RunRow& r) {
+std::string to_csv_line_without_time(const RunResult& r) {
   std::string line = csv_line(fields_of(r, false));
   line.pop_back();
   return line;
 }
 
-RunRow parse_csv_line(const std::string& line, const std::string& where) {
+RunResult parse_csv_line(const std::string& line, const std::string& where) {
   const std::vector<std::string> f = split_csv_line(line, where);
   const auto& metrics = run_metrics();
   const std::size_t expected = kKeyColumns + kStartColumns.size() + metrics.size();
   if (f.size() != expected)
     throw std::runtime_error(where + ": expected " + std::to_string(expected) + " columns, found " +
                              std::to_string(f.size()));
-  RunRow r;
+  RunResult r;
   r.key = RunKey{f[0], f[1], f[2], f[3], parse<int>(f[4], where, "query"), parse<int>(f[5], where, "trial")};
   for (std::size_t i = 0; i < 4; ++i)
     if (f[i].empty()) throw std::runtime_error(where + ": an empty task, variant, planner or sampler");
@@ -105,14 +93,14 @@ RunRow parse_csv_line(const std::string& line, const std::string& where) {
   return r;
 }
 
-std::vector<RunRow> read_runs_csv(const std::string& path) {
+std::vector<RunResult> read_runs_csv(const std::string& path) {
   std::istringstream in(read_text_file_or_throw(path));
   std::string line;
   if (std::getline(in, line) && !line.empty() && line.back() == '\r') line.pop_back();  // CRLF, as read_csv accepts
   if (!in || line + "\n" != runs_csv_header())
     throw std::runtime_error(path + ": line 1: not this version's runs.csv header (expected " +
                              runs_csv_header().substr(0, runs_csv_header().size() - 1) + ")");
-  std::vector<RunRow> rows;
+  std::vector<RunResult> rows;
   for (int n = 2; std::getline(in, line); ++n) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     rows.push_back(parse_csv_line(line, path + ": line " + std::to_string(n)));

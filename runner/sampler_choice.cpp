@@ -88,12 +88,4 @@ SamplerChoice::SamplerChoice(const Args& args, const Scenario& scenario) {
   }
 }
 
-std::unique_ptr<Sampler> SamplerChoice::build() const { return spec_->make(inputs_); }
-
-void SamplerChoice::annotate(RunRecord& record) const {
-  record.sampler = spec_->name;
-  record.distribution = distribution_file_;
-  record.sampler_params = inputs_.params;
-}
-
 }  // namespace rrtbench::cli

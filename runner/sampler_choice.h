@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "core/distribution.h"
-#include "core/record.h"
 #include "core/samplers/sampler_registry.h"
 #include "core/scenario.h"
 #include "runner/args.h"
 #include "runner/command_table.h"
+#include "runner/engine/engine.h"
 
 namespace rrtbench::cli {
 
@@ -32,10 +32,11 @@ class SamplerChoice {
   SamplerChoice& operator=(const SamplerChoice&) = delete;
 
   const std::string& name() const { return spec_->name; }
-  /// A new sampler for one worker; the choice must outlive it.
-  std::unique_ptr<Sampler> build() const;
-  /// What a record must carry so `plan` can replay it.
-  void annotate(RunRecord& record) const;
+  /// The sampler as the engine builds it: registry entry and resolved parameters.
+  SamplerSetup setup() const { return SamplerSetup{spec_->name, spec_, inputs_.params}; }
+  /// The learned distribution (--distribution), when the sampler takes one, and its file.
+  const std::optional<Distribution>& distribution() const { return distribution_; }
+  const std::string& distribution_file() const { return distribution_file_; }
 
  private:
   const SamplerSpec* spec_ = nullptr;

@@ -191,14 +191,14 @@ void merge(const std::vector<std::string>& dirs, const std::string& out, const s
                              "beside another run's configuration; write it to a directory of its own");
 
   // Runs: every run key exactly once over all directories.
-  std::map<RunKey, std::pair<RunRow, std::string>> runs;  // key -> (row, the file it came from)
+  std::map<RunKey, std::pair<RunResult, std::string>> runs;  // key -> (row, the file it came from)
   for (const std::string& dir : dirs) {
     const std::string file = (fs::path(dir) / "runs.csv").string();
-    for (RunRow& row : read_runs_csv(file)) {
+    for (RunResult& row : read_runs_csv(file)) {
       const RunKey key = row.key;
       const auto [it, inserted] = runs.emplace(key, std::pair{row, file});
       if (inserted) continue;
-      const RunRow& first = it->second.first;
+      const RunResult& first = it->second.first;
       const std::string how =
           to_csv_line(first) == to_csv_line(row)                           ? "identical rows: do the shards overlap?"
           : to_csv_line_without_time(first) == to_csv_line_without_time(row) ? "the rows differ only in the timing columns (" + timing_columns() +
@@ -208,7 +208,7 @@ void merge(const std::vector<std::string>& dirs, const std::string& out, const s
                                how + ")");
     }
   }
-  std::vector<RunRow> rows;
+  std::vector<RunResult> rows;
   rows.reserve(runs.size());
   for (auto& [key, value] : runs) rows.push_back(std::move(value.first));
   std::sort(rows.begin(), rows.end(), run_order);
@@ -292,7 +292,7 @@ void merge(const std::vector<std::string>& dirs, const std::string& out, const s
   }
   if (header) write_ompl_logs(rows, *header, fs::path(out) / "ompl", true);
   std::string csv = runs_csv_header();
-  for (const RunRow& r : rows) csv += to_csv_line(r);
+  for (const RunResult& r : rows) csv += to_csv_line(r);
   write_file_atomically((fs::path(out) / "runs.csv").string(), csv);
 
   OrderedJson summary;

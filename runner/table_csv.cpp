@@ -18,9 +18,9 @@ struct CellLess {
   bool operator()(const RunKey& a, const RunKey& b) const { return cell_less(a, b); }
 };
 
-std::map<RunKey, RunsSummary, CellLess> summarise_cells(const std::vector<RunRow>& rows) {
+std::map<RunKey, RunsSummary, CellLess> summarise_cells(const std::vector<RunResult>& rows) {
   std::map<RunKey, std::vector<const MetricValues*>, CellLess> groups;
-  for (const RunRow& r : rows) groups[cell_of(r.key)].push_back(&r.metrics);
+  for (const RunResult& r : rows) groups[cell_of(r.key)].push_back(&r.metrics);
   std::map<RunKey, RunsSummary, CellLess> out;
   for (const auto& [key, runs] : groups) out.emplace(key, summarise_runs(runs));
   return out;
@@ -28,7 +28,7 @@ std::map<RunKey, RunsSummary, CellLess> summarise_cells(const std::vector<RunRow
 
 }  // namespace
 
-std::string table_csv(const std::vector<RunRow>& rows) {
+std::string table_csv(const std::vector<RunResult>& rows) {
   std::vector<std::string> header = {"task", "variant", "planner", "sampler", "runs", "successes"};
   for (const RunMetricSpec& m : run_metrics())
     if (!m.table_name.empty())
@@ -48,7 +48,7 @@ std::string table_csv(const std::vector<RunRow>& rows) {
   return out;
 }
 
-std::string comparison_csv(const std::vector<PaperCell>& paper, const std::vector<RunRow>& rows) {
+std::string comparison_csv(const std::vector<PaperCell>& paper, const std::vector<RunResult>& rows) {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   const auto cells = summarise_cells(rows);
   std::string out = csv_line({"task", "sampler", "metric", "paper", "ours", "ci_low", "ci_high",

@@ -19,12 +19,12 @@ int rank_in(const std::vector<std::string>& order, const std::string& s) {
 }
 
 // Every run of a (task, variant, query) must start from the same state, or queries cannot be paired.
-void check_query_starts(const std::vector<RunRow>& rows) {
-  std::map<std::tuple<std::string, std::string, int>, const RunRow*> first;
-  for (const RunRow& r : rows) {
+void check_query_starts(const std::vector<RunResult>& rows) {
+  std::map<std::tuple<std::string, std::string, int>, const RunResult*> first;
+  for (const RunResult& r : rows) {
     const auto [it, inserted] = first.emplace(std::tuple{r.key.task, r.key.variant, r.key.query}, &r);
     if (inserted) continue;
-    const RunRow& f = *it->second;
+    const RunResult& f = *it->second;
     bool same = f.dim == r.dim;
     for (int i = 0; same && i < r.dim; ++i) same = f.start[i] == r.start[i];
     if (!same)
@@ -91,13 +91,13 @@ void check_out_is_not_paper(const std::string& out_dir, const std::string& paper
                              "): the tables would replace the paper's claims.csv; use another --out");
 }
 
-void write_tables(const std::vector<RunRow>& rows, const std::string& paper_dir,
+void write_tables(const std::vector<RunResult>& rows, const std::string& paper_dir,
                   const std::vector<std::string>& distribution_files, const std::string& out_dir) {
   check_query_starts(rows);
   const std::vector<PaperCell> paper = read_paper_tables(paper_dir);
   const std::vector<Claim> claims = read_claims(paper_dir + "/claims.csv");
   std::set<std::string> planners;
-  for (const RunRow& r : rows) planners.insert(r.key.planner);
+  for (const RunResult& r : rows) planners.insert(r.key.planner);
   const std::string transfer_file = paper_dir + "/transfer_claims.csv";
   const bool transfer = planners.size() > 1 && std::filesystem::exists(transfer_file);
   const std::string table = table_csv(rows);
@@ -109,7 +109,7 @@ void write_tables(const std::vector<RunRow>& rows, const std::string& paper_dir,
   std::vector<Claim> sampler_claims;
   if (std::filesystem::exists(sampler_file)) sampler_claims = read_claims(sampler_file);
   std::set<std::pair<std::string, std::string>> ran;  // (task, sampler)
-  for (const RunRow& r : rows) ran.emplace(r.key.task, r.key.sampler);
+  for (const RunResult& r : rows) ran.emplace(r.key.task, r.key.sampler);
   const bool compares = std::any_of(sampler_claims.begin(), sampler_claims.end(), [&](const Claim& c) {
     const std::string task = paper_task_name(c.task);
     return ran.count({task, c.sampler_a}) && ran.count({task, c.sampler_b});

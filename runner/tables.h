@@ -53,13 +53,13 @@ struct ClaimResult {
 inline constexpr long long kMaxQueriesToDecide = 1'000'000;
 
 /// The paired comparison above for one claim over `rows` (any tasks, planners and samplers).
-ClaimResult evaluate_claim(const std::vector<RunRow>& rows, const Claim& claim);
+ClaimResult evaluate_claim(const std::vector<RunResult>& rows, const Claim& claim);
 
 /// The claims' rows of claims.csv / transfer_claims.csv (paper values only for planner rrt).
 std::string claims_csv(const std::vector<Claim>& claims, const std::vector<PaperCell>& paper,
-                       const std::vector<RunRow>& rows);
-std::string table_csv(const std::vector<RunRow>& rows);
-std::string comparison_csv(const std::vector<PaperCell>& paper, const std::vector<RunRow>& rows);
+                       const std::vector<RunResult>& rows);
+std::string table_csv(const std::vector<RunResult>& rows);
+std::string comparison_csv(const std::vector<PaperCell>& paper, const std::vector<RunResult>& rows);
 /// Table 1 beside the collections described by the distribution files.
 std::string collection_csv(const std::string& table1_path, const std::vector<std::string>& files);
 
@@ -74,7 +74,7 @@ void check_out_is_not_paper(const std::string& out_dir, const std::string& paper
 /// Writes the files above into out_dir (which must exist), reading the paper's files from
 /// paper_dir and Table 1's "ours" from the distribution files. Everything is computed before
 /// the first file is written.
-void write_tables(const std::vector<RunRow>& rows, const std::string& paper_dir,
+void write_tables(const std::vector<RunResult>& rows, const std::string& paper_dir,
                   const std::vector<std::string>& distribution_files, const std::string& out_dir);
 
 /// "task2" before "task10": a trailing number compares by value.

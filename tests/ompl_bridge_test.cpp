@@ -311,7 +311,7 @@ TEST(OmplCli, CompareWritesItsTablesAndFindsTheSameTrees) {
   for (const char* f : {"runs.csv", "summary.csv", "summary.md", "metrics.json", "manifest.json"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
   // runs.csv is rrtbench's schema: `rrtbench table` and the scripts read it as they read ours.
-  const std::vector<cli::RunRow> runs = cli::read_runs_csv((dir / "runs.csv").string());
+  const std::vector<cli::RunResult> runs = cli::read_runs_csv((dir / "runs.csv").string());
   ASSERT_EQ(runs.size(), 9u);
   for (int c = 0; c < 3; ++c) EXPECT_EQ(runs[3 * c].seed, runs[0].seed);
   EXPECT_EQ(runs[0].key.planner, "rrt");

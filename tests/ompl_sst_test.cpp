@@ -362,7 +362,7 @@ TEST(OmplSstCli, CompareRunsTheNativeSstBesideOmpls) {
   const auto r = run_shell(kOmplExe + " compare " + scenario.string() +
                            " --planners rrt,sst --trials 2 --max-iterations 400 --out " + (dir / "out").string());
   ASSERT_EQ(r.status, 0) << r.err;
-  const std::vector<cli::RunRow> runs = cli::read_runs_csv((dir / "out" / "runs.csv").string());
+  const std::vector<cli::RunResult> runs = cli::read_runs_csv((dir / "out" / "runs.csv").string());
   ASSERT_EQ(runs.size(), 10u);  // rrt's three contenders and sst's two, two trials each
   EXPECT_EQ(runs[6].key.planner, "sst");
   EXPECT_EQ(runs[8].key.planner, "ompl-sst");

@@ -108,7 +108,7 @@ TEST_F(Reproduce, EveryRowReplaysWithPlan) {
   int checked = 0;
   for (int n = 0; std::getline(in, line); ++n) {
     if (n % 7 != 0) continue;  // a sample of the rows, every sampler among them
-    const RunRow row = parse_csv_line(line, "runs.csv");
+    const RunResult row = parse_csv_line(line, "runs.csv");
     std::string cmd = kExe + " plan --scenario " + kSource + "/scenarios/task2.json --planner " + row.key.planner +
                       " --sampler " + row.key.sampler + " --seed " + std::to_string(row.seed) + " --start " +
                       exact_number(row.start[0]) + "," + exact_number(row.start[1]) + "," + exact_number(row.start[2]);
@@ -143,7 +143,7 @@ fs::path two_planner_plan(const fs::path& root) {
 template <class Keep>
 std::string rows_where(const fs::path& dir, Keep keep) {
   std::string out;
-  for (const RunRow& r : read_runs_csv((dir / "runs.csv").string()))
+  for (const RunResult& r : read_runs_csv((dir / "runs.csv").string()))
     if (keep(r.key)) out += to_csv_line_without_time(r) + "\n";
   return out;
 }
@@ -246,7 +246,7 @@ TEST_F(Reproduce, ATimeLimitIsPartOfTheConfigurationAndTheOutputsSayIt) {
   EXPECT_EQ(read(root_ / "cut" / "collection.csv"), read(root_ / "plain" / "collection.csv"));
   const auto cut_runs = read_runs_csv((root_ / "cut" / "runs.csv").string());
   ASSERT_FALSE(cut_runs.empty());
-  for (const RunRow& r : cut_runs) {
+  for (const RunResult& r : cut_runs) {
     EXPECT_FALSE(r.success()) << r.key.text();
     EXPECT_EQ(r.metric("iterations"), 0.0) << r.key.text();
   }
@@ -379,7 +379,7 @@ TEST_F(Reproduce, VariantsAreRunsOfTheirOwnWhateverTheThreadsShardsOrInterruptio
   for (const char* cell : {"task2,base,rrt,uniform,3,", "task2,dt-0.3,rrt,custom,3,", "task2,p-0.05,rrt,uniform,3,"})
     EXPECT_NE(table.find(cell), std::string::npos) << cell << "\n" << table;
   // Every variant's row replays alone from the files the run directory holds.
-  for (const RunRow& row : read_runs_csv((root_ / "one" / "runs.csv").string())) {
+  for (const RunResult& row : read_runs_csv((root_ / "one" / "runs.csv").string())) {
     if (row.key.variant == "base" || row.key.query != 1) continue;
     const fs::path variant = row.key.variant;
     std::string c = kExe + " plan --scenario " + (root_ / "one" / "variants" / variant / "task2.json").string() +

@@ -129,8 +129,8 @@ TEST(RunsCsv, ColumnsAreTheIdentityTheStartAndEveryRegisteredMetric) {
   EXPECT_EQ(header, expected);
   // A row survives writing and reading exactly, and the line without time drops the timing columns.
   const HandTree h;
-  const cli::RunRow row{cli::RunKey{"task1", "base", "rrt", "custom", 3, 2}, 1234567890123ULL, 3, State{0.25, 0.3, -0.1}, h.values()};
-  const cli::RunRow back = cli::parse_csv_line(cli::to_csv_line(row).substr(0, cli::to_csv_line(row).size() - 1), "x");
+  const cli::RunResult row{cli::RunKey{"task1", "base", "rrt", "custom", 3, 2}, 1234567890123ULL, 3, State{0.25, 0.3, -0.1}, h.values(), {}};
+  const cli::RunResult back = cli::parse_csv_line(cli::to_csv_line(row).substr(0, cli::to_csv_line(row).size() - 1), "x");
   EXPECT_EQ(back.key, row.key);
   EXPECT_EQ(back.seed, row.seed);
   EXPECT_EQ(back.dim, 3);
@@ -150,9 +150,9 @@ TEST(RunsCsv, TheLongestPossibleRowFitsTheRowBound) {
   State start;
   start.fill(widest);
   MetricValues metrics(run_metrics().size(), widest);
-  const cli::RunRow row{cli::RunKey{std::string(kMaxNameLength, 't'), std::string(kMaxNameLength, 'v'), planner, sampler,
+  const cli::RunResult row{cli::RunKey{std::string(kMaxNameLength, 't'), std::string(kMaxNameLength, 'v'), planner, sampler,
                                     std::numeric_limits<int>::max(), std::numeric_limits<int>::max()},
-                        std::numeric_limits<std::uint64_t>::max(), kMaxStateDim, start, metrics};
+                        std::numeric_limits<std::uint64_t>::max(), kMaxStateDim, start, metrics, {}};
   const std::string line = cli::to_csv_line(row);
   EXPECT_LE(line.size(), cli::kMaxRunRowBytes) << line;
 }

@@ -40,8 +40,8 @@ struct Metrics {
 };
 
 // The start depends on (task, query) only, as random-query starts do.
-RunRow row(const std::string& task, const std::string& sampler, int query, int trial, const Metrics& m) {
-  RunRow r;
+RunResult row(const std::string& task, const std::string& sampler, int query, int trial, const Metrics& m) {
+  RunResult r;
   r.key = RunKey{task, "base", "rrt", sampler, query, trial};
   r.seed = 1000u * static_cast<unsigned>(query) + static_cast<unsigned>(trial) + 7u;
   r.dim = 3;
@@ -133,11 +133,11 @@ double num(const std::map<std::string, std::string>& r, const std::string& colum
 
 std::string paper_dir() { return source_path("results/paper"); }
 
-std::string write_runs(const fs::path& dir, std::vector<RunRow> rows, bool sorted = true) {
+std::string write_runs(const fs::path& dir, std::vector<RunResult> rows, bool sorted = true) {
   fs::create_directories(dir);
   if (sorted) std::sort(rows.begin(), rows.end(), run_order);
   std::string csv = runs_csv_header();
-  for (const RunRow& r : rows) csv += to_csv_line(r);
+  for (const RunResult& r : rows) csv += to_csv_line(r);
   std::ofstream(dir / "runs.csv", std::ios::binary) << csv;
   return csv;
 }
@@ -164,7 +164,7 @@ constexpr double kT1 = 12.706204736174696, kT2 = 4.302652729749464, kT3 = 3.1824
 // 129.0994, half width t(3) x sd / 2 = 205.426; connectivity mean 0.65, half width 0.205426; path
 // vertices over the 3 successes 20 (not 15, which would count the failure's 0), half width
 // t(2) x 10 / sqrt(3) = 24.8414; success 3/4, Wilson 95% [0.30064, 0.95442].
-std::vector<RunRow> four_uniform_runs() {
+std::vector<RunResult> four_uniform_runs() {
   return {row("task1", "uniform", 0, 0, {true, 100, 0.5, 10, 0.1}),
           row("task1", "uniform", 0, 1, {false, 200, 0.6, 0, 0.0}),
           row("task1", "uniform", 1, 0, {true, 300, 0.7, 20, 0.2}),
@@ -173,7 +173,7 @@ std::vector<RunRow> four_uniform_runs() {
 
 TEST(Tables, TableCsvHasMeansIntervalsAndWilsonIntervals) {
   TempDir out("table");
-  std::vector<RunRow> rows = four_uniform_runs();
+  std::vector<RunResult> rows = four_uniform_runs();
   rows.push_back(row("task1", "custom", 0, 0, {false, 900, 0.4}));
   rows.push_back(row("task1", "custom", 1, 0, {false, 700, 0.2}));
   write_tables(rows, paper_dir(), {}, out.str());
@@ -210,7 +210,7 @@ TEST(Tables, TableCsvHasMeansIntervalsAndWilsonIntervals) {
 
 TEST(Tables, TableRowsAreOrderedByTaskThenThePapersSamplerOrder) {
   TempDir out("order");
-  std::vector<RunRow> rows;
+  std::vector<RunResult> rows;
   for (const char* task : {"task10", "task2", "fixture"})
     for (const char* sampler : {"custom-joint", "zeta", "uniform", "custom", "goal-bias"})
       rows.push_back(row(task, sampler, 0, 0, {}));
@@ -258,8 +258,8 @@ TEST(Tables, ComparisonListsEveryPaperCellAndWhetherItIsInsideOurInterval) {
 
 // Three queries x two trials; uniform's tree density is 1000 on every run, custom's per-query
 // means are 1000 + d[q], so the per-query differences custom - uniform are exactly d.
-std::vector<RunRow> paired(const std::string& task, const std::vector<int>& d) {
-  std::vector<RunRow> rows;
+std::vector<RunResult> paired(const std::string& task, const std::vector<int>& d) {
+  std::vector<RunResult> rows;
   for (int q = 0; q < static_cast<int>(d.size()); ++q) {
     rows.push_back(row(task, "uniform", q, 0, {false, 1000}));
     rows.push_back(row(task, "uniform", q, 1, {false, 1000}));
@@ -314,7 +314,7 @@ TEST(Tables, ClaimWithoutRunsIsNotRun) {
 }
 
 TEST(Tables, SuccessIsZeroOneAndPathMetricsSkipQueriesWithoutASuccessfulRun) {
-  std::vector<RunRow> rows = {
+  std::vector<RunResult> rows = {
       // query 0: custom 1 of 2 (path 50), uniform 2 of 2 (paths 40, 44)
       row("task2", "custom", 0, 0, {true, 1, 0.5, 50, 1.0}), row("task2", "custom", 0, 1, {false}),
       row("task2", "uniform", 0, 0, {true, 1, 0.5, 40, 1.0}), row("task2", "uniform", 0, 1, {true, 1, 0.5, 44, 1.0}),
@@ -351,9 +351,9 @@ TEST(Tables, ClaimsCsvGivesEachClaimItsVerdictAndThePapersValues) {
          "A-t3,Smaller trees,3,tree_density,custom,uniform,<\n"
          "A-t4,Smaller trees,4,tree_density,custom,uniform,<\n"
          "B-t1,GB beats C,1,tree_density,goal-bias,custom,<\n";
-  std::vector<RunRow> rows = paired("task1", {-100, -110, -90});
-  for (const RunRow& r : paired("task2", {100, 110, 90})) rows.push_back(r);
-  for (const RunRow& r : paired("task3", {-100, 50, 20})) rows.push_back(r);
+  std::vector<RunResult> rows = paired("task1", {-100, -110, -90});
+  for (const RunResult& r : paired("task2", {100, 110, 90})) rows.push_back(r);
+  for (const RunResult& r : paired("task3", {-100, 50, 20})) rows.push_back(r);
   write_tables(rows, paper.str(), {}, out.str());
   const std::string text = read_text(out.path / "claims.csv");
   const auto c = parse_csv(text);
@@ -380,7 +380,7 @@ TEST(Tables, ClaimsCsvGivesEachClaimItsVerdictAndThePapersValues) {
 
 TEST(Tables, QueriesThatStartFromDifferentStatesCannotBePaired) {
   TempDir out("starts");
-  std::vector<RunRow> rows = paired("task1", {1, 2});
+  std::vector<RunResult> rows = paired("task1", {1, 2});
   rows.back().start[1] += 1e-9;
   try {
     write_tables(rows, paper_dir(), {}, out.str());
@@ -449,8 +449,8 @@ TEST(PaperFiles, CollectionCsvAgreesWithScriptsCollectionTable) {
 
 // ---- rrtbench table -------------------------------------------------------------------------------
 
-std::vector<RunRow> experiment() {
-  std::vector<RunRow> rows;
+std::vector<RunResult> experiment() {
+  std::vector<RunResult> rows;
   int k = 0;
   for (const char* task : {"task1", "task4"})
     for (const char* sampler : {"uniform", "custom", "custom-joint"})
@@ -471,11 +471,11 @@ void copy_distribution(const fs::path& dir, int task) {
 
 TEST(TableCommand, MergedShardsGiveTheTablesOfTheUnsplitRunsByteForByte) {
   TempDir work("merge");
-  const std::vector<RunRow> all = experiment();
+  const std::vector<RunResult> all = experiment();
   const std::string full_csv = write_runs(work.path / "full", all);
   copy_distribution(work.path / "full", 1);
   copy_distribution(work.path / "full", 4);
-  std::vector<RunRow> a, b;
+  std::vector<RunResult> a, b;
   for (std::size_t i = 0; i < all.size(); ++i) (i % 2 ? b : a).push_back(all[i]);
   std::reverse(b.begin(), b.end());
   write_runs(work.path / "a", a);
@@ -518,8 +518,8 @@ TEST(TableCommand, MergedShardsGiveTheTablesOfTheUnsplitRunsByteForByte) {
 
 TEST(TableCommand, ARunInTwoShardsIsAnErrorNamingItsKey) {
   TempDir work("dup");
-  const std::vector<RunRow> all = experiment();
-  const std::vector<RunRow> a(all.begin(), all.begin() + 10), b(all.begin() + 9, all.end());  // row 9 in both
+  const std::vector<RunResult> all = experiment();
+  const std::vector<RunResult> a(all.begin(), all.begin() + 10), b(all.begin() + 9, all.end());  // row 9 in both
   write_runs(work.path / "a", a);
   write_runs(work.path / "b", b);
   write_config(work.path / "a", "1/2");
@@ -532,7 +532,7 @@ TEST(TableCommand, ARunInTwoShardsIsAnErrorNamingItsKey) {
   EXPECT_NE(r.err.find("identical rows"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
   // The same key with another result.
-  std::vector<RunRow> c = {all[9]};
+  std::vector<RunResult> c = {all[9]};
   c[0].metrics[static_cast<std::size_t>(run_metric_index("tree_vertices"))] += 1;
   write_runs(work.path / "c", c);
   write_config(work.path / "c", "2/2");
@@ -555,7 +555,7 @@ TEST(TableCommand, ARunInTwoShardsIsAnErrorNamingItsKey) {
 
 TEST(TableCommand, DistributionsThatDifferForOneTaskAreAnError) {
   TempDir work("dist");
-  const std::vector<RunRow> all = experiment();
+  const std::vector<RunResult> all = experiment();
   write_runs(work.path / "a", {all.begin(), all.begin() + 10});
   write_runs(work.path / "b", {all.begin() + 10, all.end()});
   copy_distribution(work.path / "a", 1);
@@ -579,8 +579,8 @@ TEST(TableCommand, DistributionsThatDifferForOneTaskAreAnError) {
 // nothing of what it holds among several: each named, nothing written.
 TEST(TableCommand, TheInputsMustBeExactlyTheShardsOfOneConfiguration) {
   TempDir work("shards");
-  const std::vector<RunRow> all = experiment();
-  std::vector<std::vector<RunRow>> shard(3);
+  const std::vector<RunResult> all = experiment();
+  std::vector<std::vector<RunResult>> shard(3);
   for (std::size_t i = 0; i < all.size(); ++i) shard[i % 3].push_back(all[i]);
   for (int k = 1; k <= 3; ++k) {
     write_runs(work.path / ("s" + std::to_string(k)), shard[k - 1]);
@@ -621,12 +621,12 @@ TEST(TableCommand, TheInputsMustBeExactlyTheShardsOfOneConfiguration) {
 // paths; their contents, in plan_hash and scenario_hash, are what must agree.
 TEST(TableCommand, ShardsAreComparedByContentNotByThePathsTheyWereStartedFrom) {
   TempDir work("paths");
-  const std::vector<RunRow> all = experiment();
+  const std::vector<RunResult> all = experiment();
   auto shard_with = [&](const std::string& name, const std::string& shard, const std::string& checkout,
                         const std::string& scenario_hash) {
     const fs::path dir = work.path / name;
-    write_runs(dir, shard == "1/2" ? std::vector<RunRow>(all.begin(), all.begin() + 10)
-                                   : std::vector<RunRow>(all.begin() + 10, all.end()));
+    write_runs(dir, shard == "1/2" ? std::vector<RunResult>(all.begin(), all.begin() + 10)
+                                   : std::vector<RunResult>(all.begin() + 10, all.end()));
     std::ofstream(dir / "run_config.json", std::ios::binary)
         << R"({"plan": ")" << checkout << R"(/scenarios/experiments/paper.json", "plan_hash": "ab12", "base_seed": 1, )"
         << R"("trials": 3, "draw": "alias", "planners": ["rrt"], "shard": ")" << shard << R"(", "tasks": [)"

@@ -18,7 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string line = text.substr(begin, end - begin);
     fuzz::expect_input_errors_only([&] { (void)cli::split_csv_line(line, "fuzz line"); });
     fuzz::expect_input_errors_only([&] {
-      const cli::RunRow row = cli::parse_csv_line(line, "fuzz line");
+      const cli::RunResult row = cli::parse_csv_line(line, "fuzz line");
       (void)cli::to_csv_line(row);  // a row read back must be writable again
     });
     begin = end + 1;
@@ -31,8 +31,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::expect_input_errors_only([&] { (void)cli::read_runs_csv(path); });
   const std::string journal = fuzz::temp_dir().write("runs.journal.csv", text);
   fuzz::expect_input_errors_only([&] {
-    const std::vector<cli::RunRow> rows = cli::read_journal(journal);
-    const std::vector<cli::RunRow> again = cli::read_journal(journal);
+    const std::vector<cli::RunResult> rows = cli::read_journal(journal);
+    const std::vector<cli::RunResult> again = cli::read_journal(journal);
     if (again.size() != rows.size()) __builtin_trap();
     for (std::size_t i = 0; i < rows.size(); ++i)
       if (cli::to_csv_line(again[i]) != cli::to_csv_line(rows[i])) __builtin_trap();

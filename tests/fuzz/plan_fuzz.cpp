@@ -4,8 +4,8 @@
 // are scenarios that validate and reach the planner; when it loads, the iteration budget is cut to kMaxIterations and the
 // random queries to kMaxQueries (so one input stays quick), then what `describe` computes
 // (build_setup, the footprints, the random-query starts) and one plan per planner the scenario
-// can run (runner/plan_command.cpp: uniform sampler, seed 1), with its run metrics, record and
-// tree CSV. No scenario that validates may crash or hang the planner.
+// can run (through the engine, as runner/plan_command.cpp: uniform sampler, seed 1), with its
+// run metrics, record and tree CSV. No scenario that validates may crash or hang the planner.
 #include <algorithm>
 #include <fstream>
 #include <string>
@@ -13,11 +13,12 @@
 
 #include "core/json_reader.h"
 #include "core/planning/planner_registry.h"
-#include "core/record.h"
 #include "core/run_metrics/run_metric.h"
 #include "core/samplers/sampler.h"
 #include "core/samplers/sampler_registry.h"
 #include "core/scenario.h"
+#include "runner/engine/engine.h"
+#include "runner/engine/sink.h"
 #include "runner/tree_csv.h"
 #include "tests/fuzz/fuzz_support.h"
 
@@ -49,6 +50,13 @@ std::string scenario_text(const std::string& input) {
   return base.dump();
 }
 
+// What `plan --tree-out` writes, made and dropped.
+struct TreeText : rrtbench::cli::RunSink {
+  void on_run(const rrtbench::cli::RunResult& r, const rrtbench::cli::RunView& run) override {
+    (void)rrtbench::cli::tree_csv(run.tree, run.scenario.space, r.detail.outcome.path);
+  }
+};
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -67,26 +75,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       for (const State& x : random_query_starts(s, setup))
         (void)setup.world->footprint_corners(x[0], x[1], x[2]);
     });
-    // plan
-    const Problem problem = setup.problem(s);
-    SamplerInputs inputs;
-    inputs.space = &s.space;
-    inputs.goal = s.goal;
-    inputs.goal_bias = s.planner.goal_bias;
-    const std::unique_ptr<Sampler> sampler = sampler_spec("uniform").make(inputs);
+    // plan: every planner the scenario can run, through the engine as `plan` runs them
+    cli::RunUnit unit{.scenario = &s};
+    unit.samplers = {cli::SamplerSetup{"uniform", &sampler_spec("uniform"), Json::object()}};
     for (const auto& [name, spec] : builtin_planners()) {
       const auto section = s.planner.sections.find(name);
       if (spec.needs_section && section == s.planner.sections.end()) continue;
-      const std::unique_ptr<Planner> planner =
-          spec.build(problem, section == s.planner.sections.end() ? nullptr : &section->second);
-      Rng rng(1);
-      RunRecord record;
-      record.planner = name;
-      record.outcome = planner->plan(problem.start, *sampler, rng);
-      record.metrics = compute_run_metrics(problem, planner->tree(), record.outcome);
-      (void)record_to_json(record, s.space).dump();
-      (void)cli::tree_csv(planner->tree(), s.space, record.outcome.path);
+      unit.planners.push_back(cli::PlannerSetup{
+          name, &spec, section == s.planner.sections.end() ? std::nullopt : std::optional(section->second)});
     }
+    std::vector<cli::EngineRun> runs;
+    for (int p = 0; p < static_cast<int>(unit.planners.size()); ++p)
+      runs.push_back(cli::EngineRun{0, p, 0, cli::RunKey{s.name, "base", unit.planners[p].name, "uniform", -1, -1}, 1});
+    cli::RunEngine engine({unit}, 1);
+    TreeText trees;
+    for (const cli::RunResult& r : engine.run(runs, {&trees})) (void)cli::result_to_json(r, s.space).dump();
   });
   return 0;
 }

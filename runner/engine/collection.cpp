@@ -1,15 +1,13 @@
-#include "runner/collection.h"
+#include "runner/engine/collection.h"
 
 #include <limits>
 #include <memory>
 
 #include "core/collect.h"
 #include "core/planning/rrt.h"
-#include "core/record.h"
 #include "core/samplers/uniform_sampler.h"
 #include "core/seeding.h"
 #include "core/stats.h"
-#include "runner/parallel.h"
 
 namespace rrtbench::cli {
 
@@ -116,12 +114,6 @@ CollectionOutcome CollectionRuns::finish() const {
   fit_distribution_mixture(dist);
 
   return CollectionOutcome{std::move(dist), std::move(info), runs, successes, shape};
-}
-
-CollectionOutcome run_collection(const Scenario& scenario, std::uint64_t base, int jobs) {
-  CollectionRuns collection(scenario, base, jobs);
-  parallel_for(collection.runs(), jobs, [&](int index, int worker) { collection.run(index, worker); });
-  return collection.finish();
 }
 
 }  // namespace rrtbench::cli

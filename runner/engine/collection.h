@@ -39,7 +39,4 @@ class CollectionRuns {
   std::unique_ptr<Work> work_;
 };
 
-/// CollectionRuns run on `jobs` threads of their own (rrtbench collect).
-CollectionOutcome run_collection(const Scenario& scenario, std::uint64_t base_seed, int jobs);
-
 }  // namespace rrtbench::cli
