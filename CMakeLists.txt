@@ -45,11 +45,6 @@ find_package(nlohmann_json 3.10 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(core)
-add_subdirectory(runner)
-if(RRTBENCH_BUILD_FUZZ)
-  add_subdirectory(tests/fuzz)
-endif()
-
 # OMPL is an optional peer (scripts/install-deps.sh --with-ompl). Debian's omplConfig.cmake
 # lists Boost libraries by absolute path without checking them, so a missing Boost -dev package
 # would only show at link time: check them here.
@@ -72,6 +67,11 @@ if(RRTBENCH_OMPL)
     message(NOTICE "rrtbench-ompl is not built: missing ${rrtbench_ompl_missing}; "
                    "scripts/install-deps.sh --with-ompl installs it")
   endif()
+endif()
+
+add_subdirectory(runner)
+if(RRTBENCH_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(RRTBENCH_BUILD_TESTS)

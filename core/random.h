@@ -1,6 +1,7 @@
 #pragma once
 // The run's random generator: xoshiro256** seeded through splitmix64. Implemented here rather
 // than with <random> distributions so a seed gives the same draws on every standard library.
+#include <array>
 #include <cstdint>
 
 namespace rrtbench {
@@ -36,6 +37,10 @@ class Rng {
 
   /// Uniform in [lo, hi).
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform01(); }
+
+  /// The state words. A peer library's planner that draws from generators of its own (OMPL's)
+  /// seeds them from these when its run starts, so that its run too depends on the seed alone.
+  std::array<std::uint64_t, 4> state() const { return {s_[0], s_[1], s_[2], s_[3]}; }
 
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }

@@ -585,6 +585,7 @@ Problem ScenarioSetup::problem(const Scenario& s, const std::optional<State>& st
   p.goal_tolerance = s.planner.goal_tolerance;
   p.max_iterations = s.planner.max_iterations;
   p.time_limit_s = s.planner.time_limit_s;
+  p.step_s = s.model.step.step_s;
   return p;
 }
 

@@ -53,10 +53,11 @@ OmplPlanner::OmplPlanner(const Problem& problem, const OmplOptions& options)
 
 OmplPlanner::~OmplPlanner() = default;
 
-PlanOutcome OmplPlanner::plan(std::uint64_t seed, double goal_bias) {
-  std::uint64_t x = seed;
-  const auto planner_seed = static_cast<std::uint32_t>(splitmix64(x));
-  uniform_seed_ = static_cast<std::uint32_t>(splitmix64(x));
+PlanOutcome OmplPlanner::plan(std::uint64_t seed, double goal_bias) { return plan(Rng(seed).state(), goal_bias); }
+
+PlanOutcome OmplPlanner::plan(const std::array<std::uint64_t, 4>& seed_words, double goal_bias) {
+  const auto planner_seed = static_cast<std::uint32_t>(seed_words[0]);
+  uniform_seed_ = static_cast<std::uint32_t>(seed_words[1]);
   sampler_ = nullptr;
   rng_ = nullptr;
   planner_->setGoalBias(goal_bias);

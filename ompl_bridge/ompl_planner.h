@@ -3,6 +3,7 @@
 // metric, a discrete control space of the model's inputs, the model as state propagator, the
 // world as validity checker, MSL's SelectInput as directed control sampler, OMPL's default
 // nearest-neighbour structure (GNAT for a metric space), and the scenario's goal test.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -45,6 +46,9 @@ class OmplPlanner {
   /// OMPL's sampling: its uniform sampler and, with probability goal_bias, the goal (control::RRT's
   /// goal biasing), on RNGs seeded from `seed`. Deterministic in (problem, goal_bias, seed).
   PlanOutcome plan(std::uint64_t seed, double goal_bias);
+  /// The same on RNGs seeded from a run generator's state words (Rng::state(), at the run's
+  /// start): plan(seed, b) is plan(Rng(seed).state(), b).
+  PlanOutcome plan(const std::array<std::uint64_t, 4>& seed_words, double goal_bias);
   /// rrtbench's sampling: every x_rand drawn by `sampler` from `rng`, as rrtbench's Rrt::plan.
   PlanOutcome plan(Sampler& sampler, Rng& rng);
 
@@ -52,6 +56,8 @@ class OmplPlanner {
   /// asked for (outside the run's time); valid until the next plan().
   const Tree& tree() const;
   const Problem& problem() const { return problem_; }
+  /// The start of the next plan(): the problem's until set (a random query's, through the engine).
+  void set_start(const State& start) { problem_.start = start; }
 
  private:
   PlanOutcome solve();

@@ -12,6 +12,7 @@
 #include <ompl/control/planners/sst/SST.h>
 
 #include "core/planning/deadline.h"
+#include "core/random.h"
 #include "core/planning/sst.h"
 #include "ompl_bridge/ompl_planner.h"
 #include "ompl_bridge/space_information.h"
@@ -90,14 +91,15 @@ OmplSstPlanner::OmplSstPlanner(const Problem& problem, const OmplSstOptions& opt
 
 OmplSstPlanner::~OmplSstPlanner() = default;
 
-PlanOutcome OmplSstPlanner::plan(std::uint64_t seed) {
+PlanOutcome OmplSstPlanner::plan(std::uint64_t seed) { return plan(Rng(seed).state()); }
+
+PlanOutcome OmplSstPlanner::plan(const std::array<std::uint64_t, 4>& seed_words) {
   const int dim = problem_.space->dim;
   if (!state_valid(problem_, problem_.start))
     throw std::invalid_argument("the start is outside the state bounds or in collision");
-  std::uint64_t x = seed;
-  const auto planner_seed = static_cast<std::uint32_t>(splitmix64(x));
-  sampler_seed_ = static_cast<std::uint32_t>(splitmix64(x));
-  control_seed_ = static_cast<std::uint32_t>(splitmix64(x));
+  const auto planner_seed = static_cast<std::uint32_t>(seed_words[0]);
+  sampler_seed_ = static_cast<std::uint32_t>(seed_words[1]);
+  control_seed_ = static_cast<std::uint32_t>(seed_words[2]);
   planner_->clear();  // frees the last run's motions and samplers; solve() allocates them anew
   planner_->seed(planner_seed);
   loop_.clear();

@@ -21,6 +21,7 @@
 // dominated representative and remove it tests `inactive_` before setting it, so it never runs.
 // A new vertex still joins only when it opens a witness or beats the witness's representative,
 // but the vertex it beat stays active, selectable and in the tree (docs/ompl-comparison.md, SST).
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -82,6 +83,9 @@ class OmplSstPlanner {
   ///  - time_s: SST::solve alone.
   /// The best cost is checked against OMPL's own (std::logic_error if they differ).
   PlanOutcome plan(std::uint64_t seed);
+  /// The same on RNGs seeded from a run generator's state words (Rng::state(), at the run's
+  /// start): plan(seed) is plan(Rng(seed).state()).
+  PlanOutcome plan(const std::array<std::uint64_t, 4>& seed_words);
 
   /// The last run's tree in rrtbench's numbering: the root 0, then every vertex SST added, in
   /// order, with its parent, input and x_rand; a vertex no longer among SST's motions at the end
@@ -92,6 +96,8 @@ class OmplSstPlanner {
   /// were beaten by a cheaper one.
   int witnesses() const { return witnesses_; }
   const Problem& problem() const { return problem_; }
+  /// The start of the next plan(): the problem's until set (a random query's, through the engine).
+  void set_start(const State& start) { problem_.start = start; }
   const OmplSstOptions& options() const { return options_; }
 
  private:

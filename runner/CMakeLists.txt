@@ -20,6 +20,7 @@ add_library(rrtbench_cli STATIC
   engine/collection.cpp
   engine/engine.cpp
   engine/experiment_run.cpp
+  engine/planners.cpp
   engine/run_result.cpp
   engine/sinks.cpp
   plan_command.cpp
@@ -36,6 +37,13 @@ add_library(rrtbench_cli STATIC
   validate_command.cpp
 )
 target_link_libraries(rrtbench_cli PUBLIC rrtbench_core Threads::Threads)
+# Peer libraries' planners, registered beside rrtbench's own (engine/peer_planners.h).
+if(TARGET rrtbench_ompl_planners)
+  target_sources(rrtbench_cli PRIVATE ${PROJECT_SOURCE_DIR}/ompl_bridge/ompl_planner_specs.cpp)
+  target_link_libraries(rrtbench_cli PUBLIC rrtbench_ompl_planners)
+else()
+  target_sources(rrtbench_cli PRIVATE engine/no_peer_planners.cpp)
+endif()
 # The manifest records the commit of the source tree the binary was built from.
 target_compile_definitions(rrtbench_cli PRIVATE RRTBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                 RRTBENCH_VERSION="${PROJECT_VERSION}")

@@ -79,9 +79,13 @@ int batch_command(const std::vector<std::string>& argv) {
     throw UsageError("--queries x --trials: " + std::to_string(static_cast<long long>(scenario.random_queries.count) * trials) +
                      " runs, more than one batch holds (" + std::to_string(kMaxPlanRuns) + ")");
 
-  RunUnit unit{.scenario = &scenario, .queries = scenario.random_queries.count, .planners = {planner},
-               .samplers = {sampler_choice.setup()}, .distribution = sampler_choice.distribution(),
-               .distribution_file = sampler_choice.distribution_file()};
+  RunUnit unit;
+  unit.scenario = &scenario;
+  unit.queries = scenario.random_queries.count;
+  unit.planners = {planner};
+  unit.samplers = {sampler_choice.setup()};
+  unit.distribution = sampler_choice.distribution();
+  unit.distribution_file = sampler_choice.distribution_file();
   std::vector<EngineRun> runs;
   for (int q = 0; q < unit.queries; ++q)
     for (int k = 0; k < trials; ++k) {

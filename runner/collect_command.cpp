@@ -29,7 +29,12 @@ int collect_command(const std::vector<std::string>& argv) {
   // DIR's lock, so that the two exclude each other.
   const std::filesystem::path parent = std::filesystem::path(out).parent_path();
   const DirLock lock((parent.filename() == "distributions" ? parent.parent_path() : parent).string());
-  RunEngine engine({RunUnit{.scenario = &scenario, .distribution_file = out, .collect = true, .collection_seed = base}}, jobs);
+  RunUnit unit;
+  unit.scenario = &scenario;
+  unit.distribution_file = out;
+  unit.collect = true;
+  unit.collection_seed = base;
+  RunEngine engine({unit}, jobs);
   (void)engine.run({}, {});  // the collection only: it writes `out`
   const CollectionSummary& c = *engine.collected(0);
   const Interval rate = wilson_interval(c.successes, c.runs);

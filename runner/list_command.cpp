@@ -5,6 +5,7 @@
 #include "core/planning/planner_registry.h"
 #include "core/samplers/sampler_registry.h"
 #include "runner/args.h"
+#include "runner/engine/planners.h"
 #include "runner/commands.h"
 #include "runner/manifest.h"
 
@@ -15,11 +16,16 @@ int list_command(const std::vector<std::string>& argv) {
   no_positional(args);
   OrderedJson out;
   out["planners"] = OrderedJson::array();
-  for (const auto& [name, p] : builtin_planners())
-    out["planners"].push_back({{"name", name},
-                               {"description", p.description},
-                               {"success_rule", p.success_rule},
-                               {"needs_section", p.needs_section}});
+  for (const auto& [name, p] : registered_planners()) {
+    OrderedJson planner = {{"name", name},
+                           {"description", p.description},
+                           {"success_rule", p.success_rule},
+                           {"needs_section", p.needs_section}};
+    if (!p.section.empty()) planner["section"] = p.section;
+    if (!p.implementation.empty()) planner["implementation"] = p.implementation;
+    if (!p.sampling.empty()) planner["sampling"] = p.sampling;
+    out["planners"].push_back(planner);
+  }
   out["samplers"] = OrderedJson::array();
   for (const auto& [name, s] : builtin_samplers()) {
     OrderedJson params = OrderedJson::array();

@@ -25,7 +25,7 @@ std::vector<OptionHelp> with_samplers(std::vector<OptionHelp> options) {
 int main(int argc, char** argv) {
   using namespace rrtbench::cli;
   const OptionHelp scenario = {"--scenario F", "the scenario file (required)"};
-  const OptionHelp planner = {"--planner NAME", "the planner: " + planner_names() + " (default rrt, MSL's RRT)"};
+  const OptionHelp planner = {"--planner NAME", "the planner: " + planner_names() + " (default rrt, MSL's RRT); a build with OMPL adds OMPL's (rrtbench list names every one)"};
   const OptionHelp jobs = {"--jobs N", "worker threads; results do not depend on N (default: every hardware thread)"};
   const OptionHelp max_iterations = {"--max-iterations N", "the iteration budget (default: the scenario's planner.max_iterations)"};
   const OptionHelp time_limit = {"--time-limit S",

@@ -6,9 +6,9 @@
 #include <set>
 #include <stdexcept>
 
-#include "core/planning/planner_registry.h"
 #include "core/run_metrics/run_metric.h"
 #include "runner/csv.h"
+#include "runner/engine/planners.h"
 
 namespace rrtbench::cli {
 namespace {
@@ -87,7 +87,7 @@ std::vector<Claim> read_claims(const std::string& path) {
     if (!ids.insert(c.id).second) throw std::runtime_error(f.where(i) + ": id \"" + c.id + "\" repeated");
     if (!table_metric(c.metric))
       throw std::runtime_error(f.where(i) + ": unknown metric \"" + c.metric + "\"");
-    if (!builtin_planners().count(c.planner))
+    if (!registered_planners().count(c.planner))
       throw std::runtime_error(f.where(i) + ": unknown planner \"" + c.planner + "\"");
     if (r[c_dir] != ">" && r[c_dir] != "<")
       throw std::runtime_error(f.where(i) + ": direction must be > or <, not \"" + r[c_dir] + "\"");

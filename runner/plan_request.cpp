@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "runner/engine/planners.h"
 #include "runner/scenario_arg.h"
 
 namespace rrtbench::cli {
@@ -16,13 +17,14 @@ std::vector<std::string> plan_request_flags() {
 PlannerSetup planner_for(const std::string& name, const Scenario& scenario) {
   const PlannerSpec* spec = nullptr;
   try {
-    spec = &planner_spec(name);
+    spec = &registered_planner(name);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
-  const auto section = scenario.planner.sections.find(name);
+  const auto section = scenario.planner.sections.find(spec->section_name());
   if (spec->needs_section && section == scenario.planner.sections.end())
-    throw UsageError("planner " + name + " needs its parameters in " + scenario.file + " at /planner/" + name);
+    throw UsageError("planner " + name + " needs its parameters in " + scenario.file + " at /planner/" +
+                     spec->section_name());
   return PlannerSetup{name, spec, section == scenario.planner.sections.end() ? std::nullopt : std::optional(section->second)};
 }
 

@@ -37,7 +37,8 @@ PlanOutcome Planner::plan(const State& start, Sampler& sampler, Rng& rng) {
   tree_.clear();
   sampler.begin_run();
   PlanOutcome outcome = do_plan(start, sampler, rng);
-  outcome.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!(outcome.time_s > 0.0))
+    outcome.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return outcome;
 }
 

@@ -59,7 +59,9 @@ class Planner {
   bool out_of_time(long long iteration) const { return deadline_.passed(iteration); }
 
  private:
-  /// The work of plan(): start is valid; the tree is empty; time_s is set by the caller.
+  /// The work of plan(): start is valid; the tree is empty; time_s is set by the caller, unless
+  /// do_plan sets it to the run's own time (a peer library's planner, whose tree is then copied
+  /// into rrtbench's numbering outside its run).
   virtual PlanOutcome do_plan(const State& start, Sampler& sampler, Rng& rng) = 0;
 
   Problem problem_;

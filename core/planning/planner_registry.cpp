@@ -17,6 +17,9 @@ const std::map<std::string, PlannerSpec>& builtin_planners() {
         .description = "the kinodynamic RRT with MSL's semantics (rrt.C): exact nearest vertex, "
                        "SelectInput over every input, stops at the first solution",
         .success_rule = kMslNearestVertexRule,
+        .section = "",
+        .implementation = "",
+        .sampling = "",
         .needs_section = false,
         .check_section = {},
         .build = [](const Problem& problem, const Json*) -> std::unique_ptr<Planner> {
@@ -29,6 +32,9 @@ const std::map<std::string, PlannerSpec>& builtin_planners() {
                        "extension by SelectInput or one random input; anytime, runs the whole "
                        "budget (docs/SST.md)",
         .success_rule = kAnyVertexRule,
+        .section = "",
+        .implementation = "",
+        .sampling = "",
         .needs_section = true,
         .check_section = [](const JsonContext& ctx, const Json& section,
                             const std::string& pointer, const StateSpace&) {

@@ -26,6 +26,9 @@ struct Problem {
   /// The wall-clock budget of a run, s, from the start of plan(); infinite for none. A run that
   /// stops on it depends on the machine (PlanOutcome::timed_out says when one did).
   double time_limit_s = std::numeric_limits<double>::infinity();
+  /// The planner step the model integrates, s (its StepParams::step_s): what a peer library's
+  /// propagator (OMPL's) is told a control lasts.
+  double step_s = 1.0;
 };
 
 /// Per-coordinate tolerance test, MSL's GapSatisfied.

@@ -97,7 +97,10 @@ struct RunEngine::Impl {
                      compute_run_metrics(u.problem, slot.planner->tree(), outcome), RunDetail{}};
     RunDetail& d = result.detail;
     d.planner_component = planner.spec->name;
-    d.success_rule = planner.spec->success_rule;
+    d.implementation = planner.spec->implementation;
+    d.sampling = planner.spec->sampling;
+    d.success_rule = planner.section ? planner.section->value("success_rule", planner.spec->success_rule)
+                                     : planner.spec->success_rule;
     d.scenario_hash = scenario.content_hash;
     d.sampler_component = sampler.spec->name;
     d.distribution = sampler.spec->needs_distribution ? u.spec.distribution_file : "";
@@ -146,7 +149,13 @@ std::vector<RunResult> RunEngine::run(const std::vector<EngineRun>& runs, const 
     const RunUnit& u = m.units.at(r.unit).spec;
     if (u.samplers.at(static_cast<std::size_t>(r.sampler)).spec->needs_distribution && !u.distribution && !u.collect)
       throw std::runtime_error(unit_name(u) + ": sampler " + r.key.sampler + " needs a learned distribution and has none");
-    (void)u.planners.at(static_cast<std::size_t>(r.planner));
+    // A planner that draws from its own generators cannot take the run's sampler: only U-PDF is
+    // what it does, so a run keyed by any other sampler would misname what was drawn.
+    const PlannerSetup& planner = u.planners.at(static_cast<std::size_t>(r.planner));
+    if (planner.spec->sampling == "ompl" && u.samplers.at(static_cast<std::size_t>(r.sampler)).spec->name != "uniform")
+      throw std::runtime_error(unit_name(u) + ": planner " + planner.name + " draws x_rand with " +
+                               planner.spec->implementation + "'s own uniform sampler; run it with sampler uniform, "
+                               "or use a planner that draws from the run's sampler");
   }
   // The collections first, then the runs in order. The worker that finishes a unit's last
   // collection run builds and writes its distribution; a run whose sampler needs it waits until

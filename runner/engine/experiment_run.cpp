@@ -10,6 +10,7 @@
 #include "runner/atomic_file.h"
 #include "runner/dir_lock.h"
 #include "runner/engine/engine.h"
+#include "runner/engine/planners.h"
 #include "runner/engine/sinks.h"
 #include "runner/experiment.h"
 #include "runner/manifest.h"
@@ -81,10 +82,15 @@ std::vector<RunUnit> plan_units(const ExperimentPlan& plan, const fs::path& out,
         fs::create_directories(out / "variants" / pv.name);
         write_file_atomically((out / "variants" / pv.name / (sc.name + ".json")).string(), pv.text);
       }
-      RunUnit u{.scenario = &sc, .variant = pv.name, .queries = pt.queries, .collection_seed = plan.base_seed};
+      RunUnit u;
+      u.scenario = &sc;
+      u.variant = pv.name;
+      u.queries = pt.queries;
+      u.collection_seed = plan.base_seed;
       for (const std::string& p : plan.planners) {
-        const auto section = sc.planner.sections.find(p);
-        u.planners.push_back(PlannerSetup{p, &planner_spec(p), section == sc.planner.sections.end() ? std::nullopt : std::optional(section->second)});
+        const PlannerSpec& spec = registered_planner(p);
+        const auto section = sc.planner.sections.find(spec.section_name());
+        u.planners.push_back(PlannerSetup{p, &spec, section == sc.planner.sections.end() ? std::nullopt : std::optional(section->second)});
       }
       bool learned = false;
       for (const std::string& s : pt.samplers) {

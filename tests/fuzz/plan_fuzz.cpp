@@ -76,7 +76,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         (void)setup.world->footprint_corners(x[0], x[1], x[2]);
     });
     // plan: every planner the scenario can run, through the engine as `plan` runs them
-    cli::RunUnit unit{.scenario = &s};
+    cli::RunUnit unit;
+    unit.scenario = &s;
     unit.samplers = {cli::SamplerSetup{"uniform", &sampler_spec("uniform"), Json::object()}};
     for (const auto& [name, spec] : builtin_planners()) {
       const auto section = s.planner.sections.find(name);

@@ -1,0 +1,31 @@
+#include "runner/engine/planners.h"
+
+#include <stdexcept>
+
+#include "runner/engine/peer_planners.h"
+
+namespace rrtbench::cli {
+
+const std::map<std::string, PlannerSpec>& registered_planners() {
+  static const std::map<std::string, PlannerSpec> planners = [] {
+    std::map<std::string, PlannerSpec> all = builtin_planners();
+    for (PlannerSpec& p : peer_planners()) {
+      const std::string name = p.name;
+      if (!all.emplace(name, std::move(p)).second)
+        throw std::logic_error("peer planner " + name + " has the name of a planner registered before it");
+    }
+    return all;
+  }();
+  return planners;
+}
+
+const PlannerSpec& registered_planner(const std::string& name) {
+  const auto& planners = registered_planners();
+  const auto it = planners.find(name);
+  if (it != planners.end()) return it->second;
+  std::string known;
+  for (const auto& [n, spec] : planners) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown planner \"" + name + "\" (known: " + known + ")");
+}
+
+}  // namespace rrtbench::cli
