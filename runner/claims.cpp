@@ -19,18 +19,25 @@ ClaimResult evaluate_claim(const std::vector<RunRow>& rows, const Claim& claim) 
   const std::string task = paper_task_name(claim.task);
   std::map<int, std::vector<double>> a, b;  // query -> the metric of its (successful) trials
   std::map<std::pair<bool, int>, int> runs;  // (side a, query) -> its runs
+  bool unrecorded = false;                   // a run that counts has the metric NaN
   for (const RunRow& r : rows) {
     if (r.key.task != task || r.key.planner != claim.planner || r.key.variant != kBaseVariant) continue;
     auto* side = r.key.sampler == claim.sampler_a ? &a : r.key.sampler == claim.sampler_b ? &b : nullptr;
     if (!side) continue;
     auto& values = (*side)[r.key.query];
     ++runs[{side == &a, r.key.query}];
-    if (!over_successes || r.success()) values.push_back(r.metric(metric->column));
+    if (over_successes && !r.success()) continue;
+    values.push_back(r.metric(metric->column));
+    unrecorded = unrecorded || std::isnan(values.back());
   }
   ClaimResult out;
   out.difference = {kNaN, kNaN, kNaN};
   if (a.empty() || b.empty()) {
     out.verdict = "not run";
+    return out;
+  }
+  if (unrecorded) {  // the runs of an older runs.csv without the metric: nothing to judge it on
+    out.verdict = "not recorded";
     return out;
   }
   auto mean = [](const std::vector<double>& v) {
@@ -81,12 +88,13 @@ std::string claims_csv(const std::vector<Claim>& claims, const std::vector<Paper
     std::string agrees;
     if (both) agrees = (c.direction == '>' ? a->second > b->second : a->second < b->second) ? "true" : "false";
     const ClaimResult r = evaluate_claim(rows, c);
+    const bool judged = r.verdict != "not run" && r.verdict != "not recorded";
     out += csv_line({c.id, paper_task_name(c.task), c.planner, c.metric, c.sampler_a, std::string(1, c.direction),
                      c.sampler_b, a == paper_value.end() ? "" : table_number(a->second),
                      b == paper_value.end() ? "" : table_number(b->second), agrees,
-                     r.verdict == "not run" ? "" : std::to_string(r.n_queries), table_number(r.difference.estimate),
+                     judged ? std::to_string(r.n_queries) : "", table_number(r.difference.estimate),
                      table_number(r.difference.lower), table_number(r.difference.upper), r.verdict,
-                     r.verdict == "not run" ? "" : std::to_string(r.trials_per_query),
+                     judged ? std::to_string(r.trials_per_query) : "",
                      r.queries_to_decide < 0 ? "" : std::to_string(r.queries_to_decide), c.description});
   }
   return out;

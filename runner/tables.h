@@ -23,7 +23,8 @@
 // estimate is the mean of these differences over queries with a 95% Student-t interval.
 // Verdict: "holds" when the interval lies entirely on the claimed side of 0, "does not hold" when
 // entirely on the other, "inconclusive" otherwise or with fewer than 2 paired queries, "not run"
-// when either sampler has no runs on the task with that planner. With the verdict, the number of
+// when either sampler has no runs on the task with that planner, "not recorded" when a run that
+// counts has the metric not recorded (a row of an older runs.csv). With the verdict, the number of
 // paired queries (at the same trials per query) that the observed effect would need to be decided
 // either way: (t95 * sd / sqrt(n) < |mean|), sd the observed standard deviation of the per-query
 // differences -- the size a decisive rerun plans for (scenarios/experiments/decisive.json). Pairing needs every run of a
@@ -39,7 +40,7 @@
 namespace rrtbench::cli {
 
 struct ClaimResult {
-  std::string verdict;  // "holds", "does not hold", "inconclusive", "not run"
+  std::string verdict;  // "holds", "does not hold", "inconclusive", "not run", "not recorded"
   int n_queries = 0;    // queries paired
   Interval difference;  // mean over queries of the per-query a - b; NaN when n_queries == 0
   int trials_per_query = 0;  // the most runs of one sampler on one paired query

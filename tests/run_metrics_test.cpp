@@ -1,9 +1,15 @@
 // The run metrics: the registry's shape, closed-form values on hand-built trees, the summariser,
-// and runs.csv's columns coming from the registry.
+// and runs.csv's columns coming from the registry, read by name in every version rrtbench wrote.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
+#include <map>
 #include <set>
 
 #include "core/planning/planner_registry.h"
@@ -121,6 +127,25 @@ TEST(RunsSummary, EachMetricIsSummarisedAsItsSpecSays) {
   EXPECT_TRUE(std::isnan(none.of("path_length_m").estimate));
 }
 
+TEST(RunSummary, AMetricARunDidNotRecordHasNoSummary) {
+  const HandTree h;
+  const MetricValues ok = h.values();
+  MetricValues old = ok;  // a row of an older runs.csv: no connectivity, no best cost
+  old[static_cast<std::size_t>(run_metric_index("connectivity"))] = std::numeric_limits<double>::quiet_NaN();
+  old[static_cast<std::size_t>(run_metric_index("best_cost"))] = std::numeric_limits<double>::quiet_NaN();
+  const RunsSummary s = summarise_runs({&ok, &old});
+  EXPECT_EQ(s.successes, 2);
+  EXPECT_TRUE(std::isnan(s.of("connectivity").estimate));
+  EXPECT_TRUE(std::isnan(s.of("connectivity").lower));
+  EXPECT_TRUE(std::isnan(s.of("best_cost").estimate));
+  EXPECT_DOUBLE_EQ(s.of("iterations").estimate, ok[static_cast<std::size_t>(run_metric_index("iterations"))]);
+  EXPECT_DOUBLE_EQ(s.of("success").estimate, 1.0);
+  // A proportion too: a boolean metric not recorded is not a 1 (NaN != 0).
+  MetricValues no_success = ok;
+  no_success[static_cast<std::size_t>(run_metric_index("success"))] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(std::isnan(summarise_runs({&ok, &no_success}).of("success").estimate));
+}
+
 TEST(RunsCsv, ColumnsAreTheIdentityTheStartAndEveryRegisteredMetric) {
   const std::vector<std::string> header = cli::split_csv_line(cli::runs_csv_header().substr(0, cli::runs_csv_header().size() - 1), "h");
   std::vector<std::string> expected = {"task", "variant", "planner", "sampler", "query", "trial", "seed"};
@@ -139,6 +164,193 @@ TEST(RunsCsv, ColumnsAreTheIdentityTheStartAndEveryRegisteredMetric) {
   const std::string without = cli::to_csv_line_without_time(row);
   EXPECT_EQ(cli::split_csv_line(without, "x").size(), expected.size() - 1);
   EXPECT_THROW((void)cli::parse_csv_line(without, "x"), std::runtime_error);
+}
+
+// runs.csv in a temporary file, removed with the test.
+class RunsCsvFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    path_ = (std::filesystem::temp_directory_path() / ("rrtbench_runs_csv_" + std::to_string(::getpid()) + ".csv")).string();
+  }
+  void TearDown() override { std::filesystem::remove(path_); }
+  const std::string& with(const std::string& text) {
+    std::ofstream(path_, std::ios::binary) << text;
+    return path_;
+  }
+  // read_runs_csv's message, or "" when it reads.
+  std::string error(const std::string& text) {
+    try {
+      (void)cli::read_runs_csv(with(text));
+    } catch (const std::runtime_error& e) {
+      return e.what();
+    }
+    return "";
+  }
+  std::string path_;
+};
+
+std::string today_header() { return cli::runs_csv_header().substr(0, cli::runs_csv_header().size() - 1); }
+
+std::string text_of(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// `line`'s fields in `order` (indices into them).
+std::string reordered(const std::string& line, const std::vector<std::size_t>& order) {
+  const std::vector<std::string> f = cli::split_csv_line(line, "test");
+  std::vector<std::string> out;
+  for (std::size_t i : order) out.push_back(f.at(i));
+  std::string text = cli::csv_line(out);
+  text.pop_back();
+  return text;
+}
+
+TEST(RunsCsv, TheVersionTableEndsWithTodaysHeaderAndItsColumnCountsTellVersionsApart) {
+  const cli::RunsCsvSchema& today = cli::RunsCsvSchema::today();
+  ASSERT_TRUE(today.version().has_value()) << "a column was added to runs.csv: add its version to runs_csv.cpp's table";
+  EXPECT_EQ(*today.version(), cli::runs_csv_version());
+  EXPECT_EQ(cli::runs_csv_version(), 3);
+  EXPECT_TRUE(today.is_today());
+  EXPECT_EQ(today.version_text(), "3");
+  // A journal without a header is told by its column count (runner/journal.h).
+  std::set<std::size_t> counts;
+  for (int v = 1; v <= cli::runs_csv_version(); ++v) {
+    std::optional<cli::RunsCsvSchema> found;
+    for (std::size_t n = 1; n <= today.columns() && !found; ++n)
+      if (auto s = cli::RunsCsvSchema::of_column_count(n); s && s->version() == v) found = s;
+    ASSERT_TRUE(found.has_value()) << "version " << v;
+    EXPECT_TRUE(counts.insert(found->columns()).second) << "two versions of " << found->columns() << " columns";
+  }
+  EXPECT_EQ(counts, (std::set<std::size_t>{11, 20, 25}));
+  EXPECT_FALSE(cli::RunsCsvSchema::of_column_count(5).has_value());
+}
+
+// Every runs.csv the repository holds (its results and the documents' data) reads, as the
+// version it was written in.
+TEST(RunsCsv, EveryCommittedRunsCsvReadsAsItsVersion) {
+  const std::map<std::string, int> expected = {{"results/ompl/runs.csv", 1},
+                                               {"results/ompl/any_vertex/runs.csv", 1},
+                                               {"results/ompl/sst/runs.csv", 3},
+                                               {"results/transfer/runs.csv", 3}};
+  std::set<std::string> seen;
+  namespace fs = std::filesystem;
+  const fs::path root = testing::source_path("");  // ends in "/": fs::relative below is to the tree
+  for (const char* top : {"results", "docs", "tests/data"})
+    for (const auto& e : fs::recursive_directory_iterator(root / top)) {
+      const std::string name = e.path().filename().string();
+      if (name != "runs.csv" && name != "runs.journal.csv") continue;
+      const std::string relative = fs::relative(e.path(), root).string();
+      SCOPED_TRACE(relative);
+      seen.insert(relative);
+      const cli::RunsCsvSchema schema = cli::read_runs_csv_schema(e.path().string());
+      ASSERT_TRUE(schema.version().has_value()) << "not a version rrtbench wrote";
+      if (expected.count(relative)) {
+        EXPECT_EQ(*schema.version(), expected.at(relative));
+      }
+      const std::string text = text_of(e.path().string());
+      const std::vector<cli::RunRow> rows = cli::read_runs_csv(e.path().string());
+      EXPECT_EQ(static_cast<long>(rows.size()), std::count(text.begin(), text.end(), '\n') - 1);
+    }
+  for (const auto& [file, version] : expected) EXPECT_TRUE(seen.count(file)) << file << " is gone: update this test";
+}
+
+TEST(RunsCsv, AVersion1FilesRowsHaveTheirImpliedIdentityAndTheMetricsItHadNotAreNaN) {
+  const std::string file = testing::source_path("results/ompl/runs.csv");
+  const std::vector<cli::RunRow> rows = cli::read_runs_csv(file);
+  ASSERT_EQ(rows.size(), 3000u);
+  // task1,0,5448002452215759466,rrtbench,0,10000,8142,149949,0,0.027943267476375083,0.034285156999999997
+  const cli::RunRow& r = rows.front();
+  EXPECT_EQ(r.key, (cli::RunKey{"task1", "base", "rrtbench", "uniform", -1, 0}));
+  EXPECT_EQ(r.seed, 5448002452215759466ULL);
+  EXPECT_EQ(r.dim, 0);
+  EXPECT_FALSE(r.success());
+  EXPECT_EQ(r.metric("iterations"), 10000);
+  EXPECT_EQ(r.metric("tree_vertices"), 8142);
+  EXPECT_EQ(r.metric("collision_checks"), 149949);
+  EXPECT_EQ(r.metric("path_vertices"), 0);
+  EXPECT_EQ(r.metric("time_s"), 0.034285156999999997);
+  for (const char* absent : {"added_vertices", "connectivity", "path_length_m", "first_solution_iteration", "first_path_m", "best_cost"})
+    EXPECT_TRUE(std::isnan(r.metric(absent))) << absent;
+  // Written again in today's columns, an absent metric is an empty cell, read back as NaN.
+  const std::string line = cli::to_csv_line(r);
+  EXPECT_NE(line.find(",10000,8142,,,0,,149949,,,,"), std::string::npos) << line;
+  const cli::RunRow back = cli::parse_csv_line(line.substr(0, line.size() - 1), "x");
+  EXPECT_EQ(cli::to_csv_line(back), line);
+}
+
+TEST_F(RunsCsvFile, AVersion2FileIsOfTheBaseScenarioAndTheRrtPlanner) {
+  const std::string header = "task,sampler,query,trial,seed,start_x_m,start_y_m,start_theta_rad,start_vx_mps,"
+                             "start_vy_mps,start_r_radps,success,iterations,tree_vertices,added_vertices,connectivity,"
+                             "path_vertices,path_length_m,collision_checks,time_s\n";
+  const std::string file = with(header + "task2,custom,3,1,77,0.5,0.25,0,,,,1,40,30,29,0.725,6,1.5,900,0.01\n");
+  EXPECT_EQ(cli::read_runs_csv_schema(file).version(), 2);
+  const std::vector<cli::RunRow> rows = cli::read_runs_csv(file);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].key, (cli::RunKey{"task2", "base", "rrt", "custom", 3, 1}));
+  EXPECT_EQ(rows[0].dim, 3);
+  EXPECT_EQ(rows[0].metric("connectivity"), 0.725);
+  EXPECT_EQ(rows[0].metric("path_length_m"), 1.5);
+  EXPECT_TRUE(std::isnan(rows[0].metric("first_solution_iteration")));
+  EXPECT_TRUE(std::isnan(rows[0].metric("best_cost")));
+}
+
+TEST_F(RunsCsvFile, AHeaderWithAnUnknownAMissingOrARepeatedColumnIsRefusedNamingIt) {
+  const std::string header = today_header();
+  const std::string row = cli::to_csv_line(cli::parse_csv_line(
+      "task1,base,rrt,uniform,0,0,1,0.25,0.5,0,,,,1,10,5,4,0.4,3,1.25,99,7,1.5,1.25,0.001", "row"));
+  EXPECT_EQ(error(header + "\n" + row), "");
+  EXPECT_EQ(error(header + ",tree_depth\n" + row.substr(0, row.size() - 1) + ",4\n"),
+            path_ + ": line 1: unknown column \"tree_depth\" (written by a newer rrtbench?)");
+  // Today's header without variant: no version has those columns, so nothing implies a variant.
+  const std::size_t variant = header.find(",variant");
+  const std::string no_variant = header.substr(0, variant) + header.substr(variant + 8);
+  EXPECT_EQ(error(no_variant + "\n"), path_ + ": line 1: no column \"variant\" (a runs.csv has task, variant, planner, "
+                                              "sampler, query, trial, seed and success)");
+  const std::size_t success = header.find(",success");
+  EXPECT_NE(error(header.substr(0, success) + header.substr(success + 8) + "\n").find(": line 1: no column \"success\""),
+            std::string::npos);
+  EXPECT_EQ(error(header + ",seed\n"), path_ + ": line 1: column \"seed\" appears twice");
+  EXPECT_EQ(error(""), path_ + ": line 1: no header (the file is empty)");
+  // A version's own columns do not carry over to another: scenario is version 1's name for task.
+  const std::size_t task = header.find("task,");
+  EXPECT_EQ(error("scenario" + header.substr(task + 4) + "\n"),
+            path_ + ": line 1: unknown column \"scenario\" (written by a newer rrtbench?)");
+}
+
+TEST_F(RunsCsvFile, ColumnsInAnotherOrderReadTheSameRowsAndASubsetIsAnUnknownVersion) {
+  const std::string source = text_of(testing::source_path("results/transfer/runs.csv"));
+  std::vector<std::string> lines;
+  for (std::size_t begin = 0, end; lines.size() < 40 && (end = source.find('\n', begin)) != std::string::npos; begin = end + 1)
+    lines.push_back(source.substr(begin, end - begin));
+  std::vector<std::size_t> order(cli::RunsCsvSchema::today().columns());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = order.size() - 1 - i;
+  std::string text, original;
+  for (const std::string& l : lines) {
+    text += reordered(l, order) + "\n";
+    original += l + "\n";
+  }
+  const cli::RunsCsvSchema schema = cli::read_runs_csv_schema(with(text));
+  EXPECT_EQ(schema.version(), 3);
+  EXPECT_FALSE(schema.is_today());
+  const std::vector<cli::RunRow> shuffled = cli::read_runs_csv(path_);
+  const std::vector<cli::RunRow> rows = cli::read_runs_csv(with(original));
+  ASSERT_EQ(shuffled.size(), rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) EXPECT_EQ(cli::to_csv_line(shuffled[i]), cli::to_csv_line(rows[i])) << i;
+  // Without best_cost and the start columns (in the original order): no version has these,
+  // and best_cost is NaN.
+  std::vector<std::size_t> subset;
+  for (std::size_t i = 0; i < order.size(); ++i)
+    if (i != 23 && (i < 7 || i > 12)) subset.push_back(i);
+  text.clear();
+  for (const std::string& l : lines) text += reordered(l, subset) + "\n";
+  EXPECT_EQ(cli::read_runs_csv_schema(with(text)).version_text(), "unknown");
+  const std::vector<cli::RunRow> fewer = cli::read_runs_csv(path_);
+  ASSERT_EQ(fewer.size(), rows.size());
+  EXPECT_EQ(fewer[0].key, rows[0].key);
+  EXPECT_EQ(fewer[0].dim, 0);
+  EXPECT_TRUE(std::isnan(fewer[0].metric("best_cost")));
+  EXPECT_EQ(fewer[0].metric("tree_vertices"), rows[0].metric("tree_vertices"));
 }
 
 TEST(RunsCsv, TheLongestPossibleRowFitsTheRowBound) {

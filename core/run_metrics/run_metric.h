@@ -2,7 +2,8 @@
 // What a run measures, as registered functions of (problem, tree, outcome), computed once,
 // after the planner returns and outside it. runs.csv's columns, table.csv's cells, the claims
 // and the figures' labels all come from run_metrics(), in its order. Adding a metric is one
-// file returning its RunMetricSpec and one entry in run_metric_registry.cpp.
+// file returning its RunMetricSpec and one entry in run_metric_registry.cpp, and, as it is a new
+// runs.csv column, a new version in runner/runs_csv.cpp's table.
 #include <functional>
 #include <string>
 #include <string_view>

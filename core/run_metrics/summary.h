@@ -12,7 +12,8 @@ namespace rrtbench {
 struct RunsSummary {
   int runs = 0;
   int successes = 0;
-  std::vector<Interval> metric;  // aligned with run_metrics(); NaN where no run counts
+  std::vector<Interval> metric;  // aligned with run_metrics(); NaN where no run counts or a run
+                                 // that counts has the metric NaN (not recorded)
   const Interval& of(std::string_view column) const;
 };
 
