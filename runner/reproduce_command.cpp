@@ -303,7 +303,7 @@ int reproduce_command(const std::vector<std::string>& argv) {
   {
     std::set<RunKey> wanted;
     for (const PlannedRun& r : mine) wanted.insert(r.key);
-    // Row i of runs.csv is on line i + 2 (after the header), of the journal on line i + 1.
+    // Row i of runs.csv and of the journal is on line i + 2, after the header.
     auto keep = [&](std::vector<RunRow> rows, const fs::path& from, int first_line) {
       for (std::size_t i = 0; i < rows.size(); ++i) {
         if (!wanted.count(rows[i].key))
@@ -314,7 +314,7 @@ int reproduce_command(const std::vector<std::string>& argv) {
       }
     };
     if (same_config && fs::exists(runs_file)) keep(read_runs_csv(runs_file.string()), runs_file, 2);
-    keep(read_journal(journal_file.string()), journal_file, 1);
+    keep(read_journal(journal_file.string()), journal_file, 2);
   }
   std::vector<PlannedRun> pending;
   for (const PlannedRun& r : mine)

@@ -8,14 +8,18 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <thread>
+#include <vector>
 
+#include "runner/csv.h"
 #include "runner/dir_lock.h"
+#include "runner/runs_csv.h"
 #include "shell_run.h"
 
 namespace {
@@ -82,7 +86,7 @@ TEST_F(ResultsDirectory, AJournalWithACutOffLastLineKeepsEveryCompleteLine) {
   ASSERT_EQ(sh(run("torn", "--max-runs 5")).status, 3);
   const fs::path journal = root_ / "torn" / "runs.journal.csv";
   const std::string lines = read(journal);
-  ASSERT_EQ(std::count(lines.begin(), lines.end(), '\n'), 5);
+  ASSERT_EQ(std::count(lines.begin(), lines.end(), '\n'), 6);  // the header and 5 runs
   write(journal, lines + lines.substr(0, 100));  // a kill mid-write
   const Result r = sh(run("torn"));
   ASSERT_EQ(r.status, 0) << r.err;
@@ -141,6 +145,91 @@ TEST_F(ResultsDirectory, AJournalWithCrlfLinesResumes) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("5 runs in"), std::string::npos) << r.err;
   EXPECT_EQ(runs_without_time(root_ / "crlf"), runs_without_time(root_ / "whole"));
+}
+
+TEST_F(ResultsDirectory, AJournalStartsWithTheHeaderAndAResumeAppendsWithoutASecondOne) {
+  ASSERT_EQ(sh(run("whole")).status, 0);
+  ASSERT_EQ(sh(run("headed", "--max-runs 3")).status, 3);
+  const fs::path journal = root_ / "headed" / "runs.journal.csv";
+  const std::string header = rrtbench::cli::runs_csv_header();
+  const std::string first = read(journal);
+  ASSERT_EQ(first.substr(0, header.size()), header);
+  ASSERT_EQ(sh(run("headed", "--max-runs 2")).status, 3);
+  const std::string second = read(journal);
+  EXPECT_EQ(second.substr(0, first.size()), first);  // appended to
+  EXPECT_EQ(std::count(second.begin(), second.end(), '\n'), 6);
+  EXPECT_EQ(second.find(header, 1), std::string::npos) << second;
+  const Result r = sh(run("headed"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("3 runs in"), std::string::npos) << r.err;  // the 5 journalled kept
+  EXPECT_EQ(runs_without_time(root_ / "headed"), runs_without_time(root_ / "whole"));
+}
+
+// An older rrtbench's journal: no header, today's columns or version 2's (no variant, no
+// planner, no first_solution_iteration, first_path_m, best_cost).
+TEST_F(ResultsDirectory, AJournalWithoutAHeaderOfAnOlderRrtbenchResumes) {
+  ASSERT_EQ(sh(run("whole")).status, 0);
+  const std::string header = rrtbench::cli::runs_csv_header();
+  ASSERT_EQ(sh(run("today", "--max-runs 3")).status, 3);
+  const fs::path today = root_ / "today" / "runs.journal.csv";
+  write(today, read(today).substr(header.size()));
+  const Result t = sh(run("today"));
+  ASSERT_EQ(t.status, 0) << t.err;
+  EXPECT_NE(t.err.find("5 runs in"), std::string::npos) << t.err;
+  EXPECT_EQ(runs_without_time(root_ / "today"), runs_without_time(root_ / "whole"));
+
+  ASSERT_EQ(sh(run("v2", "--max-runs 3")).status, 3);
+  const fs::path journal = root_ / "v2" / "runs.journal.csv";
+  std::string v2;
+  for (const std::string& line : [&] {
+         std::vector<std::string> lines;
+         std::ifstream in(journal);
+         for (std::string l; std::getline(in, l);) lines.push_back(l);
+         return std::vector<std::string>(lines.begin() + 1, lines.end());
+       }()) {
+    std::vector<std::string> f = rrtbench::cli::split_csv_line(line, "journal");
+    ASSERT_EQ(f.size(), 25u);
+    f.erase(f.begin() + 21, f.begin() + 24);  // first_solution_iteration, first_path_m, best_cost
+    f.erase(f.begin() + 1, f.begin() + 3);    // variant, planner
+    v2 += rrtbench::cli::csv_line(f);
+  }
+  write(journal, v2);
+  // Interrupted again: the journal is today's from then on, header first, and appended to.
+  ASSERT_EQ(sh(run("v2", "--max-runs 1")).status, 3);
+  const std::string rewritten = read(journal);
+  EXPECT_EQ(rewritten.substr(0, header.size()), header);
+  EXPECT_EQ(std::count(rewritten.begin(), rewritten.end(), '\n'), 5);
+  EXPECT_EQ(rewritten.find(header, 1), std::string::npos) << rewritten;
+  const Result r = sh(run("v2"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  // The 3 runs of the old journal lack the metrics version 2 had not; the rest are as in "whole".
+  const auto rows = rrtbench::cli::read_runs_csv((root_ / "v2" / "runs.csv").string());
+  const auto whole = rrtbench::cli::read_runs_csv((root_ / "whole" / "runs.csv").string());
+  ASSERT_EQ(rows.size(), whole.size());
+  int unrecorded = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i].key, whole[i].key);
+    EXPECT_EQ(rows[i].metric("tree_vertices"), whole[i].metric("tree_vertices"));
+    if (std::isnan(rows[i].metric("best_cost"))) {
+      ++unrecorded;
+      EXPECT_TRUE(std::isnan(rows[i].metric("first_path_m")));
+    } else {
+      EXPECT_EQ(rows[i].metric("best_cost"), whole[i].metric("best_cost"));
+    }
+  }
+  EXPECT_EQ(unrecorded, 3);
+  // The tables leave a metric empty for a cell with runs that did not record it.
+  EXPECT_NE(read(root_ / "v2" / "table.csv"), read(root_ / "whole" / "table.csv"));
+}
+
+TEST_F(ResultsDirectory, AJournalWithoutAHeaderOfNoVersionsColumnsIsRefused) {
+  ASSERT_EQ(sh(run("odd", "--max-runs 1")).status, 3);
+  const fs::path journal = root_ / "odd" / "runs.journal.csv";
+  write(journal, "task1,base,rrt,uniform,0,0,1,2\n");
+  const Result r = sh(run("odd"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(journal.string() + ": line 1: expected 25 columns (or a runs.csv header), found 8"), std::string::npos)
+      << r.err;
 }
 
 TEST_F(ResultsDirectory, ADamagedJournalNamesItsLineAndHowToRecover) {
