@@ -49,6 +49,7 @@ void write_manifest(const std::string& dir, const ManifestInputs& in, bool resum
   manifest["wall_time_this_invocation_s"] = in.wall_s;
   manifest["runs_per_s"] = total_wall > 0 ? static_cast<double>(in.runs) / total_wall : 0.0;
   manifest["planner_time_s"] = in.planner_time_s;
+  manifest["runs_csv_version"] = runs_csv_version();
   write_file_atomically(dir + "/manifest.json", manifest.dump(2) + "\n");
 }
 
@@ -132,6 +133,7 @@ bool write_merge_manifest(const std::string& dir, const std::vector<std::string>
   manifest["wall_time_s"] = wall;  // the inputs' added up: the work, not how long it took on the cluster
   manifest["planner_time_s"] = planner;
   manifest["inputs"] = listed;
+  manifest["runs_csv_version"] = runs_csv_version();  // of the merged runs.csv, which this rrtbench writes
   write_file_atomically(dir + "/manifest.json", manifest.dump(2) + "\n");
   return true;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // DIR/manifest.json (where a run directory's results came from: commit, configuration,
-// machine, dependency versions, wall time) and DIR/metrics.json (the run metrics' registry as
+// machine, dependency versions, wall time; last, "runs_csv_version", the version of runs.csv's
+// columns, runner/runs_csv.h) and DIR/metrics.json (the run metrics' registry as
 // the figures and the report read it: column, table name, label, kind, summary).
 #include <string>
 #include <vector>

@@ -71,6 +71,11 @@ TEST_F(Reproduce, OutputsDoNotDependOnTheNumberOfThreads) {
   for (const char* f : {"runs.csv", "table.csv", "comparison.csv", "claims.csv", "collection.csv", "manifest.json"})
     EXPECT_TRUE(fs::exists(root_ / "one" / f)) << f;
   EXPECT_FALSE(fs::exists(root_ / "one" / "runs.journal.csv"));
+  // The manifest says which runs.csv columns these are, after the fields it had before.
+  const std::string manifest = read(root_ / "one" / "manifest.json");
+  EXPECT_NE(manifest.find("  \"planner_time_s\": "), std::string::npos) << manifest;
+  EXPECT_EQ(manifest.substr(manifest.find("\n  \"runs_csv_version\"")),
+            "\n  \"runs_csv_version\": " + std::to_string(rrtbench::cli::runs_csv_version()) + "\n}\n");
   // 3 samplers x 10 queries x 1 trial, plus the header.
   const std::string runs = runs_without_time(root_ / "one");
   EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 31);

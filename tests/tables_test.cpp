@@ -500,6 +500,10 @@ TEST(TableCommand, MergedShardsGiveTheTablesOfTheUnsplitRunsByteForByte) {
     EXPECT_EQ(x, y) << file;
   }
   EXPECT_EQ(read_text(work.path / "out_merged" / "runs.csv"), full_csv);
+  const std::string manifest = read_text(work.path / "out_merged" / "manifest.json");
+  EXPECT_NE(manifest.find("\n  ],\n  \"runs_csv_version\": " + std::to_string(runs_csv_version()) + "\n}\n"),
+            std::string::npos)
+      << "the version, after the inputs: " << manifest;
   // The tables are about these runs: some claims are judged, task 4's collection row is there.
   const auto claims = parse_csv(read_text(work.path / "out_merged" / "claims.csv"));
   EXPECT_TRUE(std::any_of(claims.begin(), claims.end(), [](const auto& r) { return r.at("verdict") != "not run"; }));
