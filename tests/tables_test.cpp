@@ -14,12 +14,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "runner/csv.h"
 #include "runner/runs_csv.h"
 #include "test_support.h"
 
@@ -269,6 +271,12 @@ std::vector<RunRow> paired(const std::string& task, const std::vector<int>& d) {
   return rows;
 }
 
+// The index of `column` in table.csv's header.
+std::size_t table_header_index(const std::string& table, const std::string& column) {
+  const std::vector<std::string> h = split_csv_line(table.substr(0, table.find('\n')), "header");
+  return static_cast<std::size_t>(std::find(h.begin(), h.end(), column) - h.begin());
+}
+
 Claim density_claim(int task, char direction = '<') {
   return {"X", "custom's trees are smaller", task, "tree_density", "custom", "uniform", direction};
 }
@@ -283,6 +291,23 @@ TEST(Tables, PairedClaimHolds) {
   EXPECT_NEAR(r.difference.upper, -100 + kT2 * 10 / std::sqrt(3.0), 1e-9);
   // The same differences judged against the opposite claim.
   EXPECT_EQ(evaluate_claim(paired("task1", {-100, -110, -90}), density_claim(1, '>')).verdict, "does not hold");
+}
+
+// A run of an older runs.csv without the claim's metric (NaN): no verdict on it, and no number
+// in the table, rather than one over the other runs or with the NaN counted.
+TEST(Tables, AMetricARunDidNotRecordIsNotRecordedNotJudged) {
+  std::vector<RunRow> rows = paired("task1", {-100, -110, -90});
+  rows[2].metrics[static_cast<std::size_t>(run_metric_index("tree_vertices"))] = std::numeric_limits<double>::quiet_NaN();
+  const ClaimResult r = evaluate_claim(rows, density_claim(1));
+  EXPECT_EQ(r.verdict, "not recorded");
+  EXPECT_TRUE(std::isnan(r.difference.estimate));
+  const std::string claims = claims_csv({density_claim(1)}, {}, rows);
+  EXPECT_NE(claims.find(",custom,<,uniform,,,,,,,,not recorded,,,"), std::string::npos) << claims;
+  const std::string table = table_csv(rows);
+  EXPECT_NE(table.find("task1,base,rrt,custom,6,0,"), std::string::npos) << table;
+  const std::size_t custom = table.find("task1,base,rrt,custom,");
+  const std::size_t density = table_header_index(table, "tree_density");
+  EXPECT_EQ(split_csv_line(table.substr(custom, table.find('\n', custom) - custom), "t").at(density), "") << table;
 }
 
 TEST(Tables, PairedClaimDoesNotHold) {
