@@ -276,6 +276,7 @@ void write_outputs(const CompareOptions& o, const std::vector<std::string>& argv
   manifest["git_commit"] = cli::git_commit();
   manifest["git_dirty"] = cli::git_dirty();
   manifest["machine"] = cli::machine_json();
+  manifest["runs_csv_version"] = cli::runs_csv_version();
   const std::filesystem::path dir(o.out_dir);
   cli::RunsCsvSink((dir / "runs.csv")).finish(rows);
   cli::write_file_atomically((dir / "summary.csv").string(), summary_csv);

@@ -126,7 +126,7 @@ std::map<RunKey, RunResult> finished_runs(const std::vector<PlannedRun>& mine, c
   std::set<RunKey> wanted;
   for (const PlannedRun& r : mine) wanted.insert(r.key);
   std::map<RunKey, RunResult> done;
-  // Row i of runs.csv is on line i + 2 (after the header), of the journal on line i + 1.
+  // Row i of runs.csv and of the journal is on line i + 2, after the header.
   auto keep = [&](std::vector<RunResult> rows, const fs::path& from, int first_line) {
     for (std::size_t i = 0; i < rows.size(); ++i) {
       if (!wanted.count(rows[i].key))
@@ -138,7 +138,7 @@ std::map<RunKey, RunResult> finished_runs(const std::vector<PlannedRun>& mine, c
   };
   const fs::path runs_file = out / "runs.csv";
   if (same_config && fs::exists(runs_file)) keep(read_runs_csv(runs_file.string()), runs_file, 2);
-  keep(read_journal((out / "runs.journal.csv").string()), out / "runs.journal.csv", 1);
+  keep(read_journal((out / "runs.journal.csv").string()), out / "runs.journal.csv", 2);
   return done;
 }
 
