@@ -84,6 +84,86 @@ std::optional<std::string> value_label(const Json& v) {
   return std::nullopt;
 }
 
+// What a sweep's messages call its keys and what it makes: a variant sweep's are pointers and
+// variants, a sampler's or planner's sweep's are parameters and samplers or planners.
+struct SweepTerms {
+  std::string key;
+  std::string made;
+};
+
+// A sweep's key in its cells' names: its label, else its last pointer token (the whole of a
+// parameter's name).
+std::string sweep_label(const std::string& key, const Json* labels) {
+  if (labels && labels->is_object() && labels->contains(key) && labels->at(key).is_string())
+    return labels->at(key).get<std::string>();
+  return key.substr(key.rfind('/') + 1);
+}
+
+// One cell of a sweep: LABEL-VALUE per key joined by "--", and key -> value.
+struct SweepCell {
+  std::string name;
+  Json values = Json::object();
+};
+
+// The cells of `sweep` ({key: [values]}, at `at`) with `labels` ({key: label}, at `labels_at`,
+// or null): the product of its keys' values, the first key outermost. Nothing, the problems
+// reported, when it is malformed or would make more than `room` cells (`too_many` then says so).
+std::optional<std::vector<SweepCell>> sweep_cells(const JsonContext& ctx, const Json& sweep, const Json* labels,
+                                                  const std::string& at, const std::string& labels_at,
+                                                  const SweepTerms& terms, std::size_t room, const std::string& too_many) {
+  if (labels && !labels->is_object()) {
+    ctx.error(labels_at, "expected an object of " + terms.key + " -> label");
+    labels = nullptr;
+  }
+  if (!sweep.is_object() || sweep.empty()) {
+    ctx.error(at, "expected an object of " + terms.key + " -> non-empty array of values");
+    return std::nullopt;
+  }
+  std::vector<SweepCell> grid = {{"", Json::object()}};
+  bool ok = true;
+  for (const auto& [key, values] : sweep.items()) {
+    const std::string sp = json_pointer_child(at, key);
+    if (!values.is_array() || values.empty()) {
+      ctx.error(sp, "expected a non-empty array of values");
+      ok = false;
+      continue;
+    }
+    if (labels && labels->contains(key) && !labels->at(key).is_string())
+      ctx.error(json_pointer_child(labels_at, key), "expected a label (a string)");
+    const std::string label = sweep_label(key, labels);
+    std::vector<std::string> texts;
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      const auto text = value_label(values[k]);
+      if (!text)
+        ctx.error(json_pointer_child(sp, k), "a sweep's values are numbers, strings or booleans (" +
+                                                 std::string(json_type_name(values[k])) + " found); write other values as " +
+                                                 terms.made + " of their own");
+      texts.push_back(text.value_or(""));
+      ok = ok && text.has_value();
+    }
+    if (!ok || grid.size() * values.size() > room) {
+      if (ok) ctx.error(at, too_many);
+      ok = false;
+      break;
+    }
+    std::vector<SweepCell> next;
+    for (const SweepCell& cell : grid)
+      for (std::size_t k = 0; k < values.size(); ++k) {
+        SweepCell c = cell;
+        c.name += (c.name.empty() ? "" : "--") + label + "-" + texts[k];
+        c.values[key] = values[k];
+        next.push_back(std::move(c));
+      }
+    grid = std::move(next);
+  }
+  if (labels)
+    for (const auto& [key, label] : labels->items())
+      if (!sweep.contains(key))
+        ctx.error(json_pointer_child(labels_at, key), "a label for a " + terms.key + " the sweep does not have");
+  if (!ok) return std::nullopt;
+  return grid;
+}
+
 // What a variant entry of a plan says, before it is made into a scenario.
 struct VariantSpec {
   std::string name;
@@ -152,70 +232,18 @@ std::vector<VariantSpec> read_variant_specs(const JsonContext& ctx, const Json& 
       const auto samplers = read_variant_samplers(v);
       if (v.has("overrides")) ctx.error(v.child("overrides"), "a sweep sets its own fields; write fixed ones as a variant of their own");
       v.finish();
-      if (labels && !labels->is_object()) {
-        ctx.error(v.child("labels"), "expected an object of pointer -> label");
-        labels = nullptr;
-      }
-      if (!sweep->is_object() || sweep->empty()) {
-        ctx.error(v.child("sweep"), "expected an object of pointer -> non-empty array of values");
-        continue;
-      }
-      // The product, built one pointer at a time: (name, overrides).
-      std::vector<std::pair<std::string, Json>> grid = {{"", Json::object()}};
-      std::string last_label;
-      bool ok = true;
-      for (const auto& [pointer, values] : sweep->items()) {
-        const std::string sp = json_pointer_child(v.child("sweep"), pointer);
-        if (!values.is_array() || values.empty()) {
-          ctx.error(sp, "expected a non-empty array of values");
-          ok = false;
-          continue;
-        }
-        std::string label = pointer.substr(pointer.rfind('/') + 1);
-        if (labels && labels->contains(pointer)) {
-          const Json& l = labels->at(pointer);
-          if (l.is_string()) label = l.get<std::string>();
-          else ctx.error(json_pointer_child(v.child("labels"), pointer), "expected a label (a string)");
-        }
-        last_label = label;
-        std::vector<std::string> texts;
-        for (std::size_t k = 0; k < values.size(); ++k) {
-          const auto text = value_label(values[k]);
-          if (!text)
-            ctx.error(json_pointer_child(sp, k), "a sweep's values are numbers, strings or booleans (" +
-                                                     std::string(json_type_name(values[k])) +
-                                                     " found); write other values as variants of their own");
-          texts.push_back(text.value_or(""));
-          ok = ok && text.has_value();
-        }
-        if (!ok || specs.size() + grid.size() * values.size() > kMaxVariants) {
-          if (ok)
-            ctx.error(v.child("sweep"), "the task's variants, this sweep's included, are more than " +
-                                            std::to_string(kMaxVariants));
-          ok = false;
-          break;
-        }
-        std::vector<std::pair<std::string, Json>> next;
-        for (const auto& [name, overrides] : grid)
-          for (std::size_t k = 0; k < values.size(); ++k) {
-            Json o = overrides;
-            o[pointer] = values[k];
-            next.emplace_back(name + (name.empty() ? "" : "--") + label + "-" + texts[k], std::move(o));
-          }
-        grid = std::move(next);
-      }
-      if (labels)
-        for (const auto& [pointer, label] : labels->items())
-          if (!sweep->contains(pointer))
-            ctx.error(json_pointer_child(v.child("labels"), pointer), "a label for a pointer the sweep does not have");
-      if (!ok) continue;
+      const auto cells = sweep_cells(ctx, *sweep, labels, v.child("sweep"), v.child("labels"), {"pointer", "variants"},
+                                     kMaxVariants - specs.size(),
+                                     "the task's variants, this sweep's included, are more than " + std::to_string(kMaxVariants));
+      if (!cells) continue;
       const bool one_pointer = sweep->size() == 1;
-      for (auto& [name, overrides] : grid) {
+      for (const SweepCell& cell : *cells) {
         // One pointer: the factor is its label and the level its value; a grid's cells are levels
         // of the whole grid.
-        Json level = one_pointer ? overrides.begin().value() : Json(name);
-        specs.push_back({name, vp, vp + "/sweep", file, std::move(overrides),
-                         factor.value_or(one_pointer ? last_label : name), std::move(level), samplers});
+        Json level = one_pointer ? cell.values.begin().value() : Json(cell.name);
+        specs.push_back({cell.name, vp, vp + "/sweep", file, cell.values,
+                         factor.value_or(one_pointer ? sweep_label(sweep->begin().key(), labels) : cell.name),
+                         std::move(level), samplers});
       }
       continue;
     }
