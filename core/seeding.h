@@ -15,7 +15,8 @@ namespace rrtbench {
 inline constexpr std::string_view kDefaultPlanner = "rrt";
 inline constexpr std::string_view kBaseVariant = "base";
 
-/// What a run is. `sampler` is a sampler's registry name, or "collect" for Algorithm 1's runs.
+/// What a run is. `sampler` is a sampler's name in its plan (its registry name unless the plan
+/// configures it), or "collect" for Algorithm 1's runs.
 struct RunIdentity {
   std::string_view task;
   std::string_view variant = kBaseVariant;

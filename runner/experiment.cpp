@@ -24,11 +24,11 @@ std::vector<PlannedRun> expand_plan(const ExperimentPlan& plan) {
     for (int v = 0; v < static_cast<int>(task.variants.size()); ++v)
       for (int p = 0; p < static_cast<int>(plan.planners.size()); ++p)
         for (int s = 0; s < static_cast<int>(task.samplers.size()); ++s) {
-          if (!task.variants[v].runs_sampler(task.samplers[s])) continue;
+          if (!task.variants[v].runs_sampler(task.samplers[s].name)) continue;
           for (int q = 0; q < task.queries; ++q)
             for (int k = 0; k < plan.trials_of(task); ++k) {
               PlannedRun r{t, v, p, s,
-                           RunKey{task.base().scenario.name, task.variants[v].name, plan.planners[p], task.samplers[s], q, k},
+                           RunKey{task.base().scenario.name, task.variants[v].name, plan.planners[p].name, task.samplers[s].name, q, k},
                            0};
               r.seed = run_seed(plan.base_seed, r.key.identity());
               runs.push_back(std::move(r));
@@ -45,6 +45,21 @@ std::vector<PlannedRun> shard_of(const std::vector<PlannedRun>& runs, int shard,
   return mine;
 }
 
+namespace {
+
+// An entry as run_config.json writes it: its name alone when the name alone configures the same
+// (so a plan of names keeps the configuration it had), else {name, KIND, params}.
+OrderedJson entry_json(const ComponentConfig& c, const char* kind, const Json& plain_params) {
+  if (c.name == c.component && c.params == plain_params) return c.name;
+  OrderedJson j;
+  j["name"] = c.name;
+  j[kind] = c.component;
+  j["params"] = c.params;
+  return j;
+}
+
+}  // namespace
+
 OrderedJson run_config_json(const ExperimentPlan& plan, int shard, int shards) {
   OrderedJson config;
   config["plan"] = plan.file;
@@ -52,7 +67,8 @@ OrderedJson run_config_json(const ExperimentPlan& plan, int shard, int shards) {
   config["base_seed"] = plan.base_seed;
   config["trials"] = plan.trials;
   config["draw"] = draw_method_name(plan.draw);
-  config["planners"] = plan.planners;
+  config["planners"] = OrderedJson::array();
+  for (const ComponentConfig& p : plan.planners) config["planners"].push_back(entry_json(p, "planner", Json::object()));
   config["shard"] = std::to_string(shard) + "/" + std::to_string(shards);
   for (const PlanTask& t : plan.tasks) {
     OrderedJson jt;
@@ -60,7 +76,9 @@ OrderedJson run_config_json(const ExperimentPlan& plan, int shard, int shards) {
     jt["scenario"] = t.base().scenario_file;
     jt["scenario_hash"] = hash_hex(t.base().scenario.content_hash);
     jt["queries"] = t.queries;
-    jt["samplers"] = t.samplers;
+    jt["samplers"] = OrderedJson::array();
+    for (const ComponentConfig& s : t.samplers)
+      jt["samplers"].push_back(entry_json(s, "sampler", sampler_params(s.component, Json::object(), plan.draw)));
     if (t.trials) jt["trials"] = *t.trials;  // only when set, so other plans keep their configuration
     // The same: only a time-limited scenario's (the scenario's own, or reproduce's --time-limit).
     const double limit = t.base().scenario.planner.time_limit_s;
@@ -73,7 +91,8 @@ OrderedJson run_config_json(const ExperimentPlan& plan, int shard, int shards) {
       jv["overrides"] = t.variants[v].overrides;
       jv["factor"] = t.variants[v].factor;
       jv["level"] = t.variants[v].level;
-      if (t.variants[v].samplers != t.samplers) jv["samplers"] = t.variants[v].samplers;
+      // By name: the task's entries say how each is configured.
+      if (names(t.variants[v].samplers) != names(t.samplers)) jv["samplers"] = names(t.variants[v].samplers);
       jv["scenario_hash"] = hash_hex(t.variants[v].scenario.content_hash);
       const double variant_limit = t.variants[v].scenario.planner.time_limit_s;
       if (std::isfinite(variant_limit)) jv["time_limit_s"] = variant_limit;

@@ -173,37 +173,190 @@ struct VariantSpec {
   Json overrides = Json::object();
   std::string factor;
   Json level;
-  std::optional<std::vector<std::string>> samplers;
+  std::optional<std::vector<ComponentConfig>> samplers;  // a name alone as {NAME, "", {}}
 };
 
-// A "samplers" list at `at`: a non-empty array of names, each once; `problem(name)` says what
-// else is wrong with a name ("" for nothing).
-std::vector<std::string> read_sampler_names(const JsonContext& ctx, const Json& list, const std::string& at,
-                                            const std::function<std::string(const std::string&)>& problem) {
-  std::vector<std::string> names;
-  if (!list.is_array() || list.empty()) {
-    ctx.error(at, "expected a non-empty array of sampler names");
-    return names;
-  }
-  for (std::size_t k = 0; k < list.size(); ++k) {
-    const std::string sp = json_pointer_child(at, k);
-    if (!list[k].is_string()) {
-      ctx.error(sp, "expected a sampler name");
-      continue;
+// The most samplers a task, or planners a plan, may have, sweeps included: a grid's product
+// grows fast, and reproduce builds every sampler on every variant before any run.
+constexpr std::size_t kMaxComponents = 1000;
+
+// The registry a plan's list of samplers or planners is read against.
+struct ComponentRegistry {
+  std::string kind;  // "sampler" or "planner": an entry's key, and the word in messages
+  std::string list;  // "the task's samplers", "the plan's planners"
+  std::set<std::string> names;
+  std::map<std::string, std::string> reserved;  // names no entry may take -> why
+  // Why `key`: `value` is not a parameter of `component` (a registry name), or nothing: what can
+  // be told before any scenario is known.
+  std::function<std::optional<std::string>(const std::string& component, const std::string& key, const Json& value)>
+      check_param;
+  // The params a config keeps, from those an entry gives (each passed check_param).
+  std::function<Json(const std::string& component, const Json& given)> resolve;
+};
+
+ComponentRegistry sampler_registry(DrawMethod draw) {
+  ComponentRegistry r;
+  r.kind = "sampler";
+  r.list = "the task's samplers";
+  for (const auto& [name, spec] : builtin_samplers()) r.names.insert(name);
+  r.reserved["collect"] = "names Algorithm 1's runs (their seeds)";
+  r.check_param = [](const std::string& component, const std::string& key, const Json& value) -> std::optional<std::string> {
+    Json one = Json::object();
+    one[key] = value;
+    try {
+      (void)sampler_spec(component).resolve_params(one);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
     }
-    const std::string name = list[k].get<std::string>();
-    if (const std::string p = problem(name); !p.empty()) ctx.error(sp, p);
-    if (std::find(names.begin(), names.end(), name) != names.end()) ctx.error(sp, "sampler " + name + " appears twice");
-    names.push_back(name);
-  }
-  return names;
+    return std::nullopt;
+  };
+  r.resolve = [draw](const std::string& component, const Json& given) { return sampler_params(component, given, draw); };
+  return r;
 }
 
-// A variant's "samplers", a subset of the task's (checked when the variant is made).
-std::optional<std::vector<std::string>> read_variant_samplers(ObjectReader& v) {
+ComponentRegistry planner_registry() {
+  ComponentRegistry r;
+  r.kind = "planner";
+  r.list = "the plan's planners";
+  for (const auto& [name, spec] : builtin_planners()) r.names.insert(name);
+  // A planner's parameters are checked with each scenario's section (check_planners).
+  r.check_param = [](const std::string& component, const std::string&, const Json&) -> std::optional<std::string> {
+    if (planner_spec(component).check_section) return std::nullopt;
+    return "planner " + component + " takes no parameters";
+  };
+  r.resolve = [](const std::string&, const Json& given) { return given; };
+  return r;
+}
+
+std::string unknown_component(const ComponentRegistry& r, const std::string& name) {
+  std::string known;
+  for (const std::string& n : r.names) known += (known.empty() ? "" : ", ") + n;
+  return "unknown " + r.kind + " \"" + name + "\" (known: " + known + ")";
+}
+
+// A config and where the plan makes it.
+struct PlacedComponent {
+  ComponentConfig config;
+  std::string at;         // its entry
+  std::string params_at;  // where its parameters are written: the entry's "params" or "sweep"
+};
+
+// The configs an entry at `at` makes: NAME; {"name"?, KIND, "params"?} (named KIND by default);
+// or {KIND, "sweep": {param: [values]}, "labels"?}, the product of the values, each named
+// KIND-LABEL-VALUE joined by "--" as a variant sweep's. None when the entry has a problem
+// (reported); at most `room`.
+std::vector<PlacedComponent> read_component_entry(const JsonContext& ctx, const Json& entry, const std::string& at,
+                                                  const ComponentRegistry& reg, std::size_t room) {
+  if (entry.is_string()) {
+    const std::string name = entry.get<std::string>();
+    if (!reg.names.count(name)) {
+      ctx.error(at, unknown_component(reg, name));
+      return {};
+    }
+    return {{{name, name, reg.resolve(name, Json::object())}, at, at}};
+  }
+  if (!entry.is_object()) {
+    ctx.error(at, "expected a " + reg.kind + " name, {\"name\", \"" + reg.kind + "\", \"params\"} or {\"" + reg.kind +
+                      "\", \"sweep\"}");
+    return {};
+  }
+  ObjectReader r(ctx, entry, at);
+  const std::optional<std::string> component = r.string(reg.kind);
+  const std::optional<std::string> name = r.string("name", false);
+  const Json* params = r.get("params", false);
+  const Json* sweep = r.get("sweep", false);
+  const Json* labels = r.get("labels", false);
+  r.finish();
+  if (!component) return {};
+  if (!reg.names.count(*component)) {
+    ctx.error(r.child(reg.kind), unknown_component(reg, *component));
+    return {};
+  }
+  bool ok = true;
+  auto check = [&](const std::string& key, const Json& value, const std::string& where) {
+    if (const auto why = reg.check_param(*component, key, value)) {
+      ctx.error(where, *why);
+      ok = false;
+    }
+  };
+  if (!sweep) {
+    if (labels) ctx.error(r.child("labels"), "labels name a sweep's parameters, and there is no \"sweep\"");
+    if (params && !params->is_object()) {
+      ctx.error(r.child("params"), "expected an object of parameter -> value");
+      return {};
+    }
+    const Json given = params ? *params : Json::object();
+    for (const auto& [key, value] : given.items()) check(key, value, json_pointer_child(r.child("params"), key));
+    if (!ok || labels) return {};
+    return {{{name.value_or(*component), *component, reg.resolve(*component, given)}, at, r.child("params")}};
+  }
+  if (name) ctx.error(r.child("name"), "a sweep's " + reg.kind + "s are named from its values; give \"labels\" instead");
+  if (params) ctx.error(r.child("params"), "a sweep sets its own parameters; give a fixed one as a sweep of one value");
+  const auto cells = sweep_cells(ctx, *sweep, labels, r.child("sweep"), r.child("labels"), {"parameter", reg.kind + "s"}, room,
+                                 reg.list + ", this sweep's included, are more than " + std::to_string(kMaxComponents));
+  if (!cells) return {};
+  for (const auto& [key, values] : sweep->items())
+    for (std::size_t k = 0; k < values.size(); ++k)
+      check(key, values[k], json_pointer_child(json_pointer_child(r.child("sweep"), key), k));
+  if (!ok || name || params) return {};
+  std::vector<PlacedComponent> out;
+  for (const SweepCell& cell : *cells)
+    out.push_back({{*component + "-" + cell.name, *component, reg.resolve(*component, cell.values)}, at, r.child("sweep")});
+  return out;
+}
+
+// A list of samplers or planners at `at`: a non-empty array of entries, every name safe, once,
+// and no registry entry's but its own component's (a plain name's runs would be taken for it).
+// `by_name`: a string names one of the task's samplers, whatever it configures ({NAME, "", {}}).
+std::vector<PlacedComponent> read_components(const JsonContext& ctx, const Json& list, const std::string& at,
+                                             const ComponentRegistry& reg, bool by_name = false) {
+  std::vector<PlacedComponent> out;
+  if (!list.is_array() || list.empty()) {
+    ctx.error(at, "expected a non-empty array of " + reg.kind + "s (names or objects)");
+    return out;
+  }
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const std::string ep = json_pointer_child(at, k);
+    if (out.size() >= kMaxComponents) {
+      ctx.error(ep, reg.list + " are more than " + std::to_string(kMaxComponents));
+      break;
+    }
+    std::vector<PlacedComponent> made;
+    if (by_name && list[k].is_string()) made.push_back({{list[k].get<std::string>(), "", Json::object()}, ep, ep});
+    else made = read_component_entry(ctx, list[k], ep, reg, kMaxComponents - out.size());
+    for (PlacedComponent& c : made) {
+      const std::string& n = c.config.name;
+      const auto first = std::find_if(out.begin(), out.end(), [&](const PlacedComponent& o) { return o.config.name == n; });
+      const auto reserved = reg.reserved.find(n);
+      if (!is_safe_name(n))
+        ctx.error(ep, reg.kind + " name " + Json(n).dump() + " may hold only letters, digits, '_', '.' and '-', at most " +
+                          std::to_string(kMaxNameLength) + " of them (it names runs in CSV fields)");
+      else if (!c.config.component.empty() && n != c.config.component && reg.names.count(n))
+        ctx.error(ep, reg.kind + " name \"" + n + "\" is the registry's " + reg.kind + " " + n + ", for which runs of " +
+                          c.config.component + " would be taken");
+      else if (reserved != reg.reserved.end())
+        ctx.error(ep, reg.kind + " name \"" + n + "\" " + reserved->second);
+      else if (first != out.end())
+        ctx.error(ep, reg.kind + " " + n + " appears twice" + (first->at == ep ? "" : " (also at " + first->at + ")"));
+      else
+        out.push_back(std::move(c));
+    }
+  }
+  return out;
+}
+
+std::vector<ComponentConfig> configs(const std::vector<PlacedComponent>& placed) {
+  std::vector<ComponentConfig> out;
+  for (const PlacedComponent& p : placed) out.push_back(p.config);
+  return out;
+}
+
+// A variant's "samplers": the task's samplers it runs, each by name or configured as the task
+// configures it (checked when the variant is made).
+std::optional<std::vector<ComponentConfig>> read_variant_samplers(ObjectReader& v, const ComponentRegistry& samplers) {
   const Json* list = v.get("samplers", false);
   if (!list) return std::nullopt;
-  return read_sampler_names(v.context(), *list, v.child("samplers"), [](const std::string&) { return std::string(); });
+  return configs(read_components(v.context(), *list, v.child("samplers"), samplers, true));
 }
 
 // The entries of /tasks/i/variants: {"name", "scenario"?, "overrides"?} one by one, or
@@ -211,7 +364,8 @@ std::optional<std::vector<std::string>> read_variant_samplers(ObjectReader& v) {
 // the sweep's values, each named LABEL-VALUE (the label defaults to the pointer's last token),
 // joined by "--" in the pointers' order.
 std::vector<VariantSpec> read_variant_specs(const JsonContext& ctx, const Json& list, const std::string& at,
-                                            const std::string& task_file, const std::filesystem::path& base) {
+                                            const std::string& task_file, const std::filesystem::path& base,
+                                            const ComponentRegistry& sampler_reg) {
   std::vector<VariantSpec> specs;
   if (!list.is_array()) {
     ctx.error(at, "expected an array of variants");
@@ -229,7 +383,7 @@ std::vector<VariantSpec> read_variant_specs(const JsonContext& ctx, const Json& 
       if (v.has("name")) ctx.error(v.child("name"), "a sweep's variants are named from its values; give \"labels\" instead");
       if (v.has("level")) ctx.error(v.child("level"), "a sweep's levels are its values");
       const std::optional<std::string> factor = v.string("factor", false);
-      const auto samplers = read_variant_samplers(v);
+      const auto samplers = read_variant_samplers(v, sampler_reg);
       if (v.has("overrides")) ctx.error(v.child("overrides"), "a sweep sets its own fields; write fixed ones as a variant of their own");
       v.finish();
       const auto cells = sweep_cells(ctx, *sweep, labels, v.child("sweep"), v.child("labels"), {"pointer", "variants"},
@@ -252,7 +406,7 @@ std::vector<VariantSpec> read_variant_specs(const JsonContext& ctx, const Json& 
       break;
     }
     VariantSpec spec{"", vp, vp + "/overrides", file, Json::object(), "", Json(), std::nullopt};
-    spec.samplers = read_variant_samplers(v);
+    spec.samplers = read_variant_samplers(v, sampler_reg);
     if (auto n = v.string("name")) spec.name = *n;
     spec.factor = v.string("factor", false).value_or(spec.name);
     if (const Json* l = v.get("level", false)) {
@@ -308,11 +462,17 @@ void make_variants(const JsonContext& ctx, const std::vector<VariantSpec>& specs
     pv.level = spec.level;
     pv.samplers = task.samplers;
     if (spec.samplers) {
-      for (const std::string& n : *spec.samplers)
-        if (std::find(task.samplers.begin(), task.samplers.end(), n) == task.samplers.end())
-          ctx.error(spec.at + "/samplers", "sampler " + n + " is not one of the task's");
-      std::erase_if(pv.samplers, [&](const std::string& n) {
-        return std::find(spec.samplers->begin(), spec.samplers->end(), n) == spec.samplers->end();
+      for (const ComponentConfig& c : *spec.samplers) {
+        const auto it = std::find_if(task.samplers.begin(), task.samplers.end(),
+                                     [&](const ComponentConfig& s) { return s.name == c.name; });
+        if (it == task.samplers.end())
+          ctx.error(spec.at + "/samplers", "sampler " + c.name + " is not one of the task's");
+        else if (!c.component.empty() && (c.component != it->component || c.params != it->params))
+          ctx.error(spec.at + "/samplers", "sampler " + c.name + " is configured otherwise in the task; name it alone");
+      }
+      const std::vector<std::string> kept = names(*spec.samplers);
+      std::erase_if(pv.samplers, [&](const ComponentConfig& c) {
+        return std::find(kept.begin(), kept.end(), c.name) == kept.end();
       });
     }
     pv.text = j->dump(2) + "\n";
@@ -324,10 +484,61 @@ void make_variants(const JsonContext& ctx, const std::vector<VariantSpec>& specs
   }
 }
 
+// Every planner with every variant of the task: a section where the planner needs one, and the
+// section with the plan's params valid (its problems said where the params are written, once).
+void check_planners(const JsonContext& ctx, const std::vector<PlacedComponent>& planners, const PlanTask& task,
+                    const std::string& scenario_at) {
+  std::set<std::string> reported;
+  auto say = [&](const std::string& at, const std::string& message, const std::string& context) {
+    if (reported.insert(at + ": " + message).second) ctx.error(at, message + context);
+  };
+  for (const PlacedComponent& p : planners) {
+    const std::string& component = p.config.component;
+    const PlannerSpec& spec = planner_spec(component);
+    for (const PlanVariant& pv : task.variants) {
+      const std::string of = pv.scenario_file + (pv.is_base() ? "" : " (variant " + pv.name + ")");
+      if (spec.needs_section && !pv.scenario.planner.sections.count(component)) {
+        say(scenario_at, "planner " + component + " needs its parameters at /planner/" + component + " in " + of, "");
+        continue;
+      }
+      if (p.config.params.empty() || !spec.check_section) continue;  // (a planner without: said when read)
+      Diagnostics found;
+      spec.check_section(JsonContext(ctx.file(), found), *planner_section(p.config, pv.scenario), p.params_at,
+                         pv.scenario.space);
+      for (const Diagnostic& d : found)
+        say(d.pointer, d.message, " (planner " + p.config.name + " with /planner/" + component + " of " + of + ")");
+    }
+  }
+}
+
 }  // namespace
 
+std::vector<std::string> names(const std::vector<ComponentConfig>& configs) {
+  std::vector<std::string> out;
+  for (const ComponentConfig& c : configs) out.push_back(c.name);
+  return out;
+}
+
+Json sampler_params(const std::string& component, const Json& given, DrawMethod draw) {
+  const SamplerSpec& spec = sampler_spec(component);
+  Json params = given;
+  // The plan's draw is the default of every sampler that draws bins, unless the entry sets it.
+  const bool draws = std::any_of(spec.params.begin(), spec.params.end(), [](const SamplerParam& p) { return p.name == "draw"; });
+  if (draws && params.is_object() && !params.contains("draw")) params["draw"] = draw_method_name(draw);
+  return spec.resolve_params(params);
+}
+
+std::optional<Json> planner_section(const ComponentConfig& planner, const Scenario& scenario) {
+  const auto& sections = scenario.planner.sections;
+  const auto section = sections.find(planner.component);
+  if (section == sections.end() && planner.params.empty()) return std::nullopt;
+  Json merged = section == sections.end() ? Json::object() : section->second;
+  for (const auto& [key, value] : planner.params.items()) merged[key] = value;
+  return merged;
+}
+
 bool PlanVariant::runs_sampler(const std::string& name) const {
-  return std::find(samplers.begin(), samplers.end(), name) != samplers.end();
+  return std::any_of(samplers.begin(), samplers.end(), [&](const ComponentConfig& c) { return c.name == name; });
 }
 
 ExperimentPlan load_experiment_plan(const std::string& path) {
@@ -358,28 +569,12 @@ ExperimentPlan load_experiment_plan_text(const std::string& text, const std::str
     else
       ctx.error(top.child("draw"), "unknown draw method \"" + *v + "\" (known: alias, rejection)");
   }
+  const ComponentRegistry sampler_reg = sampler_registry(plan.draw);
+  std::vector<PlacedComponent> planners = {{plan.planners.front(), "", ""}};  // the default has no params
   if (const Json* list = top.get("planners", false)) {
-    plan.planners.clear();
-    if (!list->is_array() || list->empty()) ctx.error(top.child("planners"), "expected a non-empty array of planner names");
-    for (std::size_t k = 0; list->is_array() && k < list->size(); ++k) {
-      const std::string pp = json_pointer_child(top.child("planners"), k);
-      if (!(*list)[k].is_string()) {
-        ctx.error(pp, "expected a planner name");
-        continue;
-      }
-      const std::string name = (*list)[k].get<std::string>();
-      try {
-        (void)planner_spec(name);
-      } catch (const std::invalid_argument& e) {
-        ctx.error(pp, e.what());
-        continue;
-      }
-      if (std::find(plan.planners.begin(), plan.planners.end(), name) != plan.planners.end())
-        ctx.error(pp, "planner " + name + " appears twice");
-      plan.planners.push_back(name);
-    }
+    planners = read_components(ctx, *list, top.child("planners"), planner_registry());
+    plan.planners = configs(planners);
   }
-  const auto& samplers = builtin_samplers();
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
   std::set<int> seen;
   std::map<std::string, std::pair<int, std::string>> scenario_names;  // name -> (task, file)
@@ -424,26 +619,13 @@ ExperimentPlan load_experiment_plan_text(const std::string& text, const std::str
             }
           }
         }
-        if (const Json* s = t.get("samplers"))
-          pt.samplers = read_sampler_names(ctx, *s, t.child("samplers"), [&](const std::string& name) {
-            if (samplers.count(name)) return std::string();
-            std::string known;
-            for (const auto& [n, spec] : samplers) known += (known.empty() ? "" : ", ") + n;
-            return "unknown sampler \"" + name + "\" (known: " + known + ")";
-          });
+        if (const Json* s = t.get("samplers")) pt.samplers = configs(read_components(ctx, *s, t.child("samplers"), sampler_reg));
         pt.variants.front().samplers = pt.samplers;
         if (const Json* list = t.get("variants", false)) {
-          const auto specs = read_variant_specs(ctx, *list, t.child("variants"), pt.base().scenario_file, base);
+          const auto specs = read_variant_specs(ctx, *list, t.child("variants"), pt.base().scenario_file, base, sampler_reg);
           if (scenario_loaded) make_variants(ctx, specs, pt);
         }
-        for (const std::string& name : plan.planners) {
-          const auto spec = builtin_planners().find(name);
-          if (!scenario_loaded || spec == builtin_planners().end() || !spec->second.needs_section) continue;
-          for (const PlanVariant& pv : pt.variants)
-            if (!pv.scenario.planner.sections.count(name))
-              ctx.error(t.child("scenario"), "planner " + name + " needs its parameters at /planner/" + name + " in " +
-                                                 pv.scenario_file + (pv.is_base() ? "" : " (variant " + pv.name + ")"));
-        }
+        if (scenario_loaded) check_planners(ctx, planners, pt, t.child("scenario"));
         t.finish();
         plan.tasks.push_back(std::move(pt));
       }

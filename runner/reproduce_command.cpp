@@ -166,7 +166,7 @@ fs::path variant_dir(const fs::path& dir, const PlanVariant& v) { return v.is_ba
 // cannot be built fails here, before any of its runs.
 void attach_distribution(VariantState& u) {
   for (std::size_t s = 0; s < u.task->samplers.size(); ++s) {
-    const SamplerSpec& spec = sampler_spec(u.task->samplers[s]);
+    const SamplerSpec& spec = sampler_spec(u.task->samplers[s].component);
     if (!spec.needs_distribution) continue;
     u.inputs[s].distribution = &*u.distribution;
     (void)spec.make(u.inputs[s]);
@@ -175,14 +175,11 @@ void attach_distribution(VariantState& u) {
 
 // The inputs of the unit's samplers; built once here so a sampler that cannot be built fails
 // before any run (one that needs a distribution still being collected: as soon as it is there).
-void make_sampler_inputs(const ExperimentPlan& plan, VariantState& u) {
+void make_sampler_inputs(VariantState& u) {
   const Scenario& sc = u.variant->scenario;
-  for (const auto& name : u.task->samplers) {
-    const SamplerSpec& spec = sampler_spec(name);
-    SamplerInputs in{&sc.space, sc.goal, sc.planner.goal_bias, nullptr, Json::object()};
-    // The plan's draw method is for the samplers that draw bins.
-    for (const SamplerParam& p : spec.params)
-      if (p.name == "draw") in.params["draw"] = draw_method_name(plan.draw);
+  for (const ComponentConfig& c : u.task->samplers) {
+    const SamplerSpec& spec = sampler_spec(c.component);
+    SamplerInputs in{&sc.space, sc.goal, sc.planner.goal_bias, nullptr, c.params};
     if (!spec.needs_distribution) (void)spec.make(in);
     u.inputs.push_back(std::move(in));
   }
@@ -210,7 +207,7 @@ Units prepare_units(const Options& o, std::vector<std::string>* base_distributio
       vs.setup = build_setup(sc);
       vs.starts = draw_starts(sc, vs.setup, pt.queries, sc.random_queries.seed);
       bool learned = false;
-      for (const auto& s : pv.samplers) learned = learned || sampler_spec(s).needs_distribution;
+      for (const auto& s : pv.samplers) learned = learned || sampler_spec(s.component).needs_distribution;
       if (learned) {
         const fs::path dir = variant_dir(o.out / "distributions", pv);
         fs::create_directories(dir);
@@ -224,7 +221,7 @@ Units prepare_units(const Options& o, std::vector<std::string>* base_distributio
         }
         if (pv.is_base()) base_distribution_files->push_back(vs.distribution_file);
       }
-      make_sampler_inputs(o.plan, vs);
+      make_sampler_inputs(vs);
     }
   }
   return units;
@@ -383,14 +380,15 @@ int reproduce_command(const std::vector<std::string>& argv) {
     const PlannedRun& r = pending[i];
     VariantState& u = units.of(r);
     const Scenario& scenario = u.variant->scenario;
-    if (sampler_spec(r.key.sampler).needs_distribution) wait_for_distribution(u);
+    const ComponentConfig& sampler = u.task->samplers[r.sampler];
+    if (sampler_spec(sampler.component).needs_distribution) wait_for_distribution(u);
     Slot& slot = workers[w][{r.task, r.variant, r.planner, r.sampler}];
     const Problem problem = u.setup.problem(scenario);
     if (!slot.planner) {
-      const auto& sections = scenario.planner.sections;
-      const auto section = sections.find(r.key.planner);
-      slot.planner = planner_spec(r.key.planner).build(problem, section == sections.end() ? nullptr : &section->second);
-      slot.sampler = sampler_spec(r.key.sampler).make(u.inputs[r.sampler]);
+      const ComponentConfig& planner = plan.planners[r.planner];
+      const std::optional<Json> section = planner_section(planner, scenario);
+      slot.planner = planner_spec(planner.component).build(problem, section ? &*section : nullptr);
+      slot.sampler = sampler_spec(sampler.component).make(u.inputs[r.sampler]);
     }
     const State& start = u.starts[r.key.query];
     Rng rng(r.seed);

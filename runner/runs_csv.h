@@ -23,8 +23,8 @@ inline const std::vector<std::string> kStartColumns = {"x_m",    "y_m",    "thet
 struct RunKey {
   std::string task;  // the scenario's name, e.g. "task1"
   std::string variant = std::string(kBaseVariant);
-  std::string planner = std::string(kDefaultPlanner);  // planner registry name
-  std::string sampler;                                 // sampler registry name
+  std::string planner = std::string(kDefaultPlanner);  // the plan's name for it: its registry name unless configured
+  std::string sampler;                                 // the same (runner/experiment_plan.h: ComponentConfig)
   int query = 0;
   int trial = 0;
 

@@ -99,15 +99,15 @@ TEST(PlanVariants, OverridesSweepsAndLayoutsMakeNamedScenarios) {
 TEST(PlanVariants, AVariantMayRunSomeOfTheTasksSamplers) {
   const ExperimentPlan plan = load(R"([{"name": "a", "overrides": {"/planner/step_s": 0.3}, "samplers": ["uniform"]}])");
   const PlanTask& t = plan.tasks.at(0);
-  EXPECT_EQ(t.variants[0].samplers, (std::vector<std::string>{"uniform", "custom"}));
-  EXPECT_EQ(t.variants[1].samplers, (std::vector<std::string>{"uniform"}));
+  EXPECT_EQ(names(t.variants[0].samplers), (std::vector<std::string>{"uniform", "custom"}));
+  EXPECT_EQ(names(t.variants[1].samplers), (std::vector<std::string>{"uniform"}));
   const auto runs = expand_plan(plan);
   EXPECT_EQ(runs.size(), (2u + 1u) * 3 * 2);
   EXPECT_EQ(run_count(plan), 3.0L * 3 * 2);
   for (const PlannedRun& r : runs)
     if (r.key.variant == "a") {
       EXPECT_EQ(r.key.sampler, "uniform");
-      EXPECT_EQ(t.samplers[static_cast<std::size_t>(r.sampler)], "uniform");  // indices stay the task's
+      EXPECT_EQ(t.samplers[static_cast<std::size_t>(r.sampler)].name, "uniform");  // indices stay the task's
     }
   EXPECT_EQ(run_config_json(plan, 1, 1)["tasks"][0]["variants"][0]["samplers"], OrderedJson::array({"uniform"}));
   EXPECT_NE(error_of(R"([{"name": "a", "overrides": {"/planner/step_s": 0.3}, "samplers": ["goal-bias"]}])")
