@@ -28,7 +28,8 @@ std::vector<PlannedRun> expand_plan(const ExperimentPlan& plan) {
           for (int q = 0; q < task.queries; ++q)
             for (int k = 0; k < plan.trials_of(task); ++k) {
               PlannedRun r{t, v, p, s,
-                           RunKey{task.base().scenario.name, task.variants[v].name, plan.planners[p].name, task.samplers[s].name, q, k},
+                           RunKey{task.base().scenario.name, task.variants[v].name, plan.planners[p].name,
+                                  task.samplers[s].name, q, k},
                            0};
               r.seed = run_seed(plan.base_seed, r.key.identity());
               runs.push_back(std::move(r));
