@@ -20,7 +20,7 @@ namespace rrtbench::cli {
 
 /// A sampler or planner as a plan configures it. Its runs are keyed by `name` (RunKey::sampler or
 /// RunKey::planner, and so their seeds); `component` is the registry entry it builds; `params` are
-/// its parameters. A plain name in the plan is {name, name, {}}.
+/// its parameters. A plain name in the plan is {name, name, its defaults} (a planner's: {}).
 struct ComponentConfig {
   std::string name;       // a safe name (is_safe_name), unique among the task's samplers / the plan's planners
   std::string component;  // registry name
