@@ -87,19 +87,13 @@ std::vector<RunUnit> plan_units(const ExperimentPlan& plan, const fs::path& out,
       u.variant = pv.name;
       u.queries = pt.queries;
       u.collection_seed = plan.base_seed;
-      for (const std::string& p : plan.planners) {
-        const PlannerSpec& spec = registered_planner(p);
-        const auto section = sc.planner.sections.find(spec.section_name());
-        u.planners.push_back(PlannerSetup{p, &spec, section == sc.planner.sections.end() ? std::nullopt : std::optional(section->second)});
-      }
+      for (const ComponentConfig& p : plan.planners)
+        u.planners.push_back(PlannerSetup{p.name, &registered_planner(p.component), planner_section(p, sc)});
       bool learned = false;
-      for (const std::string& s : pt.samplers) {
-        const SamplerSpec& spec = sampler_spec(s);
-        Json params = Json::object();
-        for (const SamplerParam& q : spec.params)
-          if (q.name == "draw") params["draw"] = draw_method_name(plan.draw);
-        u.samplers.push_back(SamplerSetup{s, &spec, spec.resolve_params(params)});
-        learned = learned || (pv.runs_sampler(s) && spec.needs_distribution);
+      for (const ComponentConfig& s : pt.samplers) {
+        const SamplerSpec& spec = sampler_spec(s.component);
+        u.samplers.push_back(SamplerSetup{s.name, &spec, s.params});
+        learned = learned || (pv.runs_sampler(s.name) && spec.needs_distribution);
       }
       if (learned) {
         const fs::path dir = pv.is_base() ? out / "distributions" : out / "distributions" / pv.name;
