@@ -10,6 +10,8 @@
 // any_vertex_within_tolerance); ompl-rrt's may set "goal_bias" in [0, 1] (default 0).
 #include <stdexcept>
 
+#include <ompl/util/Console.h>
+
 #include "core/json_reader.h"
 #include "core/planning/sst.h"
 #include "ompl_bridge/ompl_planner.h"
@@ -90,6 +92,9 @@ std::unique_ptr<Planner> build_rrt(const Problem& problem, const Json* section, 
 }  // namespace
 
 std::vector<PlannerSpec> peer_planners() {
+  // OMPL writes its informational messages to stdout, among a command's records: only its
+  // warnings and errors are wanted (as rrtbench-ompl has it). Set once, as the table is built.
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   PlannerSpec rrt{
       .name = "ompl-rrt",
       .description = "OMPL's control::RRT with MSL's SelectInput and OMPL's own uniform sampler "

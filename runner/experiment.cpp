@@ -5,8 +5,10 @@
 
 #include "core/hashing.h"
 #include "core/samplers/discrete_draw.h"
+#include "core/samplers/sampler_registry.h"
 #include "core/seeding.h"
 #include "runner/args.h"
+#include "runner/engine/planners.h"
 
 namespace rrtbench::cli {
 
@@ -42,11 +44,23 @@ void check_run_count(const ExperimentPlan& plan) {
                              "); use fewer trials or queries, or split the plan");
 }
 
+namespace {
+
+// Whether the plan runs planner p with the task's sampler s: every pair but one the planner
+// cannot run (planner_runs_sampler: OMPL's own-draw planners run U-PDF only).
+bool plan_runs(const ComponentConfig& planner, const ComponentConfig& sampler) {
+  return planner_runs_sampler(registered_planner(planner.component), sampler_spec(sampler.component));
+}
+
+}  // namespace
+
 long double run_count(const ExperimentPlan& plan) {
   long double n = 0;
   for (const PlanTask& task : plan.tasks)
     for (const PlanVariant& v : task.variants)
-      n += static_cast<long double>(plan.planners.size()) * v.samplers.size() * task.queries * plan.trials_of(task);
+      for (const ComponentConfig& p : plan.planners)
+        for (const ComponentConfig& s : v.samplers)
+          if (plan_runs(p, s)) n += static_cast<long double>(task.queries) * plan.trials_of(task);
   return n;
 }
 
@@ -57,7 +71,8 @@ std::vector<PlannedRun> expand_plan(const ExperimentPlan& plan) {
     for (int v = 0; v < static_cast<int>(task.variants.size()); ++v)
       for (int p = 0; p < static_cast<int>(plan.planners.size()); ++p)
         for (int s = 0; s < static_cast<int>(task.samplers.size()); ++s) {
-          if (!task.variants[v].runs_sampler(task.samplers[s].name)) continue;
+          if (!task.variants[v].runs_sampler(task.samplers[s].name) || !plan_runs(plan.planners[p], task.samplers[s]))
+            continue;
           for (int q = 0; q < task.queries; ++q)
             for (int k = 0; k < plan.trials_of(task); ++k) {
               PlannedRun r{t, v, p, s,

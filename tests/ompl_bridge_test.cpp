@@ -1,9 +1,12 @@
 // rrtbench-ompl's adapters and planner against rrtbench's core (built only with OMPL).
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include <ompl/base/PlannerStatus.h>
 #include <ompl/base/ScopedState.h>
@@ -235,11 +238,12 @@ TEST(OmplCli, PlanPrintsRrtbenchsRecordAndTree) {
   ASSERT_EQ(ours.status, 0) << ours.err;
   ASSERT_EQ(theirs.status, 0) << theirs.err;
   nlohmann::json a = testing::record_without_time(ours.out), b = testing::record_without_time(theirs.out);
-  EXPECT_EQ(b["planner"], "rrt");
+  // The record names the OMPL planner that ran (a registered planner); all else is rrt's.
+  EXPECT_EQ(b["planner"], "ompl-rrt-same-draws");
   EXPECT_EQ(b["implementation"], "ompl::control::RRT (OMPL 1.5.2)");
   EXPECT_EQ(b["sampling"], "rrtbench");
-  b.erase("implementation");
-  b.erase("sampling");
+  for (const char* key : {"implementation", "sampling", "planner"}) b.erase(key);
+  a.erase("planner");
   EXPECT_EQ(a, b);
   auto slurp = [](const std::filesystem::path& p) {
     std::ifstream in(p);
@@ -266,10 +270,11 @@ TEST(OmplCli, LearnedSamplersPlanTheSameWithRrtbenchsDraws) {
     const auto theirs = run_shell(kOmplExe + " " + args + " --sampling rrtbench");
     ASSERT_EQ(ours.status, 0) << ours.err;
     ASSERT_EQ(theirs.status, 0) << theirs.err;
-    nlohmann::json b = testing::record_without_time(theirs.out);
-    b.erase("implementation");
-    b.erase("sampling");
-    EXPECT_EQ(testing::record_without_time(ours.out), b) << sampler;
+    nlohmann::json a = testing::record_without_time(ours.out), b = testing::record_without_time(theirs.out);
+    EXPECT_EQ(b["planner"], "ompl-rrt-same-draws");
+    for (const char* key : {"implementation", "sampling", "planner"}) b.erase(key);
+    a.erase("planner");
+    EXPECT_EQ(a, b) << sampler;
     EXPECT_EQ(b["draw"], "rejection");
   }
 }
@@ -334,6 +339,96 @@ TEST(OmplLog, TheStatusEnumIsOmplsOwn) {
               ompl::base::PlannerStatus(static_cast<ompl::base::PlannerStatus::StatusType>(i)).asString());
   EXPECT_EQ(names[ompl::base::PlannerStatus::EXACT_SOLUTION], "Exact solution");
   EXPECT_EQ(names[ompl::base::PlannerStatus::TIMEOUT], "Timeout");
+}
+
+}  // namespace
+}  // namespace rrtbench
+
+namespace rrtbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp_file(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// runs.csv without its last column (time_s).
+std::string runs_without_time(const fs::path& dir) {
+  std::ifstream in(dir / "runs.csv");
+  std::string out;
+  for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
+// OMPL's RRT is a planner of plans like rrt: a plan with both and a configured sampler runs
+// (ompl-rrt, which draws with OMPL's own uniform sampler, only with uniform), shards, resumes and
+// merges to the same outputs, and its tables have rows for both planners.
+TEST(OmplPlanners, APlanWithOmplsRrtRunsShardsResumesAndMerges) {
+  const fs::path root = fs::temp_directory_path() / ("rrtbench_ompl_plan_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root);
+  const fs::path plan = root / "plan.json";
+  std::ofstream(plan) << R"({"name": "ompl-plan", "base_seed": 3, "trials": 2, "draw": "alias",
+    "planners": ["rrt", "ompl-rrt"],
+    "tasks": [{"task": 2, "scenario": ")" << testing::source_path("scenarios/task2.json") << R"(", "queries": 2,
+               "samplers": ["uniform", {"name": "custom-mix0.3", "sampler": "custom", "params": {"uniform_mix": 0.3}}]}]})";
+  const std::string paper = " --paper " + testing::source_path("results/paper");
+  auto reproduce = [&](const std::string& dir, const std::string& extra) {
+    return testing::run_rrtbench("reproduce --plan " + plan.string() + paper + " --out " + (root / dir).string() + " " + extra);
+  };
+  const auto whole = reproduce("whole", "--jobs 2");
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  const std::vector<cli::RunResult> rows = cli::read_runs_csv((root / "whole" / "runs.csv").string());
+  std::map<std::pair<std::string, std::string>, int> cells;
+  for (const cli::RunResult& r : rows) ++cells[{r.key.planner, r.key.sampler}];
+  const std::map<std::pair<std::string, std::string>, int> expected = {
+      {{"ompl-rrt", "uniform"}, 4}, {{"rrt", "custom-mix0.3"}, 4}, {{"rrt", "uniform"}, 4}};
+  EXPECT_EQ(cells, expected);
+  const std::string table = slurp_file(root / "whole" / "table.csv");
+  EXPECT_NE(table.find("task2,base,ompl-rrt,uniform,4,"), std::string::npos) << table;
+  EXPECT_NE(table.find("task2,base,rrt,custom-mix0.3,4,"), std::string::npos) << table;
+  EXPECT_EQ(slurp_file(root / "whole" / "runs.csv").find("ompl-rrt,custom"), std::string::npos);
+
+  // Resumed after 5 of its 12 runs: the same outputs.
+  const auto first = reproduce("resumed", "--max-runs 5");
+  ASSERT_EQ(first.status, 3) << first.err;
+  ASSERT_EQ(reproduce("resumed", "--jobs 1").status, 0);
+  EXPECT_EQ(runs_without_time(root / "resumed"), runs_without_time(root / "whole"));
+  // Two shards merged by `table`: the same tables.
+  ASSERT_EQ(reproduce("s1", "--shard 1/2").status, 0);
+  ASSERT_EQ(reproduce("s2", "--shard 2/2").status, 0);
+  const auto merged = testing::run_rrtbench("table " + (root / "s1").string() + " " + (root / "s2").string() + paper +
+                                            " --out " + (root / "merged").string());
+  ASSERT_EQ(merged.status, 0) << merged.err;
+  for (const char* f : {"table.csv", "claims.csv", "distributions/task2.json"}) {
+    EXPECT_EQ(slurp_file(root / "merged" / f), slurp_file(root / "whole" / f)) << f;
+    EXPECT_EQ(slurp_file(root / "resumed" / f), slurp_file(root / "whole" / f)) << f;
+  }
+  EXPECT_EQ(runs_without_time(root / "merged"), runs_without_time(root / "whole"));
+  // The record of one OMPL run names the planner that ran and replays from its seed.
+  const cli::RunResult& ompl_row = *std::find_if(rows.begin(), rows.end(), [](const cli::RunResult& r) {
+    return r.key.planner == "ompl-rrt";
+  });
+  const auto replay = testing::run_rrtbench("plan --scenario " + testing::source_path("scenarios/task2.json") +
+                                            " --planner ompl-rrt --sampler uniform --seed " +
+                                            std::to_string(ompl_row.seed) + " --start " +
+                                            cli::exact_number(ompl_row.start[0]) + "," +
+                                            cli::exact_number(ompl_row.start[1]) + "," +
+                                            cli::exact_number(ompl_row.start[2]));
+  ASSERT_EQ(replay.status, 0) << replay.err;
+  const nlohmann::json record = nlohmann::json::parse(replay.out);
+  EXPECT_EQ(record["planner"], "ompl-rrt");
+  EXPECT_EQ(record["sampling"], "ompl");
+  EXPECT_EQ(record["tree_vertices"], ompl_row.metric("tree_vertices"));
+  EXPECT_EQ(record["success"], ompl_row.success());
+  // An own-draw planner with another sampler is refused, naming why.
+  const auto refused = testing::run_rrtbench("plan --scenario " + testing::source_path("scenarios/task2.json") +
+                                             " --planner ompl-rrt --sampler goal-bias");
+  EXPECT_NE(refused.status, 0);
+  EXPECT_NE(refused.err.find("own uniform sampler; run it with sampler uniform"), std::string::npos) << refused.err;
+  fs::remove_all(root);
 }
 
 }  // namespace

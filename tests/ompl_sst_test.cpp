@@ -346,7 +346,7 @@ TEST(OmplSstCli, PlanRunsOmplsSstFromTheSection) {
   ASSERT_EQ(b.status, 0) << b.err;
   const nlohmann::json j = testing::record_without_time(a.out);
   EXPECT_EQ(j, testing::record_without_time(b.out));  // a run replays alone
-  EXPECT_EQ(j["planner"], "sst");
+  EXPECT_EQ(j["planner"], "ompl-sst");  // the registered planner that ran
   EXPECT_EQ(j["implementation"], "ompl::control::SST (OMPL 1.5.2)");
   EXPECT_EQ(j["sampling"], "ompl");
   EXPECT_EQ(j["success_rule"], kAnyVertexRule);

@@ -10,6 +10,7 @@
 #include "core/distribution_file.h"
 #include "runner/atomic_file.h"
 #include "runner/engine/collection.h"
+#include "runner/engine/planners.h"
 #include "runner/parallel.h"
 
 namespace rrtbench::cli {
@@ -149,10 +150,9 @@ std::vector<RunResult> RunEngine::run(const std::vector<EngineRun>& runs, const 
     const RunUnit& u = m.units.at(r.unit).spec;
     if (u.samplers.at(static_cast<std::size_t>(r.sampler)).spec->needs_distribution && !u.distribution && !u.collect)
       throw std::runtime_error(unit_name(u) + ": sampler " + r.key.sampler + " needs a learned distribution and has none");
-    // A planner that draws from its own generators cannot take the run's sampler: only U-PDF is
-    // what it does, so a run keyed by any other sampler would misname what was drawn.
+    // A run keyed by a sampler its planner does not draw from would misname what was drawn.
     const PlannerSetup& planner = u.planners.at(static_cast<std::size_t>(r.planner));
-    if (planner.spec->sampling == "ompl" && u.samplers.at(static_cast<std::size_t>(r.sampler)).spec->name != "uniform")
+    if (!planner_runs_sampler(*planner.spec, *u.samplers.at(static_cast<std::size_t>(r.sampler)).spec))
       throw std::runtime_error(unit_name(u) + ": planner " + planner.name + " draws x_rand with " +
                                planner.spec->implementation + "'s own uniform sampler; run it with sampler uniform, "
                                "or use a planner that draws from the run's sampler");

@@ -28,4 +28,8 @@ const PlannerSpec& registered_planner(const std::string& name) {
   throw std::invalid_argument("unknown planner \"" + name + "\" (known: " + known + ")");
 }
 
+bool planner_runs_sampler(const PlannerSpec& planner, const SamplerSpec& sampler) {
+  return planner.sampling != "ompl" || sampler.name == "uniform";
+}
+
 }  // namespace rrtbench::cli

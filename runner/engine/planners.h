@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/planning/planner_registry.h"
+#include "core/samplers/sampler_registry.h"
 
 namespace rrtbench::cli {
 
@@ -14,5 +15,10 @@ const std::map<std::string, PlannerSpec>& registered_planners();
 
 /// The spec of `name`; throws std::invalid_argument naming the known planners otherwise.
 const PlannerSpec& registered_planner(const std::string& name);
+
+/// Whether runs of `planner` can be keyed by `sampler`: a planner that draws x_rand with its own
+/// generators (PlannerSpec::sampling "ompl") draws what U-PDF draws, so it runs with "uniform"
+/// only (a plan leaves out its other pairs; a command refuses them); every other pair runs.
+bool planner_runs_sampler(const PlannerSpec& planner, const SamplerSpec& sampler);
 
 }  // namespace rrtbench::cli
