@@ -349,18 +349,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp_file(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+std::string slurp_file(const fs::path& p) { return testing::file_text(p.string()); }
 
-// runs.csv without its last column (time_s).
-std::string runs_without_time(const fs::path& dir) {
-  std::ifstream in(dir / "runs.csv");
-  std::string out;
-  for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',')) + "\n";
-  return out;
-}
+std::string runs_without_time(const fs::path& dir) { return testing::runs_without_time(dir.string()); }
 
 // OMPL's RRT is a planner of plans like rrt: a plan with both and a configured sampler runs
 // (ompl-rrt, which draws with OMPL's own uniform sampler, only with uniform), shards, resumes and

@@ -30,18 +30,9 @@ using namespace rrtbench::cli;
 
 Result sh(const std::string& cmd) { return rrtbench::testing::run_shell(cmd); }
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+std::string read(const fs::path& p) { return rrtbench::testing::file_text(p.string()); }
 
-// runs.csv with its last column (time_s) cut from every line.
-std::string runs_without_time(const fs::path& dir) {
-  std::ifstream in(dir / "runs.csv");
-  std::string out;
-  for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',')) + "\n";
-  return out;
-}
+std::string runs_without_time(const fs::path& dir) { return rrtbench::testing::runs_without_time(dir.string()); }
 
 class Reproduce : public ::testing::Test {
  protected:

@@ -36,6 +36,21 @@ inline std::string read_source_file(const std::string& relative) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
+/// A file's text, "" when it cannot be read (a test's own output that was not written).
+inline std::string file_text(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+/// DIR/runs.csv with its last column (time_s) cut from every line: what must not change
+/// between runs of the same plan.
+inline std::string runs_without_time(const std::string& dir) {
+  std::ifstream in(dir + "/runs.csv");
+  std::string out;
+  for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
 /// tests/data/good/fixture.json's text with a goal tolerance of 1e-9 (no run can succeed, so
 /// its collection finds no S) and `tests` collection tests.
 inline std::string fixture_that_never_succeeds(int tests) {

@@ -53,8 +53,9 @@ const std::map<std::string, PlannerSpec>& builtin_planners() {
   return planners;
 }
 
-const PlannerSpec& planner_spec(const std::string& name) {
-  const auto& planners = builtin_planners();
+const PlannerSpec& planner_spec(const std::string& name) { return planner_spec_in(builtin_planners(), name); }
+
+const PlannerSpec& planner_spec_in(const std::map<std::string, PlannerSpec>& planners, const std::string& name) {
   const auto it = planners.find(name);
   if (it != planners.end()) return it->second;
   std::string known;

@@ -46,5 +46,7 @@ const std::map<std::string, PlannerSpec>& builtin_planners();
 
 /// The spec of `name`; throws std::invalid_argument naming the known planners otherwise.
 const PlannerSpec& planner_spec(const std::string& name);
+/// The same in another table of planners (the runner's, OMPL's beside these).
+const PlannerSpec& planner_spec_in(const std::map<std::string, PlannerSpec>& planners, const std::string& name);
 
 }  // namespace rrtbench

@@ -19,14 +19,7 @@ const std::map<std::string, PlannerSpec>& registered_planners() {
   return planners;
 }
 
-const PlannerSpec& registered_planner(const std::string& name) {
-  const auto& planners = registered_planners();
-  const auto it = planners.find(name);
-  if (it != planners.end()) return it->second;
-  std::string known;
-  for (const auto& [n, spec] : planners) known += (known.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown planner \"" + name + "\" (known: " + known + ")");
-}
+const PlannerSpec& registered_planner(const std::string& name) { return planner_spec_in(registered_planners(), name); }
 
 bool planner_runs_sampler(const PlannerSpec& planner, const SamplerSpec& sampler) {
   return planner.sampling != "ompl" || sampler.name == "uniform";
