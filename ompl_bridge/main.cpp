@@ -13,15 +13,16 @@ int main(int argc, char** argv) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   const rrtbench::cli::CommandTable commands = {
       {"plan",
-       {"rrtbench-ompl plan --scenario F --sampler uniform|goal-bias [--sampling ompl|rrtbench] "
+       {"rrtbench-ompl plan --scenario F --sampler uniform|NAME [--sampling ompl|rrtbench] "
         "[--success-rule msl_nearest_vertex|any_vertex_within_tolerance] [--start x,y,theta] "
         "[--seed N] [--max-iterations N] [--time-limit S] [--tree-out F.csv] "
         "[--distribution DIST.json --draw alias|rejection --uniform-mix L, with --sampling rrtbench] "
         "[--planner rrt|sst; sst: OMPL's SST with --sampler uniform, its own draws, /planner/sst's radii]",
         plan_command,
-        "Plans one run with OMPL's planner on an rrtbench scenario and prints the same JSON record as rrtbench plan.",
+        "Plans one run with OMPL's planner (ompl-rrt, ompl-rrt-same-draws or ompl-sst, as rrtbench plan --planner "
+        "would) on an rrtbench scenario and prints the same JSON record as rrtbench plan.",
         {{"--scenario F", "the scenario file (required)"},
-         {"--sampler NAME", "uniform or goal-bias; with --sampling rrtbench any rrtbench sampler (required)"},
+         {"--sampler NAME", "uniform; with --sampling rrtbench any rrtbench sampler (required)"},
          {"--sampling ompl|rrtbench", "OMPL's own sampler and RNG, or rrtbench's sampler and RNG (then OMPL grows "
                                       "rrtbench's tree exactly) (default ompl)"},
          {"--success-rule RULE", "msl_nearest_vertex (the paper's) or any_vertex_within_tolerance (default: the "

@@ -33,7 +33,9 @@ std::string ompl_planner_for(const cli::Args& args) {
   }
   if (planner != "rrt") throw UsageError("planner " + planner + " has no OMPL counterpart here (known: rrt, sst)");
   if (sampling == "ompl" && sampler != "uniform")
-    throw UsageError("sampler " + sampler + " needs --sampling rrtbench: OMPL's control::RRT draws uniformly");
+    throw UsageError("sampler " + sampler +
+                     " needs --sampling rrtbench: OMPL's control::RRT draws uniformly (its own goal biasing is "
+                     "planner ompl-rrt's parameter goal_bias, set in an experiment plan)");
   if (auto rule = args.get("success-rule")) {
     try {
       (void)parse_success_rule(*rule);
