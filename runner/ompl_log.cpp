@@ -63,17 +63,22 @@ struct Block {
   std::vector<const RunResult*> runs;
 };
 
-std::string log_text(const std::string& task, const std::string& variant, const std::vector<Block>& blocks,
-                     const OmplLogHeader& h) {
+// The properties of every run, sorted by name as OMPL writes them; each a metric index, or a
+// negative code for the run's status, query, trial and seed.
+enum Extra { kStatus = -1, kQuery = -2, kTrial = -3, kSeed = -4 };
+using Properties = std::vector<std::pair<std::string, int>>;
+
+Properties run_properties() {
+  Properties props = {{"status ENUM", kStatus}, {"query INTEGER", kQuery}, {"trial INTEGER", kTrial}, {"seed INTEGER", kSeed}};
   const auto& metrics = run_metrics();
-  // The properties of every run, sorted by name as OMPL writes them; each a metric index, or a
-  // negative code for the run's status, query, trial and seed.
-  enum Extra { kStatus = -1, kQuery = -2, kTrial = -3, kSeed = -4 };
-  std::vector<std::pair<std::string, int>> props = {
-      {"status ENUM", kStatus}, {"query INTEGER", kQuery}, {"trial INTEGER", kTrial}, {"seed INTEGER", kSeed}};
   for (std::size_t i = 0; i < metrics.size(); ++i) props.emplace_back(property_of(metrics[i]), static_cast<int>(i));
   std::sort(props.begin(), props.end());
+  return props;
+}
 
+// The log's experiment part, up to and including the number of planners.
+std::string experiment_text(const std::string& task, const std::string& variant, const std::vector<Block>& blocks,
+                            const OmplLogHeader& h) {
   std::size_t runs_per_planner = 0;
   double total_time = 0.0;
   const int time_index = run_metric_index("time_s");
@@ -124,38 +129,50 @@ std::string log_text(const std::string& task, const std::string& variant, const 
   // (appended piece by piece: GCC 12's -Wrestrict misfires on "literal" + string chains here)
   for (const std::string& s : ompl_status_names()) out.append("|").append(s);
   out.append("\n").append(std::to_string(blocks.size())).append(" planners\n");
-  for (const Block& b : blocks) {
-    out += "control_" + b.planner + "_" + b.sampler + "\n";
-    const auto impl = h.implementation.find(b.planner);
-    const std::vector<std::pair<std::string, std::string>> common = {
-        {"implementation", impl == h.implementation.end() ? "rrtbench" : impl->second},
-        {"planner", b.planner},
-        {"sampler", b.sampler}};
-    out += std::to_string(common.size()) + " common properties\n";
-    for (const auto& [name, value] : common) out += name + " = " + value + "\n";
-    out += std::to_string(props.size()) + " properties for each run\n";
-    for (const auto& p : props) out += p.first + "\n";
-    out += std::to_string(b.runs.size()) + " runs\n";
-    for (const RunResult* r : b.runs) {
-      for (const auto& [name, index] : props) {
-        switch (index) {
-          case kStatus: out += std::to_string(r->success() ? kExactSolution : kTimeout); break;
-          case kQuery: out += std::to_string(r->key.query); break;
-          case kTrial: out += std::to_string(r->key.trial); break;
-          case kSeed: out += std::to_string(r->seed); break;
-          default: {
-            const RunMetricSpec& m = metrics[static_cast<std::size_t>(index)];
-            // A path metric of a failed run is no value (table.csv leaves it out too).
-            if (m.summary != MetricSummary::kMeanOverSuccesses || r->success())
-              out += value_text(m, r->metrics[static_cast<std::size_t>(index)]);
-          }
+  return out;
+}
+
+// One planner configuration's block: its common properties, the run properties, a line per run.
+std::string block_text(const Block& b, const Properties& props, const OmplLogHeader& h) {
+  const auto& metrics = run_metrics();
+  std::string out = "control_" + b.planner + "_" + b.sampler + "\n";
+  const auto impl = h.implementation.find(b.planner);
+  const std::vector<std::pair<std::string, std::string>> common = {
+      {"implementation", impl == h.implementation.end() ? "rrtbench" : impl->second},
+      {"planner", b.planner},
+      {"sampler", b.sampler}};
+  out += std::to_string(common.size()) + " common properties\n";
+  for (const auto& [name, value] : common) out += name + " = " + value + "\n";
+  out += std::to_string(props.size()) + " properties for each run\n";
+  for (const auto& p : props) out += p.first + "\n";
+  out += std::to_string(b.runs.size()) + " runs\n";
+  for (const RunResult* r : b.runs) {
+    for (const auto& [name, index] : props) {
+      switch (index) {
+        case kStatus: out += std::to_string(r->success() ? kExactSolution : kTimeout); break;
+        case kQuery: out += std::to_string(r->key.query); break;
+        case kTrial: out += std::to_string(r->key.trial); break;
+        case kSeed: out += std::to_string(r->seed); break;
+        default: {
+          const RunMetricSpec& m = metrics[static_cast<std::size_t>(index)];
+          // A path metric of a failed run is no value (table.csv leaves it out too).
+          if (m.summary != MetricSummary::kMeanOverSuccesses || r->success())
+            out += value_text(m, r->metrics[static_cast<std::size_t>(index)]);
         }
-        out += "; ";
       }
-      out += "\n";
+      out += "; ";
     }
-    out += ".\n";
+    out += "\n";
   }
+  out += ".\n";
+  return out;
+}
+
+std::string log_text(const std::string& task, const std::string& variant, const std::vector<Block>& blocks,
+                     const OmplLogHeader& h) {
+  const Properties props = run_properties();
+  std::string out = experiment_text(task, variant, blocks, h);
+  for (const Block& b : blocks) out += block_text(b, props, h);
   return out;
 }
 

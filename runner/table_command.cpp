@@ -22,6 +22,7 @@
 #include "runner/atomic_file.h"
 #include "runner/commands.h"
 #include "runner/dir_lock.h"
+#include "runner/engine/sinks.h"
 #include "runner/experiment.h"
 #include "runner/manifest.h"
 #include "runner/ompl_log.h"
@@ -177,20 +178,8 @@ void remove_if_only_the_lock(const fs::path& dir) {
   fs::remove(dir, ignored);
 }
 
-// The merge of `dirs` into `out`, which this process has locked.
-void merge(const std::vector<std::string>& dirs, const std::string& out, const std::string& paper) {
-  std::vector<Input> directories;
-  for (const std::string& dir : dirs) directories.push_back(read_input(dir));
-  check_shards(directories);
-  for (const std::string& dir : dirs)
-    if (fs::exists(out) && fs::equivalent(out, dir))
-      throw std::runtime_error("--out " + out + " is also an input (" + dir +
-                               "): the merge would overwrite what it reads; write it to another directory");
-  if (fs::exists(fs::path(out) / "run_config.json"))
-    throw std::runtime_error("--out " + out + " holds a reproduce run (run_config.json): a merge there would sit "
-                             "beside another run's configuration; write it to a directory of its own");
-
-  // Runs: every run key exactly once over all directories.
+// Every run key exactly once over all directories, in run order.
+std::vector<RunResult> merged_runs(const std::vector<std::string>& dirs) {
   std::map<RunKey, std::pair<RunResult, std::string>> runs;  // key -> (row, the file it came from)
   for (const std::string& dir : dirs) {
     const std::string file = (fs::path(dir) / "runs.csv").string();
@@ -212,43 +201,90 @@ void merge(const std::vector<std::string>& dirs, const std::string& out, const s
   rows.reserve(runs.size());
   for (auto& [key, value] : runs) rows.push_back(std::move(value.first));
   std::sort(rows.begin(), rows.end(), run_order);
+  return rows;
+}
 
-  // Distributions: one per (task, variant), the same in every directory that has one; a
-  // variant's in distributions/VARIANT/. The variants' scenarios (variants/VARIANT/*.json) are
-  // copied likewise, so the merge replays as its shards do.
-  std::vector<DistributionFile> kept;
+// The files a merge carries over: the distributions, one per (task, variant), the same in every
+// directory that has one (a variant's in distributions/VARIANT/), and the variants' scenarios
+// (variants/VARIANT/*.json), so the merge replays as its shards do.
+struct MergedFiles {
+  std::vector<DistributionFile> distributions;
   std::map<std::string, std::pair<std::string, std::string>> variant_scenarios;  // relative path -> (source, bytes)
-  for (const std::string& dir : dirs) {
-    const fs::path sub = fs::path(dir) / "distributions";
-    if (fs::exists(sub) && !fs::is_directory(sub)) throw std::runtime_error(sub.string() + ": not a directory");
-    for (const fs::path& p : json_files(sub)) {
-      DistributionFile d = read_distribution(p, sub);
-      const fs::path variant = fs::path(d.name).parent_path();
-      const auto same_task = std::find_if(kept.begin(), kept.end(), [&](const auto& k) {
-        return k.task == d.task && fs::path(k.name).parent_path() == variant;
-      });
-      if (same_task != kept.end()) {
-        if (same_task->json != d.json)
-          throw std::runtime_error("the distributions for " + d.task + (variant.empty() ? "" : " variant " + variant.string()) +
-                                   " differ: " + same_task->path + " and " + d.path);
-        continue;
-      }
-      const auto same_name = std::find_if(kept.begin(), kept.end(), [&](const auto& k) { return k.name == d.name; });
-      if (same_name != kept.end())
-        throw std::runtime_error(same_name->path + " (" + same_name->task + ") and " + d.path + " (" + d.task +
-                                 ") have the same file name");
-      kept.push_back(std::move(d));
+};
+
+void merge_distributions(const std::string& dir, std::vector<DistributionFile>& kept) {
+  const fs::path sub = fs::path(dir) / "distributions";
+  if (fs::exists(sub) && !fs::is_directory(sub)) throw std::runtime_error(sub.string() + ": not a directory");
+  for (const fs::path& p : json_files(sub)) {
+    DistributionFile d = read_distribution(p, sub);
+    const fs::path variant = fs::path(d.name).parent_path();
+    const auto same_task = std::find_if(kept.begin(), kept.end(), [&](const auto& k) {
+      return k.task == d.task && fs::path(k.name).parent_path() == variant;
+    });
+    if (same_task != kept.end()) {
+      if (same_task->json != d.json)
+        throw std::runtime_error("the distributions for " + d.task + (variant.empty() ? "" : " variant " + variant.string()) +
+                                 " differ: " + same_task->path + " and " + d.path);
+      continue;
     }
+    const auto same_name = std::find_if(kept.begin(), kept.end(), [&](const auto& k) { return k.name == d.name; });
+    if (same_name != kept.end())
+      throw std::runtime_error(same_name->path + " (" + same_name->task + ") and " + d.path + " (" + d.task +
+                               ") have the same file name");
+    kept.push_back(std::move(d));
+  }
+}
+
+MergedFiles merged_files(const std::vector<std::string>& dirs) {
+  MergedFiles files;
+  for (const std::string& dir : dirs) {
+    merge_distributions(dir, files.distributions);
     const fs::path variants = fs::path(dir) / "variants";
     for (const fs::path& p : json_files(variants)) {
       const std::string name = p.lexically_relative(variants).generic_string();
       std::string bytes = read_text_file_or_throw(p.string());
-      const auto [it, inserted] = variant_scenarios.emplace(name, std::pair{p.string(), bytes});
+      const auto [it, inserted] = files.variant_scenarios.emplace(name, std::pair{p.string(), bytes});
       if (!inserted && it->second.second != bytes)
         throw std::runtime_error("the variant scenarios " + it->second.first + " and " + p.string() +
                                  " differ: are these shards of one configuration?");
     }
   }
+  return files;
+}
+
+// Where the runs came from, and (from that) the OMPL logs of the whole merge: a shard's are of
+// its runs only. A configuration not written by reproduce (made by hand) may lack what the logs'
+// header says: then the merge has no logs, and says why; a failure to write them is an error.
+void write_merge_provenance(const std::vector<std::string>& dirs, const std::string& out,
+                            const std::vector<RunResult>& rows) {
+  std::optional<OmplLogHeader> header;
+  if (write_merge_manifest(out, dirs, rows.size())) {
+    try {
+      header = ompl_log_header(out);
+    } catch (const std::runtime_error& e) {
+      std::cerr << "table: warning: no OMPL benchmark logs: " << e.what() << "\n";
+    }
+  } else {
+    std::cerr << "table: warning: no manifest.json and no OMPL benchmark logs: " << dirs.front()
+              << " has no run_config.json, so nothing says what its runs are of\n";
+  }
+  if (header) OmplLogSink(*header, fs::path(out) / "ompl").finish(rows);
+}
+
+// The merge of `dirs` into `out`, which this process has locked.
+void merge(const std::vector<std::string>& dirs, const std::string& out, const std::string& paper) {
+  std::vector<Input> directories;
+  for (const std::string& dir : dirs) directories.push_back(read_input(dir));
+  check_shards(directories);
+  for (const std::string& dir : dirs)
+    if (fs::exists(out) && fs::equivalent(out, dir))
+      throw std::runtime_error("--out " + out + " is also an input (" + dir +
+                               "): the merge would overwrite what it reads; write it to another directory");
+  if (fs::exists(fs::path(out) / "run_config.json"))
+    throw std::runtime_error("--out " + out + " holds a reproduce run (run_config.json): a merge there would sit "
+                             "beside another run's configuration; write it to a directory of its own");
+  const std::vector<RunResult> rows = merged_runs(dirs);
+  const MergedFiles files = merged_files(dirs);
 
   // Output. The earlier merge's outputs go first, runs.csv first, and runs.csv is written last:
   // as for a reproduce run (runner/run_outputs.h), a directory with a runs.csv is a finished
@@ -261,45 +297,28 @@ void merge(const std::vector<std::string>& dirs, const std::string& out, const s
                              " but no runs.csv: not a finished merge; use another --out or remove them");
   remove_run_outputs(out);
   std::vector<std::string> sources;  // Table 1 is of the paper's scenarios: the base variants'
-  for (const DistributionFile& d : kept)
+  for (const DistributionFile& d : files.distributions)
     if (fs::path(d.name).parent_path().empty()) sources.push_back(d.path);
   write_tables(rows, paper, sources, out);
   write_metrics_description(out);
   const fs::path out_dist = fs::path(out) / "distributions";
-  for (const DistributionFile& d : kept) {
+  for (const DistributionFile& d : files.distributions) {
     fs::create_directories((out_dist / d.name).parent_path());
     write_file_atomically((out_dist / d.name).string(), d.bytes);
   }
-  for (const auto& [name, source] : variant_scenarios) {
+  for (const auto& [name, source] : files.variant_scenarios) {
     const fs::path to = fs::path(out) / "variants" / name;
     fs::create_directories(to.parent_path());
     write_file_atomically(to.string(), source.second);
   }
-  // Where the runs came from, and (from that) the OMPL logs of the whole merge: a shard's are
-  // of its runs only.
-  // A configuration not written by reproduce (made by hand) may lack what the logs' header says:
-  // then the merge has no logs, and says why; a failure to write them is an error.
-  std::optional<OmplLogHeader> header;
-  if (write_merge_manifest(out, dirs, rows.size())) {
-    try {
-      header = ompl_log_header(out);
-    } catch (const std::runtime_error& e) {
-      std::cerr << "table: warning: no OMPL benchmark logs: " << e.what() << "\n";
-    }
-  } else {
-    std::cerr << "table: warning: no manifest.json and no OMPL benchmark logs: " << dirs.front()
-              << " has no run_config.json, so nothing says what its runs are of\n";
-  }
-  if (header) write_ompl_logs(rows, *header, fs::path(out) / "ompl", true);
-  std::string csv = runs_csv_header();
-  for (const RunResult& r : rows) csv += to_csv_line(r);
-  write_file_atomically((fs::path(out) / "runs.csv").string(), csv);
+  write_merge_provenance(dirs, out, rows);
+  RunsCsvSink(fs::path(out) / "runs.csv").finish(rows);
 
   OrderedJson summary;
   summary["out"] = out;
   summary["directories"] = dirs.size();
   summary["runs"] = rows.size();
-  summary["distributions"] = kept.size();
+  summary["distributions"] = files.distributions.size();
   std::cout << summary.dump() << "\n";
 }
 
