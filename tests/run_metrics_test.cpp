@@ -354,10 +354,9 @@ TEST_F(RunsCsvFile, ColumnsInAnotherOrderReadTheSameRowsAndASubsetIsAnUnknownVer
 }
 
 TEST(RunsCsv, TheLongestPossibleRowFitsTheRowBound) {
-  // Longest names the identity can hold and numbers of the most characters %.17g writes.
-  std::string planner, sampler;
-  for (const auto& [name, spec] : builtin_planners()) planner = name.size() > planner.size() ? name : planner;
-  for (const auto& [name, spec] : builtin_samplers()) sampler = name.size() > sampler.size() ? name : sampler;
+  // Longest names the identity can hold (a plan's configured planners and samplers are safe
+  // names too) and numbers of the most characters %.17g writes.
+  const std::string planner(kMaxNameLength, 'p'), sampler(kMaxNameLength, 's');
   const double widest = -1.2345678901234567e-300;
   State start;
   start.fill(widest);
