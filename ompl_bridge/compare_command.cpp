@@ -150,8 +150,8 @@ std::vector<cli::EngineRun> comparison_runs(const cli::RunUnit& unit, std::size_
 
 /// The outcome fields two runs growing the same tree share (time excluded).
 bool same_outcome(const RunResult& a, const RunResult& b) {
-  if (a.detail.outcome.goal_vertex != b.detail.outcome.goal_vertex ||
-      a.detail.outcome.goal_distance != b.detail.outcome.goal_distance)
+  if (a.detail->outcome.goal_vertex != b.detail->outcome.goal_vertex ||
+      a.detail->outcome.goal_distance != b.detail->outcome.goal_distance)
     return false;
   const auto& metrics = run_metrics();
   for (std::size_t m = 0; m < metrics.size(); ++m)
@@ -169,8 +169,8 @@ std::string fixed(double v, int digits) {
 std::pair<double, double> throughput(const std::vector<RunResult>& list) {
   double iterations = 0.0, time = 0.0;
   for (const RunResult& r : list) {
-    iterations += r.detail.outcome.iterations;
-    time += r.detail.outcome.time_s;
+    iterations += r.detail->outcome.iterations;
+    time += r.detail->outcome.time_s;
   }
   return {iterations, time};
 }
@@ -259,7 +259,7 @@ cli::OmplLogHeader log_header(const CompareOptions& o, const std::vector<Scenari
                                           "the machine); no memory limit.")
                             : std::string("; no time or memory limit."));
   for (const RunResult& r : rows)
-    if (!r.detail.implementation.empty()) log.implementation[r.key.planner] = r.detail.implementation;
+    if (!r.detail->implementation.empty()) log.implementation[r.key.planner] = r.detail->implementation;
   return log;
 }
 

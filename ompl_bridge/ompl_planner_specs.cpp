@@ -78,7 +78,8 @@ void check_rrt_section(const JsonContext& ctx, const Json& section, const std::s
 std::unique_ptr<Planner> build_rrt(const Problem& problem, const Json* section, bool same_draws) {
   if (section) {
     Diagnostics problems;
-    check_rrt_section(JsonContext("planner ompl-rrt", problems), *section, "", !same_draws);
+    check_rrt_section(JsonContext(same_draws ? "planner ompl-rrt-same-draws" : "planner ompl-rrt", problems), *section,
+                      "", !same_draws);
     if (!problems.empty()) throw std::invalid_argument(problems.front().str());
   }
   const OmplOptions options{.step_s = problem.step_s,

@@ -66,6 +66,7 @@ int batch_command(const std::vector<std::string>& argv) {
   Scenario scenario = load_scenario_or_throw(args.required("scenario"));
   const PlannerSetup planner = planner_for(args.get("planner").value_or(std::string(kDefaultPlanner)), scenario);
   const SamplerChoice sampler_choice(args, scenario);
+  check_planner_takes_sampler(planner, sampler_choice.setup());
   const int trials = static_cast<int>(parse_integer(args.get("trials").value_or("10"), "--trials", 1, 1'000'000));
   const std::uint64_t base = static_cast<std::uint64_t>(
       parse_integer(args.get("seed").value_or("1"), "--seed", 0, std::numeric_limits<long long>::max()));
@@ -93,11 +94,8 @@ int batch_command(const std::vector<std::string>& argv) {
       runs.push_back(EngineRun{0, 0, 0, key, run_seed(base, key.identity())});
     }
   RunEngine engine({unit}, jobs);
-  std::vector<RunSink*> sinks;
-  std::optional<JsonLinesSink> lines;
-  if (auto out = args.get("out")) sinks.push_back(&lines.emplace(*out, scenario.space));
   const std::vector<RunResult> results = engine.run(runs, {});
-  for (RunSink* sink : sinks) sink->finish(results);
+  if (auto out = args.get("out")) JsonLinesSink(*out, scenario.space).finish(results);
   std::cout << batch_summary(engine.unit(0), trials, base, results).dump() << "\n";
   return 0;
 }

@@ -16,6 +16,7 @@
 #include "core/text_file.h"
 #include "runner/atomic_file.h"
 #include "runner/csv.h"
+#include "runner/engine/planners.h"
 
 namespace rrtbench::cli {
 namespace {
@@ -223,6 +224,13 @@ OmplLogHeader ompl_log_header(const fs::path& dir) {
     h.plan_hash = config.at("plan_hash").get<std::string>();
     h.base_seed = config.at("base_seed").get<std::uint64_t>();
     h.draw = config.at("draw").get<std::string>();
+    // A peer library's planner says so (a plain name, or a configured entry's component).
+    for (const Json& p : config.value("planners", Json::array())) {
+      const std::string name = p.is_string() ? p.get<std::string>() : p.at("name").get<std::string>();
+      const auto spec = registered_planners().find(p.is_string() ? name : p.at("planner").get<std::string>());
+      if (spec != registered_planners().end() && !spec->second.implementation.empty())
+        h.implementation[name] = spec->second.implementation;
+    }
     // Keyed by the scenario file's stem, which names the task in runs.csv for every scenario here.
     for (const Json& t : config.at("tasks")) {
       const std::string task = fs::path(t.at("scenario").get<std::string>()).stem().string();

@@ -28,9 +28,17 @@ PlannerSetup planner_for(const std::string& name, const Scenario& scenario) {
   return PlannerSetup{name, spec, section == scenario.planner.sections.end() ? std::nullopt : std::optional(section->second)};
 }
 
+void check_planner_takes_sampler(const PlannerSetup& planner, const SamplerSetup& sampler) {
+  if (!planner_runs_sampler(*planner.spec, *sampler.spec))
+    throw UsageError("planner " + planner.name + " draws x_rand with " + planner.spec->implementation +
+                     "'s own uniform sampler; run it with sampler uniform, or use a planner that draws from the "
+                     "run's sampler");
+}
+
 PlanRequest::PlanRequest(const Args& args) : scenario_(load_scenario_or_throw(args.required("scenario"))) {
   planner_ = planner_for(args.get("planner").value_or(std::string(kDefaultPlanner)), scenario_);
   sampler_ = std::make_unique<SamplerChoice>(args, scenario_);
+  check_planner_takes_sampler(planner_, sampler_->setup());
   seed_ = static_cast<std::uint64_t>(parse_integer(args.get("seed").value_or("1"), "--seed", 0,
                                                    std::numeric_limits<long long>::max()));
   if (auto m = args.get("max-iterations"))

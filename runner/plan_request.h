@@ -24,6 +24,10 @@ std::vector<std::string> plan_request_flags();
 /// UsageError.
 PlannerSetup planner_for(const std::string& name, const Scenario& scenario);
 
+/// Throws UsageError when runs of `planner` cannot be keyed by `sampler` (planner_runs_sampler:
+/// a planner that draws with its own generators runs with uniform only).
+void check_planner_takes_sampler(const PlannerSetup& planner, const SamplerSetup& sampler);
+
 class PlanRequest {
  public:
   /// Throws UsageError for a bad scenario, planner, sampler, seed, iteration budget or start.

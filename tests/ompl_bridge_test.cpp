@@ -417,8 +417,16 @@ TEST(OmplPlanners, APlanWithOmplsRrtRunsShardsResumesAndMerges) {
   // An own-draw planner with another sampler is refused, naming why.
   const auto refused = testing::run_rrtbench("plan --scenario " + testing::source_path("scenarios/task2.json") +
                                              " --planner ompl-rrt --sampler goal-bias");
-  EXPECT_NE(refused.status, 0);
+  EXPECT_EQ(refused.status, 2);  // a usage error, before any run
   EXPECT_NE(refused.err.find("own uniform sampler; run it with sampler uniform"), std::string::npos) << refused.err;
+  // Its OMPL log names OMPL's planner, whether written by the run, its resume or the merge.
+  for (const char* dir : {"whole", "resumed", "merged"}) {
+    const std::string log = slurp_file(root / dir / "ompl" / "task2.log");
+    EXPECT_NE(log.find("control_ompl-rrt_uniform\n3 common properties\nimplementation = ompl::control::RRT (OMPL 1.5.2)\n"),
+              std::string::npos)
+        << dir << "\n" << log.substr(0, 3000);
+    EXPECT_NE(log.find("control_rrt_uniform\n3 common properties\nimplementation = rrtbench"), std::string::npos) << dir;
+  }
   fs::remove_all(root);
 }
 

@@ -76,7 +76,22 @@ struct RunEngine::Impl {
     if (!u.spec.distribution) std::rethrow_exception(collection_error);
   }
 
-  RunResult plan_one(const EngineRun& r, Slot& slot, const std::vector<RunSink*>& sinks) {
+  void prepare(Unit& u) {
+    const Scenario& sc = *u.spec.scenario;
+    u.setup = build_setup(sc);
+    u.problem = u.setup.problem(sc, u.spec.own_start);
+    if (u.spec.own_start && !state_valid(u.problem, *u.spec.own_start))
+      throw std::invalid_argument("its start is outside the state bounds or in collision");
+    u.starts = draw_starts(sc, u.setup, u.spec.queries, sc.random_queries.seed);
+    for (const SamplerSetup& s : u.spec.samplers) {
+      SamplerInputs in{&sc.space, sc.goal, sc.planner.goal_bias, nullptr, s.params};
+      if (!s.spec->needs_distribution) (void)s.spec->make(in);
+      u.inputs.push_back(std::move(in));
+    }
+    if (u.spec.distribution) attach_distribution(u);
+  }
+
+  RunResult plan_one(const EngineRun& r, Slot& slot, const std::vector<RunSink*>& sinks, bool keep_detail) {
     Unit& u = units[r.unit];
     const Scenario& scenario = *u.spec.scenario;
     const PlannerSetup& planner = u.spec.planners[static_cast<std::size_t>(r.planner)];
@@ -94,28 +109,52 @@ struct RunEngine::Impl {
     } catch (const std::exception& e) {
       throw std::runtime_error(r.key.text() + ": " + e.what());
     }
+    auto d = std::make_shared<RunDetail>();
+    d->planner_component = planner.spec->name;
+    d->implementation = planner.spec->implementation;
+    d->sampling = planner.spec->sampling;
+    d->success_rule = planner.section ? planner.section->value("success_rule", planner.spec->success_rule)
+                                      : planner.spec->success_rule;
+    d->scenario_hash = scenario.content_hash;
+    d->sampler_component = sampler.spec->name;
+    d->distribution = sampler.spec->needs_distribution ? u.spec.distribution_file : "";
+    d->sampler_params = sampler.params;
+    d->sampler_counters = slot.sampler->counters();
+    d->goal = u.problem.goal;
+    d->time_limit_s = u.problem.time_limit_s;
+    d->outcome = std::move(outcome);
     RunResult result{r.key, r.seed, scenario.space.dim, start,
-                     compute_run_metrics(u.problem, slot.planner->tree(), outcome), RunDetail{}};
-    RunDetail& d = result.detail;
-    d.planner_component = planner.spec->name;
-    d.implementation = planner.spec->implementation;
-    d.sampling = planner.spec->sampling;
-    d.success_rule = planner.section ? planner.section->value("success_rule", planner.spec->success_rule)
-                                     : planner.spec->success_rule;
-    d.scenario_hash = scenario.content_hash;
-    d.sampler_component = sampler.spec->name;
-    d.distribution = sampler.spec->needs_distribution ? u.spec.distribution_file : "";
-    d.sampler_params = sampler.params;
-    d.sampler_counters = slot.sampler->counters();
-    d.goal = u.problem.goal;
-    d.time_limit_s = u.problem.time_limit_s;
-    d.outcome = std::move(outcome);
+                     compute_run_metrics(u.problem, slot.planner->tree(), d->outcome), d};
     const RunView view{scenario, u.setup, u.problem, slot.planner->tree()};
     for (RunSink* sink : sinks) sink->on_run(result, view);
-    // The sinks have seen the paths; a plan's results are held until its end, so they keep none.
-    d.outcome.path = {};
-    d.outcome.first_path = {};
+    // The sinks have seen the paths; what a command keeps is held to its end, so it keeps none.
+    if (keep_detail) {
+      std::vector<int>().swap(d->outcome.path);
+      std::vector<int>().swap(d->outcome.first_path);
+    } else {
+      result.detail.reset();
+    }
     return result;
+  }
+
+  // A unit's collection run; the one that finishes the last builds the distribution. A failed
+  // run fails the collection: the runs waiting for its distribution are told, not left waiting.
+  void collect_one(std::size_t unit, int run, int worker, std::vector<int>& left) {
+    Unit& u = units[unit];
+    try {
+      u.collection->run(run, worker);
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(collected_mutex);
+      if (!collection_error) collection_error = std::current_exception();
+      collected.notify_all();
+      throw;
+    }
+    bool last;
+    {
+      const std::lock_guard<std::mutex> lock(collected_mutex);
+      last = --left[unit] == 0;
+    }
+    if (last) finish_collection(u);
   }
 };
 
@@ -125,16 +164,11 @@ RunEngine::RunEngine(std::vector<RunUnit> units, int jobs) : impl_(new Impl) {
   for (std::size_t i = 0; i < units.size(); ++i) {
     Impl::Unit& u = impl_->units[i];
     u.spec = std::move(units[i]);
-    const Scenario& sc = *u.spec.scenario;
-    u.setup = build_setup(sc);
-    u.problem = u.setup.problem(sc, u.spec.own_start);
-    u.starts = draw_starts(sc, u.setup, u.spec.queries, sc.random_queries.seed);
-    for (const SamplerSetup& s : u.spec.samplers) {
-      SamplerInputs in{&sc.space, sc.goal, sc.planner.goal_bias, nullptr, s.params};
-      if (!s.spec->needs_distribution) (void)s.spec->make(in);
-      u.inputs.push_back(std::move(in));
+    try {
+      impl_->prepare(u);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(unit_name(u.spec) + ": " + e.what());
     }
-    if (u.spec.distribution) impl_->attach_distribution(u);
   }
 }
 
@@ -144,7 +178,8 @@ const RunUnit& RunEngine::unit(std::size_t u) const { return impl_->units.at(u).
 
 const std::optional<CollectionSummary>& RunEngine::collected(std::size_t u) const { return impl_->units.at(u).collected; }
 
-std::vector<RunResult> RunEngine::run(const std::vector<EngineRun>& runs, const std::vector<RunSink*>& sinks) {
+std::vector<RunResult> RunEngine::run(const std::vector<EngineRun>& runs, const std::vector<RunSink*>& sinks,
+                                      bool keep_detail) {
   Impl& m = *impl_;
   for (const EngineRun& r : runs) {
     const RunUnit& u = m.units.at(r.unit).spec;
@@ -178,18 +213,12 @@ std::vector<RunResult> RunEngine::run(const std::vector<EngineRun>& runs, const 
   parallel_for(first_run + static_cast<int>(runs.size()), m.jobs, [&](int i, int w) {
     if (i < first_run) {
       const auto [u, k] = collection_runs[static_cast<std::size_t>(i)];
-      m.units[u].collection->run(k, w);
-      bool last;
-      {
-        const std::lock_guard<std::mutex> lock(m.collected_mutex);
-        last = --collection_left[u] == 0;
-      }
-      if (last) m.finish_collection(m.units[u]);
+      m.collect_one(u, k, w, collection_left);
       return;
     }
     const EngineRun& r = runs[static_cast<std::size_t>(i - first_run)];
     Impl::Slot& slot = workers[static_cast<std::size_t>(w)][{r.unit, r.planner, r.sampler}];
-    results[static_cast<std::size_t>(i - first_run)] = m.plan_one(r, slot, sinks);
+    results[static_cast<std::size_t>(i - first_run)] = m.plan_one(r, slot, sinks, keep_detail);
   });
   return results;
 }

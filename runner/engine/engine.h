@@ -76,18 +76,23 @@ struct CollectionSummary {
 
 class RunEngine {
  public:
-  /// Checks every unit before any run: its problem builds, its starts are valid, every sampler
-  /// that needs no distribution builds, and one that needs it has it (or it is collected).
-  /// Throws std::runtime_error or std::invalid_argument naming the unit's scenario.
+  /// Checks every unit before any run: its problem builds, its random-query starts are drawn,
+  /// its own start (if any) is valid, every sampler that needs no distribution builds, and one
+  /// that needs it builds from the distribution when that is given. Throws std::runtime_error
+  /// naming the unit's scenario (and variant). (A run whose sampler needs a distribution the unit
+  /// neither has nor collects is refused by run(), before any run.)
   RunEngine(std::vector<RunUnit> units, int jobs);
   ~RunEngine();
   RunEngine(const RunEngine&) = delete;
   RunEngine& operator=(const RunEngine&) = delete;
 
   /// Plans the collections still to do, then `runs`, on `jobs` threads; each finished run goes to
-  /// every sink (RunSink::on_run) as it completes. Returns the results in the order of `runs`.
-  /// The first error (a run's, naming its key) is rethrown after the workers stop.
-  std::vector<RunResult> run(const std::vector<EngineRun>& runs, const std::vector<RunSink*>& sinks);
+  /// every sink (RunSink::on_run) as it completes, with its detail. Returns the results in the
+  /// order of `runs`, with their detail when `keep_detail` (less its paths, which the sinks saw):
+  /// a plan of many runs keeps only what runs.csv holds. The first error (a run's, naming its
+  /// key; a collection's) is rethrown after the workers stop.
+  std::vector<RunResult> run(const std::vector<EngineRun>& runs, const std::vector<RunSink*>& sinks,
+                             bool keep_detail = true);
 
   const RunUnit& unit(std::size_t u) const;
   /// The summary of unit u's collection when this engine ran it.

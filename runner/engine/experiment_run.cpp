@@ -1,6 +1,8 @@
 #include "runner/engine/experiment_run.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <iterator>
 #include <map>
 #include <set>
 
@@ -93,7 +95,10 @@ std::vector<RunUnit> plan_units(const ExperimentPlan& plan, const fs::path& out,
       for (const ComponentConfig& s : pt.samplers) {
         const SamplerSpec& spec = sampler_spec(s.component);
         u.samplers.push_back(SamplerSetup{s.name, &spec, s.params});
-        learned = learned || (pv.runs_sampler(s.name) && spec.needs_distribution);
+        const bool planned = std::any_of(plan.planners.begin(), plan.planners.end(), [&](const ComponentConfig& p) {
+          return planner_runs_sampler(registered_planner(p.component), spec);
+        });
+        learned = learned || (pv.runs_sampler(s.name) && planned && spec.needs_distribution);
       }
       if (learned) {
         const fs::path dir = pv.is_base() ? out / "distributions" : out / "distributions" / pv.name;
@@ -179,7 +184,7 @@ int run_experiment(const ExperimentPlan& plan, const ExperimentOptions& o) {
   Progress progress(static_cast<int>(mine.size()), static_cast<int>(done.size()));
   JournalSink journal_sink(journal);
   ProgressSink progress_sink(progress);
-  const std::vector<RunResult> fresh = engine.run(pending, {&journal_sink, &progress_sink});
+  std::vector<RunResult> fresh = engine.run(pending, {&journal_sink, &progress_sink}, false);
   if (limited) {
     std::fprintf(stderr, "stopped after --max-runs %lld: %zu of %zu runs done; run the same command again to resume\n",
                  o.max_runs, done.size() + pending.size(), mine.size());
@@ -188,7 +193,7 @@ int run_experiment(const ExperimentPlan& plan, const ExperimentOptions& o) {
 
   std::vector<RunResult> rows;
   for (auto& [key, row] : done) rows.push_back(std::move(row));
-  rows.insert(rows.end(), fresh.begin(), fresh.end());
+  rows.insert(rows.end(), std::make_move_iterator(fresh.begin()), std::make_move_iterator(fresh.end()));
   std::sort(rows.begin(), rows.end(), run_order);
   RunsCsvSink runs_csv(o.out / "runs.csv");
   TablesSink tables(o.paper_dir, distribution_files, o.out.string());

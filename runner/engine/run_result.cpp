@@ -1,6 +1,7 @@
 #include "runner/engine/run_result.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "core/hashing.h"
 #include "core/scenario.h"
@@ -20,7 +21,8 @@ RunIdentity RunKey::identity() const {
 bool RunResult::success() const { return metric("success") != 0.0; }
 
 OrderedJson result_to_json(const RunResult& r, const StateSpace& space) {
-  const RunDetail& d = r.detail;
+  if (!r.detail) throw std::logic_error(r.key.text() + ": a record needs the run's detail, which was not kept");
+  const RunDetail& d = *r.detail;
   OrderedJson j;
   j["planner"] = r.key.planner;
   if (!d.planner_component.empty() && d.planner_component != r.key.planner) j["planner_component"] = d.planner_component;

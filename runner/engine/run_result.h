@@ -1,10 +1,11 @@
 #pragma once
 // One run's result, the unit every command, table, journal and sink works with: what the run is
 // (RunKey), how to replay it (seed, start), what it measured (the run metrics), and what the
-// engine knew of it beyond runs.csv (RunDetail; empty for a result read back from a file).
+// engine knew of it beyond runs.csv (RunDetail; none for a result read back from a file).
 #include <compare>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "core/json_reader.h"
@@ -54,7 +55,9 @@ struct RunResult {
   int dim = 0;  // coordinates in `start`
   State start{};
   MetricValues metrics;  // aligned with run_metrics()
-  RunDetail detail;
+  /// What the engine knew of the run beyond runs.csv: null for a result read back from a file,
+  /// or one whose detail its command did not keep (RunEngine::run).
+  std::shared_ptr<const RunDetail> detail;
 
   bool success() const;
   double metric(std::string_view column) const { return metric_value(metrics, column); }
@@ -63,7 +66,7 @@ struct RunResult {
 /// The order results are written in: by RunKey.
 inline bool run_order(const RunResult& a, const RunResult& b) { return a.key < b.key; }
 
-/// The result as a single run's JSON record: the identity, then every run metric by its column
+/// The result as a single run's JSON record (its detail must be there): the identity, then every run metric by its column
 /// name, then the vertex nearest the goal and its distance; time fields are "time_s" and
 /// "iterations_per_s" only, and "timed_out" beside "time_limit_s" when the run had a time limit.
 OrderedJson result_to_json(const RunResult& r, const StateSpace& space);

@@ -19,7 +19,7 @@ void JsonLinesSink::finish(const std::vector<RunResult>& results) {
 
 void TreeFilesSink::on_run(const RunResult& result, const RunView& run) {
   const StateSpace& space = run.scenario.space;
-  if (tree_file_) write_file_atomically(*tree_file_, tree_csv(run.tree, space, result.detail.outcome.path));
+  if (tree_file_) write_file_atomically(*tree_file_, tree_csv(run.tree, space, result.detail->outcome.path));
   if (edges_file_)
     write_file_atomically(*edges_file_, edges_csv(run.tree, space, *run.problem.model, run.scenario.model.step));
 }

@@ -53,7 +53,7 @@ std::string scenario_text(const std::string& input) {
 // What `plan --tree-out` writes, made and dropped.
 struct TreeText : rrtbench::cli::RunSink {
   void on_run(const rrtbench::cli::RunResult& r, const rrtbench::cli::RunView& run) override {
-    (void)rrtbench::cli::tree_csv(run.tree, run.scenario.space, r.detail.outcome.path);
+    (void)rrtbench::cli::tree_csv(run.tree, run.scenario.space, r.detail->outcome.path);
   }
 };
 
