@@ -1,3 +1,6 @@
+# Learners (core/learning/) are globbed: a new learner adds its files and its registry line,
+# no build edit (docs/EXTENDING.md, "A learner").
+file(GLOB RRTBENCH_LEARNERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/learning/*.cpp)
 add_library(rrtbench_core
   collect.cpp
   distribution.cpp
@@ -5,6 +8,7 @@ add_library(rrtbench_core
   gaussian_mixture.cpp
   json_reader.cpp
   kernel_density.cpp
+  ${RRTBENCH_LEARNERS}
   metric.cpp
   nearest_kdtree.cpp
   polygon.cpp

@@ -1,6 +1,6 @@
 #include "core/distribution.h"
 
-#include "core/kernel_density.h"
+#include "core/learning/learner_registry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -60,23 +60,14 @@ void decode_joint_cell(std::uint64_t cell, int dim, int joint_bins, int* bins_ou
 
 std::uint64_t Distribution::joint_cell_count() const { return cells_or_zero(joint_bins, dim); }
 
-std::vector<double> Distribution::marginal_probabilities(int i) const {
-  std::vector<double> p;
-  p.reserve(histograms.at(static_cast<std::size_t>(i)).size());
-  for (std::uint64_t c : histograms[static_cast<std::size_t>(i)])
-    p.push_back(static_cast<double>(c) / static_cast<double>(m()));
-  return p;
-}
-
-std::vector<double> Distribution::joint_probabilities() const {
-  std::vector<double> p;
-  p.reserve(joint.size());
-  for (const JointCell& c : joint) p.push_back(static_cast<double>(c.count) / static_cast<double>(m()));
-  return p;
+Distribution make_distribution(std::string scenario, std::uint64_t hash, const StateSpace& space,
+                               std::vector<State> samples, int bins, int joint_bins) {
+  return make_distribution(std::move(scenario), hash, space, std::move(samples), bins, joint_bins, builtin_learners());
 }
 
 Distribution make_distribution(std::string scenario, std::uint64_t hash, const StateSpace& space,
-                               std::vector<State> samples, int bins, int joint_bins) {
+                               std::vector<State> samples, int bins, int joint_bins,
+                               const LearnerTable& learners) {
   const int dim = space.dim;
   if (dim < 1 || dim > kMaxStateDim)
     throw std::invalid_argument("state dimension " + std::to_string(dim) + " is not in [1, " +
@@ -112,10 +103,8 @@ Distribution make_distribution(std::string scenario, std::uint64_t hash, const S
   d.joint_bins = joint_bins;
   d.samples = std::move(samples);
 
-  // Eq. 10, then the marginal histograms and each sample's joint cell.
+  // Eq. 10.
   d.normalised.resize(d.samples.size());
-  d.histograms.assign(static_cast<std::size_t>(dim), std::vector<std::uint64_t>(static_cast<std::size_t>(bins), 0));
-  std::vector<std::uint64_t> cells(d.samples.size());
   for (std::size_t j = 0; j < d.samples.size(); ++j) {
     const State& s = d.samples[j];
     State r{};
@@ -132,47 +121,12 @@ Distribution make_distribution(std::string scenario, std::uint64_t hash, const S
         throw std::invalid_argument("sample " + std::to_string(j) + ": coordinate " + d.names[i] +
                                     " = " + num(s[i]) + " is outside its bounds [" +
                                     num(d.lower[i]) + ", " + num(d.upper[i]) + "]");
-      ++d.histograms[static_cast<std::size_t>(i)][static_cast<std::size_t>(bin_of(r[i], bins))];
     }
     d.normalised[j] = r;
-    cells[j] = joint_cell_of(r, dim, joint_bins);
   }
-  std::sort(cells.begin(), cells.end());
-  for (std::uint64_t c : cells) {
-    if (!d.joint.empty() && d.joint.back().cell == c)
-      ++d.joint.back().count;
-    else
-      d.joint.push_back({c, 1});
-  }
-  std::array<bool, kMaxStateDim> circular{};
-  for (int i = 0; i < dim; ++i) circular[static_cast<std::size_t>(i)] = space.spans_circle(i);
-  d.kde_bandwidth = scott_bandwidth(d.normalised, dim, circular);
+  for (const auto& l : learners.all())
+    if (l->derived()) d.sections[std::string(l->section())] = l->fit(d, space);
   return d;
-}
-
-void fit_distribution_mixture(Distribution& d, const GmmFitOptions& options) {
-  const GmmFit fit = fit_gaussian_mixture(d.normalised, d.dim, options);
-  d.gmm = fit.mixture;
-  OrderedJson info;
-  info["method"] = "EM, full covariances";
-  info["init"] = "k-means++ seeding, then k-means";
-  info["components_range"] = {options.min_components, options.max_components};
-  info["chosen_by"] = "BIC";
-  OrderedJson bic = OrderedJson::array();
-  for (double b : fit.bic) bic.push_back(std::isfinite(b) ? OrderedJson(b) : OrderedJson(nullptr));
-  info["bic"] = std::move(bic);
-  info["components"] = fit.mixture.components.size();
-  // BIC's choice at the top of the range may mean the range, not the data, set the size.
-  info["chosen_at_range_top"] = static_cast<int>(fit.mixture.components.size()) == options.max_components;
-  info["inits"] = options.inits;
-  info["max_iterations"] = options.max_iterations;
-  info["tolerance"] = options.tolerance;
-  info["reg_covar"] = options.reg_covar;
-  info["seed"] = options.seed;
-  info["iterations"] = fit.iterations;
-  info["converged"] = fit.converged;
-  info["mean_log_likelihood"] = fit.mean_log_likelihood;
-  d.gmm_fit = std::move(info);
 }
 
 }  // namespace rrtbench

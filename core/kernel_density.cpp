@@ -61,4 +61,38 @@ double kernel_log_density(const std::vector<State>& points, int dim, const State
   return norm + top + std::log(s) - std::log(static_cast<double>(points.size()));
 }
 
+std::shared_ptr<const LearnedSection> KdeLearner::fit(const Distribution& d, const StateSpace& space) const {
+  auto f = std::make_shared<KernelDensityFit>();
+  f->bandwidth = scott_bandwidth(d.normalised, d.dim, circular_coordinates(space));
+  return f;
+}
+
+OrderedJson KdeLearner::write(const LearnedSection& fitted, const Distribution& d) const {
+  OrderedJson kde;
+  kde["space"] = "normalised";
+  kde["rule"] = "scott";
+  kde["bandwidth"] = coords_json(static_cast<const KernelDensityFit&>(fitted).bandwidth, d.dim);
+  return kde;
+}
+
+std::shared_ptr<const LearnedSection> KdeLearner::read(const Json& j, SectionInput& in) const {
+  const State& want = in.d.section<KernelDensityFit>(kKdeSection)->bandwidth;
+  ObjectReader kde(in.ctx, j, in.pointer);
+  const auto space_name = kde.string("space");
+  const auto rule = kde.string("rule");
+  std::optional<std::vector<double>> h;
+  if (const Json* b = kde.get("bandwidth")) h = read_numbers(in.ctx, *b, in.pointer + "/bandwidth", in.d.dim);
+  kde.finish();
+  if (space_name && *space_name != "normalised")
+    in.ctx.error(in.pointer + "/space", "expected \"normalised\", found \"" + *space_name + "\"");
+  if (rule && *rule != "scott") in.ctx.error(in.pointer + "/rule", "expected \"scott\", found \"" + *rule + "\"");
+  in.throw_if_any();
+  for (int i = 0; i < in.d.dim; ++i)
+    if (!(std::fabs((*h)[static_cast<std::size_t>(i)] - want[i]) <= 1e-12 * want[i]))
+      in.errors.fail(json_pointer_child(in.pointer + "/bandwidth", static_cast<std::size_t>(i)),
+                     "is " + number_text((*h)[static_cast<std::size_t>(i)]) + " but Scott's rule on the samples gives " +
+                         number_text(want[i]));
+  return in.d.sections.at(kKdeSection);
+}
+
 }  // namespace rrtbench

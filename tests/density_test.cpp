@@ -16,6 +16,7 @@
 
 #include "allocation_counter.h"
 #include "core/distribution.h"
+#include "learned_sections.h"
 #include "core/distribution_file.h"
 #include "core/gaussian_mixture.h"
 #include "core/kernel_density.h"
@@ -101,7 +102,11 @@ const GaussianMixture& three_blobs() {
 Distribution distribution_with(const StateSpace& space, const std::vector<State>& points,
                                std::optional<GaussianMixture> mixture) {
   Distribution d = make_distribution("density-test", 1, space, points, 10, 10);
-  d.gmm = std::move(mixture);
+  if (mixture) {
+    auto gmm = std::make_shared<GmmSection>();
+    gmm->mixture = std::move(*mixture);
+    d.sections[kGmmSection] = std::move(gmm);
+  }
   return d;
 }
 
@@ -372,7 +377,7 @@ TEST(KdeSampler, DrawsFollowTheKernelsTruncatedToTheBounds) {
   }
   // Each kernel truncated to [0, 1] and renormalised, every centre weighing 1 / |S|.
   for (int i : {0, 1}) {
-    const double h = d.kde_bandwidth[i];
+    const double h = bandwidth_of(d)[i];
     auto cdf = [&](double x) {
       double f = 0.0;
       for (const State& c : centres) {
@@ -507,17 +512,17 @@ Scenario scenario_of(const StateSpace& space) {
 TEST(DistributionFile, KeepsTheFitsAndChecksThem) {
   const StateSpace space = box_space(2);
   Distribution d = make_distribution("density-test", 1, space, draw_mixture(three_blobs(), 400, 3), 10, 10);
-  fit_distribution_mixture(d);
+  fit_learners(d, space, builtin_learners());
   const OrderedJson j = distribution_to_json(d, OrderedJson::object());
   const Distribution back = distribution_from_json(Json::parse(j.dump()), "f.json", scenario_of(space));
-  ASSERT_TRUE(back.gmm);
-  ASSERT_EQ(back.gmm->components.size(), d.gmm->components.size());
-  for (std::size_t c = 0; c < d.gmm->components.size(); ++c) {
-    EXPECT_EQ(back.gmm->components[c].mean, d.gmm->components[c].mean);
-    EXPECT_EQ(back.gmm->components[c].cholesky, d.gmm->components[c].cholesky);
+  ASSERT_TRUE(has_gmm(back));
+  ASSERT_EQ(gmm_of(back).mixture.components.size(), gmm_of(d).mixture.components.size());
+  for (std::size_t c = 0; c < gmm_of(d).mixture.components.size(); ++c) {
+    EXPECT_EQ(gmm_of(back).mixture.components[c].mean, gmm_of(d).mixture.components[c].mean);
+    EXPECT_EQ(gmm_of(back).mixture.components[c].cholesky, gmm_of(d).mixture.components[c].cholesky);
   }
-  EXPECT_EQ(back.kde_bandwidth, d.kde_bandwidth);
-  EXPECT_EQ(back.gmm_fit["chosen_by"], "BIC");
+  EXPECT_EQ(bandwidth_of(back), bandwidth_of(d));
+  EXPECT_EQ(gmm_of(back).fit["chosen_by"], "BIC");
 
   auto refused = [&](auto edit, const std::string& where) {
     Json bad = Json::parse(j.dump());
@@ -553,7 +558,7 @@ TEST(DistributionFile, KeepsTheFitsAndChecksThem) {
   Json no_gmm = Json::parse(j.dump());
   no_gmm.erase("gmm");
   const Distribution plain = distribution_from_json(no_gmm, "f.json", scenario_of(space));
-  EXPECT_FALSE(plain.gmm);
+  EXPECT_FALSE(has_gmm(plain));
   EXPECT_THROW(sampler_spec("gmm").make({&space, {}, 0.05, &plain, Json::object()}), std::invalid_argument);
   EXPECT_NO_THROW(sampler_spec("kde").make({&space, {}, 0.05, &plain, Json::object()}));
 }
@@ -562,13 +567,13 @@ TEST(DistributionFile, TheCommittedDistributionsCarryTheirFits) {
   for (int t : {1, 5}) {  // (refitting all five takes seconds)
     const Scenario sc = testing::load_or_die("scenarios/task" + std::to_string(t) + ".json");
     const Distribution d = load_distribution_file(testing::source_path("results/distributions/task" + std::to_string(t) + ".json"), sc);
-    ASSERT_TRUE(d.gmm) << "task " << t;
-    // The fit stored is the fit of these samples (fit_distribution_mixture is deterministic).
+    ASSERT_TRUE(has_gmm(d)) << "task " << t;
+    // The fit stored is the fit of these samples (the gmm learner's fit is deterministic).
     Distribution refit = d;
-    fit_distribution_mixture(refit);
-    ASSERT_EQ(refit.gmm->components.size(), d.gmm->components.size()) << "task " << t;
-    for (std::size_t c = 0; c < d.gmm->components.size(); ++c)
-      for (int i = 0; i < d.dim; ++i) EXPECT_NEAR(refit.gmm->components[c].mean[i], d.gmm->components[c].mean[i], 1e-9);
+    fit_learners(refit, sc.space, builtin_learners());
+    ASSERT_EQ(gmm_of(refit).mixture.components.size(), gmm_of(d).mixture.components.size()) << "task " << t;
+    for (std::size_t c = 0; c < gmm_of(d).mixture.components.size(); ++c)
+      for (int i = 0; i < d.dim; ++i) EXPECT_NEAR(gmm_of(refit).mixture.components[c].mean[i], gmm_of(d).mixture.components[c].mean[i], 1e-9);
   }
 }
 

@@ -25,6 +25,7 @@
 
 #include "test_support.h"
 #include "core/distribution.h"
+#include "learned_sections.h"
 #include "core/distribution_file.h"
 #include "core/samplers/custom_joint_sampler.h"
 #include "core/samplers/custom_sampler.h"
@@ -190,11 +191,11 @@ TEST(Distribution, NormalisesWithEquation10) {
   EXPECT_DOUBLE_EQ(d.normalised[3][1], 0.8);
   EXPECT_EQ(d.normalised[0][2], 0.0);  // past dim
   // Bins of 10: 0.25 -> 2, 1 -> 9 (upper bound: last bin), 0 -> 0, 0.95 -> 9; 0.8 -> 8.
-  EXPECT_EQ(d.histograms[0], (std::vector<std::uint64_t>{1, 0, 1, 0, 0, 0, 0, 0, 0, 2}));
-  EXPECT_EQ(d.histograms[1], (std::vector<std::uint64_t>{1, 0, 1, 0, 0, 0, 0, 0, 1, 1}));
+  EXPECT_EQ(histograms_of(d).counts[0], (std::vector<std::uint64_t>{1, 0, 1, 0, 0, 0, 0, 0, 0, 2}));
+  EXPECT_EQ(histograms_of(d).counts[1], (std::vector<std::uint64_t>{1, 0, 1, 0, 0, 0, 0, 0, 1, 1}));
   // Joint, 4 bins, first coordinate most significant: (0.25, 0.25) -> (1, 1) -> 5,
   // (1, 1) -> (3, 3) -> 15, (0, 0) -> 0, (0.95, 0.8) -> (3, 3) -> 15.
-  EXPECT_EQ(d.joint, (std::vector<JointCell>{{0, 1}, {5, 1}, {15, 2}}));
+  EXPECT_EQ(joint_of(d).cells, (std::vector<JointCell>{{0, 1}, {5, 1}, {15, 2}}));
   EXPECT_EQ(d.joint_cell_count(), 16u);
   int b[kMaxStateDim];
   decode_joint_cell(5, 2, 4, b);
@@ -227,19 +228,19 @@ TEST(Distribution, ProbabilitiesSumToOne) {
   for (int i = 0; i < space.dim; ++i) {
     double sum = 0.0;
     std::uint64_t count = 0;
-    for (double p : d.marginal_probabilities(i)) sum += p;
-    for (auto c : d.histograms[i]) count += c;
+    for (double p : histograms_of(d).probabilities(i)) sum += p;
+    for (auto c : histograms_of(d).counts[i]) count += c;
     EXPECT_NEAR(sum, 1.0, 1e-12) << space.names[i];
     EXPECT_EQ(count, d.m());
   }
   double sum = 0.0;
   std::uint64_t count = 0;
-  for (double p : d.joint_probabilities()) sum += p;
-  for (const JointCell& c : d.joint) count += c.count;
+  for (double p : joint_of(d).probabilities()) sum += p;
+  for (const JointCell& c : joint_of(d).cells) count += c.count;
   EXPECT_NEAR(sum, 1.0, 1e-12);
   EXPECT_EQ(count, d.m());
-  for (std::size_t k = 1; k < d.joint.size(); ++k) EXPECT_LT(d.joint[k - 1].cell, d.joint[k].cell);
-  for (const JointCell& c : d.joint) EXPECT_GT(c.count, 0u);
+  for (std::size_t k = 1; k < joint_of(d).cells.size(); ++k) EXPECT_LT(joint_of(d).cells[k - 1].cell, joint_of(d).cells[k].cell);
+  for (const JointCell& c : joint_of(d).cells) EXPECT_GT(c.count, 0u);
 }
 
 TEST(Distribution, AllSamplesOfADimensionInOneBin) {
@@ -250,8 +251,8 @@ TEST(Distribution, AllSamplesOfADimensionInOneBin) {
     s.push_back({0.2 * 1.8 + rng.uniform(0.0, 0.1 * 1.8 * 0.999), rng.uniform(0.0, 1.125),
                  rng.uniform(-3.0, 3.0)});
   const Distribution d = make_distribution("t", 1, space, s, 10, 10);
-  EXPECT_EQ(d.histograms[0], (std::vector<std::uint64_t>{0, 0, 100, 0, 0, 0, 0, 0, 0, 0}));
-  const std::vector<double> p = d.marginal_probabilities(0);
+  EXPECT_EQ(histograms_of(d).counts[0], (std::vector<std::uint64_t>{0, 0, 100, 0, 0, 0, 0, 0, 0, 0}));
+  const std::vector<double> p = histograms_of(d).probabilities(0);
   EXPECT_EQ(p[2], 1.0);
   for (int b = 0; b < 10; ++b)
     if (b != 2) {
@@ -264,10 +265,10 @@ TEST(Distribution, SampleOnTheUpperBoundIsInTheLastBin) {
   const Distribution d =
       make_distribution("t", 1, space, {{1.8, 1.125, std::numbers::pi}, {0.0, 0.0, -std::numbers::pi}}, 10, 10);
   for (int i = 0; i < 3; ++i) {
-    EXPECT_EQ(d.histograms[i][9], 1u) << space.names[i];
-    EXPECT_EQ(d.histograms[i][0], 1u) << space.names[i];
+    EXPECT_EQ(histograms_of(d).counts[i][9], 1u) << space.names[i];
+    EXPECT_EQ(histograms_of(d).counts[i][0], 1u) << space.names[i];
   }
-  EXPECT_EQ(d.joint, (std::vector<JointCell>{{0, 1}, {999, 1}}));
+  EXPECT_EQ(joint_of(d).cells, (std::vector<JointCell>{{0, 1}, {999, 1}}));
 }
 
 TEST(Distribution, RejectsBadInput) {
@@ -308,9 +309,9 @@ void expect_same(const Distribution& a, const Distribution& b) {
   EXPECT_EQ(a.joint_bins, b.joint_bins);
   EXPECT_EQ(a.samples, b.samples);  // bit-exact: JSON numbers round-trip doubles
   EXPECT_EQ(a.normalised, b.normalised);
-  EXPECT_EQ(a.histograms, b.histograms);
-  EXPECT_EQ(a.joint, b.joint);
-  EXPECT_EQ(a.kde_bandwidth, b.kde_bandwidth);
+  EXPECT_EQ(histograms_of(a).counts, histograms_of(b).counts);
+  EXPECT_EQ(joint_of(a).cells, joint_of(b).cells);
+  EXPECT_EQ(bandwidth_of(a), bandwidth_of(b));
 }
 
 struct FileFixture {
@@ -426,8 +427,8 @@ TEST(DistributionFile, RejectsWrongShape) {
   EXPECT_CONTAINS(f.error(v1), "dist.json: /kde: unknown key \"kde\"");
   v1.erase("kde");
   const Distribution old = distribution_from_json(v1, "dist.json", f.scenario);
-  EXPECT_EQ(old.kde_bandwidth, f.d.kde_bandwidth);
-  EXPECT_FALSE(old.gmm);
+  EXPECT_EQ(bandwidth_of(old), bandwidth_of(f.d));
+  EXPECT_FALSE(has_gmm(old));
   j.erase("format");
   EXPECT_CONTAINS(f.error(j), "dist.json: missing key \"format\"");
   EXPECT_CONTAINS(f.error(Json::array()), "dist.json: expected a distribution object, found an array");
@@ -682,7 +683,7 @@ TEST(CustomSamplers, CustomMarginalsFitTheHistograms) {
     for (int i = 0; i < 3; ++i) {
       int df;
       std::uint64_t impossible;
-      const double chi2 = chi_square(counts[i], f.d.marginal_probabilities(i), &df, &impossible);
+      const double chi2 = chi_square(counts[i], histograms_of(f.d).probabilities(i), &df, &impossible);
       std::printf("custom (%s), %s: chi2 %.2f, df %d, critical %.2f\n", draw_method_name(m),
                   f.space.names[i].c_str(), chi2, df, chi2_critical_999(df));
       EXPECT_EQ(impossible, 0u) << f.space.names[i] << ": drew an empty bin";
@@ -702,8 +703,8 @@ TEST(CustomSamplers, CustomJointCellsFitTheJointHistogram) {
   SamplerFixture f;
   constexpr int kN = 100000;
   std::vector<std::uint64_t> support;
-  for (const JointCell& c : f.d.joint) support.push_back(c.cell);
-  const std::vector<double> p = f.d.joint_probabilities();
+  for (const JointCell& c : joint_of(f.d).cells) support.push_back(c.cell);
+  const std::vector<double> p = joint_of(f.d).probabilities();
   for (DrawMethod m : {DrawMethod::kAlias, DrawMethod::kRejection}) {
     auto sampler = f.build("custom-joint", m);
     Rng rng(61);
@@ -743,7 +744,7 @@ TEST(CustomSamplers, SixDimensionalJointStaysInBounds) {
     CustomJointSampler sampler(space, d, m, 0.0);
     Rng rng(72);
     std::set<std::uint64_t> nonempty;
-    for (const JointCell& c : d.joint) nonempty.insert(c.cell);
+    for (const JointCell& c : joint_of(d).cells) nonempty.insert(c.cell);
     const int n = m == DrawMethod::kAlias ? 100000 : 500;  // rejection: ~5 10^4 proposals a draw
     for (int k = 0; k < n; ++k) {
       const State s = sampler.sample(rng);
@@ -756,7 +757,7 @@ TEST(CustomSamplers, SixDimensionalJointStaysInBounds) {
       ASSERT_TRUE(nonempty.count(joint_cell_of(r, 6, 10))) << "an empty cell";
     }
     if (m == DrawMethod::kRejection)
-      std::printf("6-D, %zu of 10^6 cells: rejection acceptance %.3g (expected %.3g)\n", d.joint.size(),
+      std::printf("6-D, %zu of 10^6 cells: rejection acceptance %.3g (expected %.3g)\n", joint_of(d).cells.size(),
                   static_cast<double>(sampler.cell_draws()) / static_cast<double>(sampler.proposals()),
                   sampler.joint().acceptance_probability());
   }
@@ -797,9 +798,9 @@ TEST(CustomSamplers, UniformMixZeroIsThePapersStream) {
   SamplerFixture f;
   for (DrawMethod m : {DrawMethod::kAlias, DrawMethod::kRejection}) {
     std::array<DiscreteDraw, 3> marg;
-    for (int i = 0; i < 3; ++i) marg[i] = DiscreteDraw::from_dense(f.d.histograms[i], m);
+    for (int i = 0; i < 3; ++i) marg[i] = DiscreteDraw::from_dense(histograms_of(f.d).counts[i], m);
     std::vector<DiscreteDraw::Entry> entries;
-    for (const JointCell& c : f.d.joint) entries.push_back({c.cell, c.count});
+    for (const JointCell& c : joint_of(f.d).cells) entries.push_back({c.cell, c.count});
     DiscreteDraw joint = DiscreteDraw::from_sparse(125, entries, m);
     auto custom = f.build("custom", m, 0.0);
     auto custom_joint = f.build("custom-joint", m, 0.0);

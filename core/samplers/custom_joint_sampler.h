@@ -7,6 +7,7 @@
 // Rejection (the paper's method) proposes among all joint_bins^dim cells, so its cost grows
 // with the number of cells over the number of non-empty ones; the alias table is O(1).
 // Beyond the paper (off by default): uniform_mix, as for CustomSampler.
+#include "core/learning/joint_histogram_learner.h"
 #include "core/samplers/custom_sampler.h"
 
 namespace rrtbench {
@@ -18,10 +19,11 @@ class CustomJointSampler final : public Sampler {
                      double uniform_mix)
       : space_(space), mix_("custom-joint", space, uniform_mix), joint_bins_(d.joint_bins) {
     detail::check_custom_inputs("custom-joint", space, d);
+    const auto& joint = detail::learned_section<JointHistogram>("custom-joint", d, kJointSection);
     std::vector<DiscreteDraw::Entry> entries;
-    entries.reserve(d.joint.size());
-    for (const JointCell& c : d.joint) entries.push_back({c.cell, c.count});
-    cells_ = DiscreteDraw::from_sparse(d.joint_cell_count(), entries, draw);
+    entries.reserve(joint.cells.size());
+    for (const JointCell& c : joint.cells) entries.push_back({c.cell, c.count});
+    cells_ = DiscreteDraw::from_sparse(joint.cell_count, entries, draw);
   }
 
   State sample(Rng& rng) override {

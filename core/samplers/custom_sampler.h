@@ -13,6 +13,7 @@
 #include <string>
 
 #include "core/distribution.h"
+#include "core/learning/histograms_learner.h"
 #include "core/samplers/discrete_draw.h"
 #include "core/samplers/sampler.h"
 #include "core/samplers/uniform_mix.h"
@@ -32,8 +33,16 @@ inline void check_custom_inputs(const char* sampler, const StateSpace& space, co
     if (d.lower[i] != space.lower[i] || d.upper[i] != space.upper[i])
       throw std::invalid_argument(who + "the distribution was built for other bounds of " +
                                   space.names[i]);
-  if (d.samples.empty() || static_cast<int>(d.histograms.size()) != d.dim || d.joint.empty())
-    throw std::invalid_argument(who + "the distribution is empty or not built");
+  if (d.samples.empty()) throw std::invalid_argument(who + "the distribution is empty or not built");
+}
+
+/// d's section `key` as T; throws std::invalid_argument naming the sampler when d has none.
+template <class T>
+const T& learned_section(const char* sampler, const Distribution& d, const char* key) {
+  const T* s = d.section<T>(key);
+  if (!s)
+    throw std::invalid_argument(std::string("sampler ") + sampler + ": the distribution has no \"" + key + "\" section");
+  return *s;
 }
 
 /// s = L + r (U - L) for r = (bin + u) / bins, u = rng.uniform01(), never outside [L, U].
@@ -52,9 +61,10 @@ class CustomSampler final : public Sampler {
       : space_(space), mix_("custom", space, uniform_mix) {
     detail::check_custom_inputs("custom", space, d);
     bins_per_dim_ = d.bins;
+    const auto& histograms = detail::learned_section<MarginalHistograms>("custom", d, kHistogramsSection);
     for (int i = 0; i < space.dim; ++i)
       bins_[static_cast<std::size_t>(i)] =
-          DiscreteDraw::from_dense(d.histograms[static_cast<std::size_t>(i)], draw);
+          DiscreteDraw::from_dense(histograms.counts[static_cast<std::size_t>(i)], draw);
   }
 
   State sample(Rng& rng) override {

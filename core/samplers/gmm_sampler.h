@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/distribution.h"
+#include "core/learning/gmm_learner.h"
 #include "core/normal_draw.h"
 #include "core/samplers/custom_sampler.h"
 #include "core/samplers/unit_box.h"
@@ -27,11 +28,12 @@ class GmmSampler final : public Sampler {
   GmmSampler(const StateSpace& space, const Distribution& d, double uniform_mix)
       : mix_("gmm", space, uniform_mix), box_(space) {
     detail::check_custom_inputs("gmm", space, d);
-    if (!d.gmm)
+    const auto* gmm = d.section<GmmSection>(kGmmSection);
+    if (!gmm)
       throw std::invalid_argument("sampler gmm: the distribution has no fitted Gaussian mixture (\"gmm\"; an "
                                   "rrtbench-distribution/1 file, written before mixtures were fitted, has none): "
                                   "collect it again with rrtbench collect");
-    mixture_ = *d.gmm;
+    mixture_ = gmm->mixture;
   }
 
   State sample(Rng& rng) override {

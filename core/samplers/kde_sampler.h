@@ -10,6 +10,7 @@
 // redrawn), the usual renormalisation correction of a KDE on a bounded support.
 // uniform_mix as for CustomSampler.
 #include "core/distribution.h"
+#include "core/kernel_density.h"
 #include "core/normal_draw.h"
 #include "core/samplers/custom_sampler.h"
 #include "core/samplers/unit_box.h"
@@ -21,7 +22,7 @@ class KdeSampler final : public Sampler {
   /// Throws std::invalid_argument when d does not fit space or uniform_mix is not in [0, 1].
   KdeSampler(const StateSpace& space, const Distribution& d, double uniform_mix)
       : space_(space), mix_("kde", space, uniform_mix), box_(space), centres_(d.normalised),
-        bandwidth_(d.kde_bandwidth) {
+        bandwidth_(detail::learned_section<KernelDensityFit>("kde", d, kKdeSection).bandwidth) {
     detail::check_custom_inputs("kde", space, d);
   }
 

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "core/collect.h"
+#include "core/learning/learner_registry.h"
 #include "core/planning/rrt.h"
 #include "core/samplers/uniform_sampler.h"
 #include "core/seeding.h"
@@ -111,7 +112,7 @@ CollectionOutcome CollectionRuns::finish() const {
   Distribution dist = make_distribution(scenario.name, scenario.content_hash, scenario.space,
                                               samples, scenario.collection.bins,
                                               scenario.collection.joint_bins);
-  fit_distribution_mixture(dist);
+  fit_learners(dist, scenario.space, builtin_learners());
 
   return CollectionOutcome{std::move(dist), std::move(info), runs, successes, shape};
 }

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "core/distribution.h"
+#include "learned_sections.h"
 #include "core/distribution_file.h"
 #include "core/samplers/sampler_registry.h"
 #include "core/scenario.h"
@@ -101,7 +102,7 @@ DiscreteDraw make_draw(const std::string& which, DrawMethod m) {
   if (which == "1d") return DiscreteDraw::from_dense(k1dCounts, m);
   const Distribution& d = get_case(which).dist;
   std::vector<DiscreteDraw::Entry> entries;
-  for (const JointCell& c : d.joint) entries.push_back({c.cell, c.count});
+  for (const JointCell& c : joint_of(d).cells) entries.push_back({c.cell, c.count});
   return DiscreteDraw::from_sparse(d.joint_cell_count(), entries, m);
 }
 
