@@ -141,13 +141,13 @@ void read_keys(ObjectReader& r, const JsonContext& ctx, Diagnostics& diags, File
   // Objects first, then arrays: the order these messages have always come in.
   for (const auto& [l, p] : f.sections)
     if (!l->section_is_array() && !p->is_object())
-      ctx.error("/" + std::string(l->section()), std::string("expected an object, found ") + json_type_name(*p));
+      ctx.error(json_pointer_child("", std::string(l->section())), std::string("expected an object, found ") + json_type_name(*p));
   std::vector<std::pair<const Json*, std::string>> arrays = {{f.samples, "samples"}, {f.normalised, "normalised"}};
   for (const auto& [l, p] : f.sections)
     if (l->section_is_array()) arrays.emplace_back(p, std::string(l->section()));
   for (const auto& [p, key] : arrays)
     if (p && !p->is_array())
-      ctx.error("/" + key, std::string("expected an array, found ") + json_type_name(*p));
+      ctx.error(json_pointer_child("", key), std::string("expected an array, found ") + json_type_name(*p));
   r.finish();
   errors.add(diags);
   errors.throw_if_any();
@@ -245,7 +245,7 @@ Distribution distribution_from_json(const Json& j, const std::string& file, cons
   Distribution d = rebuild(f, ctx, diags, errors, expected.space, learners);
   check_normalised(*f.normalised, d, ctx, diags, errors);
   for (const auto& [l, section] : f.sections) {
-    SectionInput in{ctx, diags, errors, d, expected.space, "/" + std::string(l->section())};
+    SectionInput in{ctx, diags, errors, d, expected.space, json_pointer_child("", std::string(l->section()))};
     auto fitted = l->read(*section, in);
     d.sections[std::string(l->section())] = std::move(fitted);
   }

@@ -95,4 +95,23 @@ std::shared_ptr<const LearnedSection> KdeLearner::read(const Json& j, SectionInp
   return in.d.sections.at(kKdeSection);
 }
 
+std::vector<double> KdeLearner::marginal(const LearnedSection& fitted, const Distribution& d, const StateSpace& space,
+                                         int i, const std::vector<double>& r) const {
+  const bool wraps = space.spans_circle(i);
+  const double h = static_cast<const KernelDensityFit&>(fitted).bandwidth[i];
+  const double w = 1.0 / static_cast<double>(d.normalised.size());
+  std::vector<double> y(r.size(), 0.0);
+  for (const State& c : d.normalised) {
+    const double mu = c[i];
+    const double inside = normal_cdf((1.0 - mu) / h) - normal_cdf((0.0 - mu) / h);
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      if (wraps)
+        for (int shift = -2; shift <= 2; ++shift) y[k] += w * normal_pdf((r[k] + shift - mu) / h) / h;
+      else
+        y[k] += w * normal_pdf((r[k] - mu) / h) / h / std::max(inside, 1e-300);
+    }
+  }
+  return y;
+}
+
 }  // namespace rrtbench

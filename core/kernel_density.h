@@ -39,7 +39,7 @@ struct KernelDensityFit final : LearnedSection {
 
 /// The kde sampler's learner. Derived. Section "kde": {"space": "normalised", "rule": "scott",
 /// "bandwidth": [dim numbers]}; not in "/1" files (their bandwidth is derived from the samples).
-class KdeLearner final : public Learner {
+class KdeLearner final : public Learner, public MarginalCurve {
  public:
   std::string_view name() const override { return "kde"; }
   std::string_view section() const override { return kKdeSection; }
@@ -52,6 +52,13 @@ class KdeLearner final : public Learner {
   std::shared_ptr<const LearnedSection> fit(const Distribution& d, const StateSpace& space) const override;
   OrderedJson write(const LearnedSection& fitted, const Distribution& d) const override;
   std::shared_ptr<const LearnedSection> read(const Json& j, SectionInput& in) const override;
+  const MarginalCurve* curve() const override { return this; }
+  Style style() const override { return {.order = 1, .color = "#a6611a", .linewidth = 1.2, .dashes = {4.0, 1.5}}; }
+  std::string label(const LearnedSection&) const override { return "kernel density (kde, Scott's bandwidth)"; }
+  /// Each kernel wrapped on a circular coordinate, else truncated to [0, 1] and renormalised
+  /// (as the kde sampler redraws a coordinate's noise).
+  std::vector<double> marginal(const LearnedSection& fitted, const Distribution& d, const StateSpace& space, int i,
+                               const std::vector<double>& r) const override;
 };
 
 }  // namespace rrtbench

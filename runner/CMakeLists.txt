@@ -13,6 +13,7 @@ add_library(rrtbench_cli STATIC
   export_ompl_command.cpp
   journal.cpp
   list_command.cpp
+  marginals_command.cpp
   manifest.cpp
   ompl_log.cpp
   paper_files.cpp

@@ -13,6 +13,7 @@ int collect_command(const std::vector<std::string>& args);
 int reproduce_command(const std::vector<std::string>& args);
 int table_command(const std::vector<std::string>& args);
 int list_command(const std::vector<std::string>& args);
+int marginals_command(const std::vector<std::string>& args);
 int export_ompl_command(const std::vector<std::string>& args);
 
 }  // namespace rrtbench::cli

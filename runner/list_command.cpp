@@ -1,7 +1,9 @@
 // rrtbench list: the registered components as JSON, so scripts read what the registries declare
-// (which samplers need a distribution, the metrics' labels) instead of guessing from names.
+// (which samplers need a distribution, the metrics' labels, the learners' sections and how their
+// curves are drawn) instead of guessing from names.
 #include <iostream>
 
+#include "core/learning/learner_registry.h"
 #include "core/planning/planner_registry.h"
 #include "core/samplers/sampler_registry.h"
 #include "runner/args.h"
@@ -40,6 +42,20 @@ int list_command(const std::vector<std::string>& argv) {
                                {"params", params}});
   }
   out["metrics"] = run_metrics_json();
+  out["learners"] = OrderedJson::array();
+  for (const auto& l : builtin_learners().all()) {
+    OrderedJson learner = {{"name", l->name()},
+                           {"section", l->section()},
+                           {"description", l->description()},
+                           {"derived", l->derived()}};
+    // How plot_distribution.py draws its marginals (rrtbench marginals); null: it draws none.
+    learner["curve"] = nullptr;
+    if (const MarginalCurve* c = l->curve()) {
+      const MarginalCurve::Style s = c->style();
+      learner["curve"] = {{"order", s.order}, {"color", s.color}, {"linewidth", s.linewidth}, {"dashes", s.dashes}};
+    }
+    out["learners"].push_back(std::move(learner));
+  }
   std::cout << out.dump(2) << "\n";
   return 0;
 }

@@ -42,7 +42,13 @@ int main(int argc, char** argv) {
         {scenario}}},
       {"list",
        {"rrtbench list", list_command,
-        "Prints the registered planners, samplers (what each needs, its parameters) and run metrics as JSON.", {}}},
+        "Prints the registered planners, samplers (what each needs, its parameters), run metrics and learners "
+        "(their distribution file sections, how their curves are drawn) as JSON.", {}}},
+      {"marginals",
+       {"rrtbench marginals --scenario F [--points N] DIST.json", marginals_command,
+        "Prints each learner's marginal density of every coordinate of the distribution on a grid over [0, 1] "
+        "as JSON (what scripts/plot_distribution.py draws).",
+        {scenario, {"--points N", "grid points from 0 to 1 (default 401)"}}}},
       {"plan",
        {"rrtbench plan --scenario F [--planner rrt|sst] --sampler NAME [--distribution DIST.json] "
         "[--draw alias|rejection] [--uniform-mix L] [--start x,y,theta] [--seed N] "

@@ -1,17 +1,17 @@
 #!/usr/bin/python3
 """Draws a collected sampling distribution (the paper's Figures 6, 7 and 10): the set S in the
 workspace, the per-dimension histograms of its normalised samples against the uniform density
-and against the smooth densities fitted to the same S (the Gaussian mixture's and the kernel
-density's marginals, as the gmm and kde samplers draw them: the heading wrapped onto the circle,
-other coordinates truncated to their bounds), and optionally the joint (C*-PDF) histogram.
+and against the smooth densities the learners fitted to the same S (each learner with a curve in
+`rrtbench list`, its marginals from `rrtbench marginals`, as its sampler draws them), and
+optionally the joint (C*-PDF) histogram.
 
     plot_distribution.py [--rrtbench EXE --scenario SCENARIO.json] [--joint] DIST.json OUT.png
 
 DIST.json is an "rrtbench-distribution/2" file (`rrtbench collect`; format in
 core/distribution.h). With --rrtbench and --scenario the workspace panel shows the world's walls
 and obstacles and the goal, from `EXE describe --scenario SCENARIO.json`; the scenario must be
-the one the distribution was collected for (same name and content hash). Without them the panel
-spans the x-y state bounds. --joint adds the joint histogram over the first three coordinates
+the one the distribution was collected for (same name and content hash), and the histograms get
+the learners' curves. Without them the panel spans the x-y state bounds and there are no curves. --joint adds the joint histogram over the first three coordinates
 (x, y, theta) as a 3-D scatter of its non-empty cells, marker area proportional to the count
 (Fig. 10; for a state with more than three coordinates the cells are summed over the others).
 
@@ -39,7 +39,7 @@ from matplotlib.patches import Patch, Polygon, Rectangle  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
 
 FORMAT = "rrtbench-distribution/2"
-FORMAT_V1 = "rrtbench-distribution/1"  # before the fitted densities: no "kde", no "gmm"
+FORMAT_V1 = "rrtbench-distribution/1"  # before the fitted densities
 DPI = 150
 
 WALL = "#4a4a4a"
@@ -48,8 +48,6 @@ START = "#1a9641"
 GOAL = "#d7191c"
 BAR = "#3a3a3a"
 UNIFORM = "#d7191c"
-GMM = "#008080"
-KDE = "#a6611a"
 HEADING_CMAP = "hsv"  # cyclic: -180 and +180 degrees get the same colour
 COUNT_CMAP = "viridis"
 
@@ -78,7 +76,7 @@ def load_distribution(path):
     if d.get("format") not in (FORMAT, FORMAT_V1):
         raise InputError(f"{path}: /format: expected \"{FORMAT}\", found {json.dumps(d.get('format'))}")
     for key in ("scenario", "scenario_hash", "state_names", "lower", "upper", "bins", "joint_bins", "m",
-                "collection", "samples", "normalised", "histograms", "joint") + (("kde",) if d["format"] == FORMAT else ()):
+                "collection", "samples", "normalised", "histograms", "joint"):
         if key not in d:
             raise InputError(f"{path}: missing key \"{key}\"")
     names = d["state_names"]
@@ -98,20 +96,6 @@ def load_distribution(path):
         raise InputError(f"{path}: /joint counts sum to {joint[:, 1].sum()}, not m = {m}")
     if not isinstance(d["collection"], dict):
         raise InputError(f"{path}: /collection must be an object")
-    if "kde" in d:
-        bw = d["kde"].get("bandwidth") if isinstance(d["kde"], dict) else None
-        if not (isinstance(bw, list) and len(bw) == dim and all(isinstance(v, (int, float)) and v > 0 for v in bw)):
-            raise InputError(f"{path}: /kde/bandwidth must be {dim} positive numbers")
-    if "gmm" in d:
-        comps = d["gmm"].get("components") if isinstance(d["gmm"], dict) else None
-        try:
-            ok = bool(comps) and all(c["weight"] > 0 and len(c["mean"]) == dim and c["covariance"][i][i] > 0
-                                     for c in comps for i in range(dim))
-        except (KeyError, TypeError, IndexError):
-            ok = False
-        if not ok:
-            raise InputError(f"{path}: /gmm/components must be components with a weight, a mean of {dim} numbers and "
-                             f"a {dim} x {dim} covariance")
     d["samples"], d["normalised"], d["histograms"], d["joint"] = samples, normalised, hist, joint
     return d
 
@@ -122,6 +106,27 @@ def describe(exe, scenario):
         sys.stderr.write(proc.stderr)
         sys.exit(proc.returncode if proc.returncode > 0 else 1)
     return json.loads(proc.stdout)
+
+
+def run_json(exe, *args):
+    proc = subprocess.run([exe, *args], capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise InputError(f"{exe} {' '.join(args)}: exit {proc.returncode}: {proc.stderr.strip()}")
+    return json.loads(proc.stdout)
+
+
+def learner_curves(exe, scenario, dist_path):
+    """The learners' marginal densities of the distribution, in drawing order: [(label, matplotlib
+    style, grid, [density per coordinate])], the style from `rrtbench list`."""
+    styles = {l["name"]: l["curve"] for l in run_json(exe, "list")["learners"] if l["curve"]}
+    out = []
+    got = run_json(exe, "marginals", "--scenario", scenario, dist_path)
+    grid = np.asarray(got["grid"], dtype=float)
+    for c in got["curves"]:
+        st = styles[c["learner"]]
+        style = {"color": st["color"], "lw": st["linewidth"], "ls": (0, tuple(st["dashes"])) if st["dashes"] else "-"}
+        out.append((c["label"], style, grid, [np.asarray(m, dtype=float) for m in c["marginals"]]))
+    return out
 
 
 # ---------------------------------------------------------------------------------------------
@@ -250,52 +255,6 @@ def uniform_tv(m, bins, draws=4000):
     return tv.mean(), np.quantile(tv, 0.95)
 
 
-def normal_pdf(x, mean, sd):
-    return np.exp(-0.5 * ((x - mean) / sd) ** 2) / (sd * math.sqrt(2 * math.pi))
-
-
-def normal_cdf(x):
-    return 0.5 * (1 + np.vectorize(math.erf)(np.asarray(x, dtype=float) / math.sqrt(2)))
-
-
-def wraps(d, i):
-    return is_angle(d["state_names"][i]) and d["upper"][i] - d["lower"][i] >= 2 * math.pi - 1e-9
-
-
-def marginal(r, means, sds, weights, wrapped, per_kernel):
-    """Density on [0, 1] of a mixture of 1-D normals: wrapped (summed over shifts of 1) for a
-    heading; else each kernel truncated to [0, 1] and renormalised (per_kernel, as kde draws), or
-    the whole mixture truncated (as gmm's whole-point redraws make it, approximately per coordinate)."""
-    y = np.zeros_like(r)
-    for mu, sd, w in zip(means, sds, weights):
-        if wrapped:
-            y += w * sum(normal_pdf(r + k, mu, sd) for k in (-2, -1, 0, 1, 2))
-        elif per_kernel:
-            mass = normal_cdf((1 - mu) / sd) - normal_cdf((0 - mu) / sd)
-            y += w * normal_pdf(r, mu, sd) / max(mass, 1e-300)
-        else:
-            y += w * normal_pdf(r, mu, sd)
-    if not wrapped and not per_kernel:
-        y /= max(float(((y[1:] + y[:-1]) / 2 * np.diff(r)).sum()), 1e-300)  # trapezoid rule
-    return y
-
-
-def fitted_marginals(d, i):
-    """(r, GMM density or None, KDE density or None) of normalised coordinate i."""
-    r = np.linspace(0.0, 1.0, 401)
-    g = None
-    if "gmm" in d:
-        comps = d["gmm"]["components"]
-        g = marginal(r, [c["mean"][i] for c in comps], [math.sqrt(c["covariance"][i][i]) for c in comps],
-                     [c["weight"] for c in comps], wraps(d, i), False)
-    k = None
-    if "kde" in d:
-        centres = d["normalised"][:, i]
-        h = d["kde"]["bandwidth"][i]
-        k = marginal(r, centres, [h] * len(centres), [1.0 / len(centres)] * len(centres), wraps(d, i), True)
-    return r, g, k
-
-
 def draw_histogram(ax, d, i, first_column, last_row, noise):
     name = d["state_names"][i]
     counts = d["histograms"][i]
@@ -305,12 +264,10 @@ def draw_histogram(ax, d, i, first_column, last_row, noise):
     ax.bar(edges[:-1], p, width=1.0 / bins, align="edge", color=BAR, edgecolor="white", lw=0.6, zorder=2)
     ax.axhline(1.0 / bins, color=UNIFORM, ls="--", lw=1.3, zorder=3)
     # The fitted densities on the histogram's scale: density / bins is the expected fraction per bin.
-    r, g, k = fitted_marginals(d, i)
-    curves = [c / bins for c in (g, k) if c is not None]
-    if g is not None:
-        ax.plot(r, g / bins, color=GMM, lw=1.4, zorder=4)
-    if k is not None:
-        ax.plot(r, k / bins, color=KDE, lw=1.2, ls=(0, (4, 1.5)), zorder=4)
+    curves = []
+    for _label, style, grid, marginals in d["curves"]:
+        curves.append(marginals[i] / bins)
+        ax.plot(grid, curves[-1], zorder=4, **style)
     top = max([p.max(), 1.0 / bins] + [c.max() for c in curves]) * 1.22
     ax.set_ylim(0, top)
     ax.set_xlim(0, 1)
@@ -511,12 +468,8 @@ def render(d, out, desc, dist_path, scenario_path, joint):
         handles.append(Line2D([], [], color=GOAL, marker="o", mec="white", lw=1.5, label="goal"))
     handles.append(Patch(facecolor=BAR, label="histogram of S (count on each bar)"))
     handles.append(Line2D([], [], color=UNIFORM, ls="--", lw=1.3, label="uniform density (U-PDF)"))
-    if "gmm" in d:
-        handles.append(Line2D([], [], color=GMM, lw=1.4,
-                              label=f"Gaussian mixture (gmm, {len(d['gmm']['components'])} "
-                                    f"component{'' if len(d['gmm']['components']) == 1 else 's'} by BIC)"))
-    if "kde" in d:
-        handles.append(Line2D([], [], color=KDE, lw=1.2, ls=(0, (4, 1.5)), label="kernel density (kde, Scott's bandwidth)"))
+    for label, style, _grid, _marginals in d["curves"]:
+        handles.append(Line2D([], [], label=label, **style))
     def make_legend(ncol):
         leg = fig.legend(handles=handles, loc="lower center", ncol=ncol, fontsize=FONT - 0.5, frameon=False,
                          handlelength=2.0, columnspacing=1.4, borderaxespad=0)
@@ -596,6 +549,7 @@ def main():
             if desc["state_space"]["names"] != d["state_names"]:
                 raise InputError(f"{a.distribution}: state names {d['state_names']} differ from the scenario's "
                                  f"{desc['state_space']['names']}")
+        d["curves"] = learner_curves(a.rrtbench, a.scenario, a.distribution) if a.scenario else []
         if a.joint and len(d["state_names"]) < 3:
             raise InputError(f"{a.distribution}: --joint needs at least three coordinates")
     except InputError as e:

@@ -157,6 +157,15 @@ else()
   add_test(NAME density_oracle COMMAND sh -c "echo 'skipped: no /usr/bin/python3'; exit 77")
 endif()
 set_tests_properties(density_oracle PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# The learners' marginal curves (rrtbench marginals) against the plot script's former formulas.
+if(EXISTS /usr/bin/python3)
+  add_test(NAME marginals_oracle
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/marginals_oracle.py $<TARGET_FILE:rrtbench>
+                   ${PROJECT_SOURCE_DIR} 1 2 5)
+else()
+  add_test(NAME marginals_oracle COMMAND sh -c "echo 'skipped: no /usr/bin/python3'; exit 77")
+endif()
+set_tests_properties(marginals_oracle PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 rrtbench_test(tables_test)
 rrtbench_test(reproduce_test)
 rrtbench_test(results_directory_test)

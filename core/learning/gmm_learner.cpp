@@ -130,4 +130,30 @@ std::shared_ptr<const LearnedSection> GmmLearner::read(const Json& j, SectionInp
   return s;
 }
 
+std::string GmmLearner::label(const LearnedSection& fitted) const {
+  const std::size_t k = static_cast<const GmmSection&>(fitted).mixture.components.size();
+  return "Gaussian mixture (gmm, " + std::to_string(k) + " component" + (k == 1 ? "" : "s") + " by BIC)";
+}
+
+std::vector<double> GmmLearner::marginal(const LearnedSection& fitted, const Distribution&, const StateSpace& space,
+                                         int i, const std::vector<double>& r) const {
+  const bool wraps = space.spans_circle(i);
+  std::vector<double> y(r.size(), 0.0);
+  for (const GaussianComponent& g : static_cast<const GmmSection&>(fitted).mixture.components) {
+    const double mu = g.mean[i], sd = std::sqrt(g.covariance[static_cast<std::size_t>(i * kMaxStateDim + i)]);
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      if (wraps)
+        for (int shift = -2; shift <= 2; ++shift) y[k] += g.weight * normal_pdf((r[k] + shift - mu) / sd) / sd;
+      else
+        y[k] += g.weight * normal_pdf((r[k] - mu) / sd) / sd;
+    }
+  }
+  if (!wraps) {
+    double mass = 0.0;
+    for (std::size_t k = 1; k < r.size(); ++k) mass += (y[k] + y[k - 1]) / 2.0 * (r[k] - r[k - 1]);
+    for (double& v : y) v /= std::max(mass, 1e-300);
+  }
+  return y;
+}
+
 }  // namespace rrtbench

@@ -19,7 +19,7 @@ struct GmmSection final : LearnedSection {
   OrderedJson fit = OrderedJson::object();  // how it was fitted ("fit" in the file)
 };
 
-class GmmLearner final : public Learner {
+class GmmLearner final : public Learner, public MarginalCurve {
  public:
   std::string_view name() const override { return "gmm"; }
   std::string_view section() const override { return kGmmSection; }
@@ -32,6 +32,14 @@ class GmmLearner final : public Learner {
   std::shared_ptr<const LearnedSection> fit(const Distribution& d, const StateSpace& space) const override;
   OrderedJson write(const LearnedSection& fitted, const Distribution& d) const override;
   std::shared_ptr<const LearnedSection> read(const Json& j, SectionInput& in) const override;
+  const MarginalCurve* curve() const override { return this; }
+  Style style() const override { return {.order = 0, .color = "#008080", .linewidth = 1.4, .dashes = {}}; }
+  std::string label(const LearnedSection& fitted) const override;
+  /// A circular coordinate's mixture wraps; another's is the whole mixture truncated to [0, 1]
+  /// and renormalised on r (trapezoids), as the sampler's whole-point redraws make it,
+  /// approximately per coordinate.
+  std::vector<double> marginal(const LearnedSection& fitted, const Distribution& d, const StateSpace& space, int i,
+                               const std::vector<double>& r) const override;
 };
 
 }  // namespace rrtbench

@@ -1,6 +1,8 @@
 #include "core/learning/learner.h"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace rrtbench {
@@ -92,6 +94,10 @@ std::optional<std::vector<std::uint64_t>> read_counts(const JsonContext& ctx, co
   }
   return out;
 }
+
+double normal_pdf(double z) { return std::exp(-0.5 * z * z) / std::sqrt(2.0 * std::numbers::pi); }
+
+double normal_cdf(double z) { return 0.5 * (1.0 + std::erf(z / std::sqrt(2.0))); }
 
 std::array<bool, kMaxStateDim> circular_coordinates(const StateSpace& space) {
   std::array<bool, kMaxStateDim> circular{};

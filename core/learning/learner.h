@@ -54,6 +54,27 @@ struct SectionInput {
   }
 };
 
+/// A learner whose fit has a smooth density: plot_distribution.py draws its marginals over the
+/// histograms (from `rrtbench marginals`, styled as `rrtbench list` says).
+class MarginalCurve {
+ public:
+  /// matplotlib's terms; order: drawing and legend order among the curves.
+  struct Style {
+    int order = 0;
+    std::string color;
+    double linewidth = 1.0;
+    std::vector<double> dashes;  // on, off lengths; empty: a solid line
+  };
+  virtual ~MarginalCurve() = default;
+  virtual Style style() const = 0;
+  /// The legend's label for this fit.
+  virtual std::string label(const LearnedSection& fitted) const = 0;
+  /// The density on [0, 1] of normalised coordinate i at each point of r, as the learner's
+  /// sampler draws it (a circular coordinate wraps, the others are truncated to [0, 1]).
+  virtual std::vector<double> marginal(const LearnedSection& fitted, const Distribution& d, const StateSpace& space,
+                                       int i, const std::vector<double>& r) const = 0;
+};
+
 class Learner {
  public:
   virtual ~Learner() = default;
@@ -76,6 +97,9 @@ class Learner {
   /// Reads and checks the section `j`: a derived learner compares it with its fit in in.d, a
   /// fitted one returns what the file holds. Bad input throws through in.errors.
   virtual std::shared_ptr<const LearnedSection> read(const Json& j, SectionInput& in) const = 0;
+  /// Its marginal densities for the plots, or nullptr when it has none to draw (the default:
+  /// the histograms are drawn as bars from the file).
+  virtual const MarginalCurve* curve() const { return nullptr; }
 };
 
 /// The learners a distribution is built, written and read with, in the file's section order.
@@ -106,6 +130,10 @@ std::optional<std::vector<double>> read_numbers(const JsonContext& ctx, const Js
 /// An array of exactly n integers in [0, hi] (n < 0: any length), or nothing with a diagnostic.
 std::optional<std::vector<std::uint64_t>> read_counts(const JsonContext& ctx, const Json& j,
                                                       const std::string& pointer, long long n, long long hi);
+/// The standard normal density and distribution function.
+double normal_pdf(double z);
+double normal_cdf(double z);
+
 /// Which of space's first dim coordinates are circular (StateSpace::spans_circle).
 std::array<bool, kMaxStateDim> circular_coordinates(const StateSpace& space);
 
