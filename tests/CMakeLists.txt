@@ -146,6 +146,7 @@ rrtbench_test(dynamic_bicycle_test)
 rrtbench_test(collect_test)
 rrtbench_test(distribution_test)
 rrtbench_test(density_test)
+rrtbench_test(learner_test)
 # The C++ density fits against scikit-learn (python3-sklearn, installed by scripts/install-deps.sh).
 add_executable(density_oracle_tool density_oracle_tool.cpp)
 target_link_libraries(density_oracle_tool PRIVATE rrtbench_core)
