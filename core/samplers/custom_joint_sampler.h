@@ -1,7 +1,7 @@
 #pragma once
 // C*-PDF (§3, "with correlation"): draw one cell from the joint histogram of the collected
 // samples S (joint_bins bins per coordinate, cell index first coordinate most significant; see
-// core/distribution.h), decode its per-coordinate bins b_i, then for each coordinate in state
+// core/learning/joint_histogram_learner.h), decode its per-coordinate bins b_i, then for each coordinate in state
 // order s_i = L_i + r (U_i - L_i) with r = (b_i + u) / joint_bins, u = rng.uniform01().
 //
 // Rejection (the paper's method) proposes among all joint_bins^dim cells, so its cost grows
