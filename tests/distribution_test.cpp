@@ -358,6 +358,24 @@ TEST(DistributionFile, RoundTrip) {
   EXPECT_EQ(Json::parse(distribution_to_json(back).dump()), Json::parse(written.dump()));
 }
 
+TEST(DistributionFile, TheCommittedDistributionsRewriteTheSame) {
+  // Every learner writes its section as the file holds it, in the file's order. (Not byte for
+  // byte: reading keeps "collection" and the gmm's "fit" as parsed, keys sorted.)
+  for (const char* dir : {"results/distributions/", "results/transfer/distributions/"})
+    for (int t = 1; t <= 5; ++t) {
+      const std::string file = std::string(dir) + "task" + std::to_string(t) + ".json";
+      const Scenario sc = testing::load_or_die("scenarios/task" + std::to_string(t) + ".json");
+      const Distribution d = load_distribution_file(testing::source_path(file), sc);
+      const OrderedJson rewritten = distribution_to_json(d);
+      const OrderedJson stored = OrderedJson::parse(testing::read_source_file(file));
+      std::vector<std::string> keys, stored_keys;
+      for (const auto& item : rewritten.items()) keys.push_back(item.key());
+      for (const auto& item : stored.items()) stored_keys.push_back(item.key());
+      EXPECT_EQ(keys, stored_keys) << file;
+      EXPECT_TRUE(Json::parse(rewritten.dump()) == Json::parse(stored.dump())) << file;
+    }
+}
+
 TEST(DistributionFile, RejectsAnotherScenario) {
   FileFixture f;
   const std::string by_name = f.error(f.json(), scenario_for(f.space, "task2", f.scenario.content_hash));
