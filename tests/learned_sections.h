@@ -5,10 +5,10 @@
 #include <string>
 
 #include "core/distribution.h"
-#include "core/kernel_density.h"
 #include "core/learning/gmm_learner.h"
 #include "core/learning/histograms_learner.h"
 #include "core/learning/joint_histogram_learner.h"
+#include "core/learning/kde_learner.h"
 
 namespace rrtbench {
 

@@ -1,9 +1,9 @@
 #include "core/learning/learner_registry.h"
 
-#include "core/kernel_density.h"
 #include "core/learning/gmm_learner.h"
 #include "core/learning/histograms_learner.h"
 #include "core/learning/joint_histogram_learner.h"
+#include "core/learning/kde_learner.h"
 
 namespace rrtbench {
 

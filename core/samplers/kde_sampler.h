@@ -10,7 +10,7 @@
 // redrawn), the usual renormalisation correction of a KDE on a bounded support.
 // uniform_mix as for CustomSampler.
 #include "core/distribution.h"
-#include "core/kernel_density.h"
+#include "core/learning/kde_learner.h"
 #include "core/normal_draw.h"
 #include "core/samplers/custom_sampler.h"
 #include "core/samplers/unit_box.h"
