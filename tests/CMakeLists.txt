@@ -146,6 +146,7 @@ rrtbench_test(dynamic_bicycle_test)
 rrtbench_test(collect_test)
 rrtbench_test(distribution_test)
 rrtbench_test(density_test)
+rrtbench_test(learner_test)
 # The C++ density fits against scikit-learn (python3-sklearn, installed by scripts/install-deps.sh).
 add_executable(density_oracle_tool density_oracle_tool.cpp)
 target_link_libraries(density_oracle_tool PRIVATE rrtbench_core)
@@ -157,6 +158,15 @@ else()
   add_test(NAME density_oracle COMMAND sh -c "echo 'skipped: no /usr/bin/python3'; exit 77")
 endif()
 set_tests_properties(density_oracle PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# The learners' marginal curves (rrtbench marginals) against the plot script's former formulas.
+if(EXISTS /usr/bin/python3)
+  add_test(NAME marginals_oracle
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/marginals_oracle.py $<TARGET_FILE:rrtbench>
+                   ${PROJECT_SOURCE_DIR} 1 2 5)
+else()
+  add_test(NAME marginals_oracle COMMAND sh -c "echo 'skipped: no /usr/bin/python3'; exit 77")
+endif()
+set_tests_properties(marginals_oracle PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 rrtbench_test(tables_test)
 rrtbench_test(reproduce_test)
 rrtbench_test(results_directory_test)
