@@ -27,6 +27,7 @@ rrtbench_test(describe_test)
 rrtbench_test(hostile_input_test)
 rrtbench_test(fuzz_regression_test)
 rrtbench_test(experiment_plan_test)
+rrtbench_test(engine_test)
 
 # scripts/render_scenario.py draws task 1 to a non-trivial PNG (> 10 kB, many colours, no
 # temporary left behind) and fails cleanly on a bad scenario. Skipped (exit 77) when Debian's
