@@ -17,15 +17,7 @@
 namespace rrtbench::cli {
 namespace {
 
-// Every draw NaN: the planner refuses it (a sample at no finite distance from any vertex).
-class NanSampler final : public Sampler {
- public:
-  State sample(Rng&) override {
-    State x{};
-    x.fill(std::numeric_limits<double>::quiet_NaN());
-    return x;
-  }
-};
+using testing::NanSampler;  // the planner refuses its draws: a sample at no finite distance
 
 // A sampler of this test's own, as a registry entry would declare it; the engine takes any spec.
 const SamplerSpec& nan_sampler_spec() {

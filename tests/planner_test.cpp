@@ -72,15 +72,7 @@ TEST(Planner, PlanRefusesAStartItCannotPlanFrom) {
   }
 }
 
-// A sampler that has gone wrong: every draw is NaN.
-class NanSampler final : public Sampler {
- public:
-  State sample(Rng&) override {
-    State x{};
-    x.fill(std::numeric_limits<double>::quiet_NaN());
-    return x;
-  }
-};
+using testing::NanSampler;
 
 TEST(Planner, ASampleAtNoFiniteDistanceIsAnErrorNotVertexMinusOne) {
   // The nearest-vertex search found no vertex and the planner read tree.state[-1] (a 1-vertex

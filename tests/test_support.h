@@ -6,6 +6,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -13,6 +14,7 @@
 #include "core/planning/planner.h"
 #include "core/planning/tree.h"
 #include "core/random.h"
+#include "core/samplers/sampler.h"
 #include "core/scenario.h"
 
 namespace rrtbench::testing {
@@ -35,6 +37,16 @@ inline std::string read_source_file(const std::string& relative) {
   if (!in) throw std::runtime_error("cannot read " + relative);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
+
+/// A sampler that has gone wrong: every draw is NaN.
+class NanSampler final : public Sampler {
+ public:
+  State sample(Rng&) override {
+    State x{};
+    x.fill(std::numeric_limits<double>::quiet_NaN());
+    return x;
+  }
+};
 
 /// A file's text, "" when it cannot be read (a test's own output that was not written).
 inline std::string file_text(const std::string& path) {
