@@ -16,7 +16,6 @@
 
 #include "allocation_counter.h"
 #include "core/distribution.h"
-#include "learned_sections.h"
 #include "core/distribution_file.h"
 #include "core/gaussian_mixture.h"
 #include "core/kernel_density.h"
@@ -27,6 +26,7 @@
 #include "core/samplers/kde_sampler.h"
 #include "core/samplers/sampler_registry.h"
 #include "test_support.h"
+#include "tests/learned_sections.h"
 
 namespace rrtbench {
 namespace {

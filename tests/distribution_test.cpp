@@ -25,12 +25,12 @@
 
 #include "test_support.h"
 #include "core/distribution.h"
-#include "learned_sections.h"
 #include "core/distribution_file.h"
 #include "core/samplers/custom_joint_sampler.h"
 #include "core/samplers/custom_sampler.h"
 #include "core/samplers/discrete_draw.h"
 #include "core/samplers/sampler_registry.h"
+#include "tests/learned_sections.h"
 
 #include "allocation_counter.h"
 

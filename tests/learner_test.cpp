@@ -8,7 +8,7 @@
 
 #include "core/distribution_file.h"
 #include "core/learning/learner_registry.h"
-#include "learned_sections.h"
+#include "tests/learned_sections.h"
 
 namespace rrtbench {
 namespace {

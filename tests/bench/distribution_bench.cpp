@@ -24,7 +24,6 @@
 #include <vector>
 
 #include "core/distribution.h"
-#include "learned_sections.h"
 #include "core/distribution_file.h"
 #include "core/samplers/sampler_registry.h"
 #include "core/scenario.h"
@@ -32,6 +31,7 @@
 #include "core/samplers/custom_joint_sampler.h"
 #include "core/samplers/custom_sampler.h"
 #include "core/samplers/discrete_draw.h"
+#include "tests/learned_sections.h"
 
 namespace rrtbench {
 namespace {
